@@ -1,0 +1,62 @@
+"""Shared fixtures: the oracle harness (compiled Fortran originals, pcbasic) and hypothesis profiles.
+
+Locally a missing gfortran or pcbasic skips the oracle tests with a message that says how to
+install it; when the ``CI`` environment variable is set the same situation fails the test instead.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+from legacy import oracle
+
+settings.register_profile("ci", max_examples=200, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("dev", max_examples=25, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "dev"))
+
+ROOT = Path(__file__).resolve().parents[1]
+GOLDEN = ROOT / "golden"
+
+
+def require_tool(tool: str) -> str:
+    """Return the tool's path; skip (locally) or fail (under CI) when it is missing."""
+    try:
+        return oracle.tool_path(tool)
+    except oracle.OracleUnavailable as exc:
+        if os.environ.get("CI"):
+            pytest.fail(f"{exc} (CI is set, so oracle tests may not be skipped)")
+        pytest.skip(str(exc))
+
+
+@pytest.fixture(scope="session")
+def fortran_exes(tmp_path_factory) -> dict[str, Path]:
+    """Each Fortran original of legacy/sources compiled once per session with gfortran -std=legacy."""
+    require_tool("gfortran")
+    outdir = tmp_path_factory.mktemp("fortran")
+    return {name: oracle.compile_fortran(name, outdir) for name in oracle.FORTRAN_PROGRAMS
+            if (oracle.SOURCES / f"{name}.f").exists()}
+
+
+@pytest.fixture(scope="session")
+def run_fortran(fortran_exes):
+    """run_fortran(program, inputs, stdin) -> OracleRun for a compiled original."""
+    def run(program: str, inputs: dict, stdin: str, timeout: float = 20.0) -> oracle.OracleRun:
+        if program not in fortran_exes:
+            pytest.fail(f"legacy/sources/{program}.f is missing")
+        return oracle.run_fortran(fortran_exes[program], inputs, stdin, timeout)
+    return run
+
+
+@pytest.fixture(scope="session")
+def run_basic():
+    """run_basic(program, inputs, stdin) -> OracleRun under pcbasic."""
+    require_tool("pcbasic")
+
+    def run(program: str, inputs: dict, stdin: str = "", timeout: float = 120.0) -> oracle.OracleRun:
+        return oracle.run_basic(program, inputs, stdin, timeout)
+    return run
