@@ -1,0 +1,1 @@
+"""Sub-commands of the pontoon command line (see pontoon/cli.py)."""
