@@ -1,0 +1,12 @@
+"""Golden numbers transcribed from the thesis text "Articulations in floating arrays".
+
+Golden values come only from the thesis text (../shared/seed/articulations-in-floating-arrays.txt);
+each data file here names the thesis lines it was transcribed from and keeps the printed text
+beside the parsed value.  See golden/README.md.
+
+- :mod:`golden.appendix_h`: Appendix H, PONTOON's printed output (300 fields), its input header,
+  a parser for pont.out reports and the digit-by-digit comparison.
+"""
+from golden import appendix_h
+
+__all__ = ["appendix_h"]
