@@ -1,0 +1,868 @@
+"""What the five Fortran ports (HINGE, ELASTIC, RIGID, RIGID1, RIGID2; thesis appendices A-E,
+text lines ~2298-4186) share as Fortran 77 compiled by gfortran 12 (``-std=legacy -O0
+-ffixed-form``): REAL arithmetic, INTEGER conversions, list-directed and formatted output, and
+the units they read and write.
+
+Every rule below was measured on gfortran 12.2 (Debian), see ``tests/test_fortran_runtime.py``
+which compares this module with the compiler byte for byte.
+
+Arithmetic
+----------
+REAL is IEEE single precision: ``real = numpy.float32``.  A numpy float32 scalar operation
+(``+ - * /``, ``abs``, ``numpy.sqrt``) rounds once, as gfortran's SSE code does at -O0.
+numpy >= 2 (NEP 50) keeps ``float32 op python-int`` and ``float32 op python-float`` in float32,
+but a Python float literal is first rounded to double and then to float32 (a double rounding that
+can differ from gfortran's correctly rounded constant), and anything touching a ``numpy.float64``
+becomes float64.  The safe way: write every REAL constant as ``f32('0.5')``, every integer
+constant that meets a REAL as a Python int (an INTEGER*REAL product converts the integer to REAL
+exactly as gfortran does for |n| < 2**24), and never let a float64 in.
+``x**2`` is ``x*x`` (gfortran emits ``mulss``); every other integer power calls libgcc's
+``__powisf2`` (repeated squaring): use :func:`powi`.
+
+Output rules (gfortran 12, REAL(4) and INTEGER(4))
+--------------------------------------------------
+List-directed ``WRITE(u,*)`` / ``PRINT*`` (:func:`list_directed`):
+
+- one record per statement, never wrapped, however long (also on stdout);
+- the record starts with one blank; items are separated by one blank, except that no blank
+  separates two consecutive CHARACTER items; CHARACTER items are written as they are;
+- INTEGER(4): right-justified in 11 columns (``I11``);
+- REAL(4): 9 significant digits, correctly rounded from the exact binary value (ties to even).
+  If the rounded value r is 0 or 0.1 <= |r| < 1e9 it is written in F form with 9 significant
+  digits (0 as ``0.00000000``, 0.5 as ``0.500000000``, 1e8 as ``100000000.``) right-justified in
+  12 columns followed by 4 blanks; otherwise in E form ``d.ddddddddE+ee`` right-justified in 16.
+  -0.0 keeps its sign (``-0.00000000``).  Infinity/-Infinity/NaN are right-justified in 16.
+
+Formatted ``WRITE(u,fmt)`` (:func:`formatted`):
+
+- ``Ew.d``: ``0.ddddd`` times a power of ten, mantissa correctly rounded (ties to even),
+  exponent ``E+ee`` (``+eee`` without the E beyond 99), -0.0 as ``-0.00000E+00``, zero as
+  ``0.00000E+00``; right-justified in w; the leading 0 is dropped if it does not fit, then
+  ``*`` * w.  Infinity as ``Infinity`` (``Inf`` if w < 8), NaN as ``NaN``, right-justified.
+- ``nX`` moves n columns right; blanks appear only if something is written after them (a
+  trailing ``X`` writes nothing).
+- format reversion: when the list is not exhausted at the final ``)``, a new record starts and
+  the format resumes at the last top-level ``(`` group, with its repeat count (or at the start of
+  the format if there is none); output stops at the first data edit descriptor (or the final
+  ``)``) met with an exhausted list.  ``WRITE(1,6)`` with no items writes an empty record.
+
+Input rules
+-----------
+- list-directed ``READ(u,*) v``: each READ starts at a new record; blank records are skipped
+  until a value is found; the rest of the last record used is discarded.  Values are separated
+  by blanks, commas or the end of the record; ``r*c`` repeats c r times; a null value (``,,``
+  or ``r*``) and a slash (which ends the READ) leave the variables unchanged.  A REAL value is
+  [sign] digits [. digits] [exponent], exponent E/D/Q [sign] digits or just sign digits,
+  converted correctly rounded to float32 (``strtof``); ``inf``, ``infinity``, ``nan`` are taken.
+  An INTEGER value must be [sign] digits (``9.`` is "Bad integer for item 1 in list input").
+- ``READ(*,8) FILNAM`` with ``8 FORMAT(A8)``, ``CHARACTER*8``: the first 8 characters of the
+  record, blank-padded; OPEN uses the name with trailing blanks removed.
+- errors (gfortran writes them on stderr and exits with status 2):
+  ``Fortran runtime error: End of file``,
+  ``Fortran runtime error: Cannot open file 'NAME': No such file or directory``,
+  ``Fortran runtime error: Bad integer for item 1 in list input``,
+  ``Fortran runtime error: Bad real number in item 1 of list input``.
+
+Units
+-----
+:class:`FortranProgram` holds stdin (unit 5 / ``*``), stdout (unit 6 / ``*`` / PRINT) and the
+file units.  A WRITE to a unit that was never opened opens ``fort.<unit>`` in the working
+folder (created or truncated at the first WRITE, so a run that fails before its first WRITE(1,..)
+leaves no ``fort.1``, as the original does); the files are closed at the end or on an error, so
+the records written before a failure stay in the file, as gfortran leaves them.
+"""
+from __future__ import annotations
+
+import math
+import re
+import sys
+from dataclasses import dataclass, field
+from decimal import Decimal, InvalidOperation
+from fractions import Fraction
+from pathlib import Path
+from typing import Callable, Iterable, Iterator, Sequence, TextIO
+
+import numpy as np
+
+real = np.float32
+#: The Fortran kinds a READ item can have.
+REAL = "REAL"
+INTEGER = "INTEGER"
+
+INT_MIN = -2**31
+INT_MAX = 2**31 - 1
+_F32_MAX = Fraction(int(np.finfo(np.float32).max))
+_F32_TINY = Fraction(2) ** -126
+
+
+# --------------------------------------------------------------------------------------------
+# errors
+
+class FortranError(RuntimeError):
+    """A run-time error of the gfortran library; ``message`` is its text after
+    ``Fortran runtime error: `` (the original then exits with status 2)."""
+
+    def __init__(self, message: str, unit: int | str | None = None, file: str | None = None,
+                 line: int | None = None, source: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.unit = unit
+        self.file = file
+        self.line = line
+        self.source = source
+
+    def report(self) -> str:
+        """The text gfortran writes on stderr (without its backtrace)."""
+        head = ""
+        if self.line is not None:
+            where = f"At line {self.line} of file {self.source or '?'}"
+            if self.unit is not None:
+                where += f" (unit = {self.unit}" + (f", file = '{self.file}'" if self.file is not None else "") + ")"
+            head = where + "\n"
+        return f"{head}Fortran runtime error: {self.message}\n\nError termination.\n"
+
+
+class NonTermination(RuntimeError):
+    """The port stopped a loop that, in the original, would never end (the original loops
+    forever on this input)."""
+
+
+# --------------------------------------------------------------------------------------------
+# arithmetic
+
+def _f32_from_fraction(fr: Fraction, negative: bool, flush_subnormal: bool) -> np.float32:
+    """The float32 nearest to ``fr`` (>= 0), ties to even; sign applied afterwards."""
+    sign = -1 if negative else 1
+    if fr == 0:
+        return real(-0.0) if negative else real(0.0)
+    if flush_subnormal and fr < _F32_TINY:
+        # gfortran: "Real constant underflows its kind" -> 0 (measured for 1.4E-45).
+        return real(-0.0) if negative else real(0.0)
+    if fr > 2 * _F32_MAX:
+        return real(sign * np.inf)
+    if fr < Fraction(2) ** -151:
+        return real(-0.0) if negative else real(0.0)
+    with np.errstate(over="ignore"):
+        c = np.float32(float(fr))
+    cands = {c, np.nextafter(c, np.float32(np.inf)), np.nextafter(c, np.float32(0))}
+    best = None
+    for cand in cands:
+        if not np.isfinite(cand):
+            continue
+        err = abs(Fraction(float(cand)) - fr)
+        key = (err, int(np.array(cand).view(np.uint32)) & 1)
+        if best is None or key < best[0]:
+            best = (key, cand)
+    cand = best[1]
+    # overflow: beyond max + half an ulp rounds to infinity
+    half_ulp = Fraction(2) ** 103
+    if fr >= _F32_MAX + half_ulp:
+        return real(sign * np.inf)
+    return real(sign * cand)
+
+
+_NUMBER = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:(?:[eEdDqQ]([+-]?\d+))|([+-]\d+))?$")
+
+
+def _parse_real_text(text: str, flush_subnormal: bool) -> np.float32 | None:
+    """A Fortran REAL literal or list-input value -> float32, or None if it is not one."""
+    s = text.strip()
+    low = s.lower()
+    neg = low.startswith("-")
+    body = low.lstrip("+-") if low[:1] in "+-" else low
+    if low[:1] in "+-" and len(low) > 1 and low[1] in "+-":
+        return None
+    if body in ("inf", "infinity"):
+        return real(-np.inf if neg else np.inf)
+    if body == "nan" or re.fullmatch(r"nan\([0-9a-z_]*\)", body):
+        return real(np.nan)
+    m = _NUMBER.match(s)
+    if not m:
+        return None
+    sign, ip, fp, e1, e2 = m.groups()
+    if not ip and not fp:
+        return None
+    exp = e1 if e1 is not None else e2
+    try:
+        dec = Decimal(f"{ip or '0'}.{fp or '0'}e{exp or '0'}")
+    except InvalidOperation:  # pragma: no cover - the regex admits only valid numbers
+        return None
+    return _f32_from_fraction(Fraction(dec), sign == "-", flush_subnormal)
+
+
+def f32(literal: str | int) -> np.float32:
+    """A REAL constant as gfortran converts it: correctly rounded to float32 from the decimal
+    text (``f32('0.5')``, ``f32('1E6')``, ``f32('15.')``); below the smallest normal number
+    gfortran warns and gives 0, and so does this.  Pass the text, not a Python float."""
+    if isinstance(literal, (int, np.integer)) and not isinstance(literal, bool):
+        return real(int(literal))
+    if not isinstance(literal, str):
+        raise TypeError(f"f32: give the constant as text (got {literal!r}) to avoid double rounding")
+    value = _parse_real_text(literal, flush_subnormal=True)
+    if value is None or not np.isfinite(value):
+        raise ValueError(f"f32: {literal!r} is not a finite Fortran REAL constant")
+    return value
+
+
+def idiv(a: int, b: int) -> int:
+    """INTEGER division ``A/B``: truncates toward zero (-7/2 = -3)."""
+    if b == 0:
+        raise ZeroDivisionError("INTEGER division by zero (the original dies with SIGFPE)")
+    q = abs(a) // abs(b)
+    return q if (a >= 0) == (b >= 0) else -q
+
+
+def imod(a: int, b: int) -> int:
+    """``MOD(A,B)`` for INTEGER: A - INT(A/B)*B, the sign of A (MOD(-7,2) = -1)."""
+    return a - idiv(a, b) * b
+
+
+def ifix(x: np.float32 | float) -> int:
+    """``INT(X)`` and INTEGER assignment ``I = X`` for REAL X: truncation toward zero.
+    Out of the INTEGER(4) range, and for NaN, the x86-64 ``cvttss2si`` that gfortran -O0 emits
+    gives -2147483648 (measured: INT(1E6*5000.) = -2147483648)."""
+    v = float(x)
+    if not math.isfinite(v):
+        return INT_MIN
+    t = math.trunc(v)
+    if t < INT_MIN or t > INT_MAX:
+        return INT_MIN
+    return t
+
+
+def flt(n: int) -> np.float32:
+    """``REAL(N)`` / the INTEGER-to-REAL conversion of mixed arithmetic (round to nearest)."""
+    return real(n)
+
+
+def powi(x: np.float32, n: int) -> np.float32:
+    """``X**N`` for REAL X and INTEGER N as gfortran 12 -O0 computes it: ``X**2`` is ``X*X``;
+    every other exponent is libgcc's ``__powisf2`` (square-and-multiply in float, then 1/y for
+    N < 0)."""
+    x = real(x)
+    if n == 2:
+        return x * x
+    m = n
+    k = -m if m < 0 else m
+    y = x if k % 2 else real(1)
+    with np.errstate(over="ignore", under="ignore"):
+        while True:
+            k >>= 1
+            if not k:
+                break
+            x = x * x
+            if k % 2:
+                y = y * x
+        if m < 0:
+            with np.errstate(divide="ignore"):
+                y = real(1) / y
+    return real(y)
+
+
+# --------------------------------------------------------------------------------------------
+# output: edit descriptors
+
+def _digits(x: float, sig: int) -> tuple[str, int]:
+    """``sig`` significant digits of |x| (correctly rounded, ties to even) and the decimal
+    exponent e of the first digit (value = 0.d1d2... * 10**(e+1) = d1.d2... * 10**e)."""
+    s = f"{abs(x):.{sig - 1}e}"
+    mant, exp = s.split("e")
+    return mant.replace(".", ""), int(exp)
+
+
+def _nonfinite(x: float, w: int) -> str:
+    if math.isnan(x):
+        text = "NaN"
+    else:
+        neg = x < 0
+        text = "Infinity" if w >= 8 + neg else "Inf"
+        if neg:
+            text = "-" + text
+    if len(text) > w:
+        return "*" * w
+    return text.rjust(w)
+
+
+def e_edit(x: np.float32 | float, w: int, d: int, e: int | None = None) -> str:
+    """The ``Ew.d`` (``Ew.dEe``) field for a REAL value, exactly as gfortran writes it
+    (scale factor 0: ``0.ddddd`` * 10**exp)."""
+    v = float(x)
+    if not math.isfinite(v):
+        return _nonfinite(v, w)
+    neg = math.copysign(1.0, v) < 0
+    if v == 0:
+        digits, exp = "0" * d, 0
+    else:
+        digits, e10 = _digits(v, d) if d > 0 else _digits(v, 1)
+        exp = e10 + 1
+        if d == 0:
+            digits = ""
+    ae = abs(exp)
+    if e is None:
+        if ae <= 99:
+            etext = f"E{'-' if exp < 0 else '+'}{ae:02d}"
+        elif ae <= 999:
+            etext = f"{'-' if exp < 0 else '+'}{ae:03d}"
+        else:
+            return "*" * w
+    else:
+        if ae >= 10 ** e:
+            return "*" * w
+        etext = f"E{'-' if exp < 0 else '+'}{ae:0{e}d}"
+    body = "." + digits + etext
+    sign = "-" if neg else ""
+    text = sign + "0" + body
+    if len(text) > w:
+        text = sign + body
+    if len(text) > w:
+        return "*" * w
+    return text.rjust(w)
+
+
+def f_edit(x: np.float32 | float, w: int, d: int) -> str:
+    """The ``Fw.d`` field for a REAL value (gfortran: correctly rounded; -0.0 and values that
+    round to zero keep a minus sign; the leading 0 of |x| < 1 is dropped if it does not fit)."""
+    v = float(x)
+    if not math.isfinite(v):
+        return _nonfinite(v, w)
+    neg = math.copysign(1.0, v) < 0
+    text = f"{abs(v):.{d}f}"
+    if text.startswith("0") and len(text) > 1:
+        ip, fp = text.split(".") if "." in text else (text, "")
+        if d == 0:
+            text = "0."
+        else:
+            text = "0." + fp
+    elif d == 0:
+        text = text + "."
+    sign = "-" if neg else ""
+    out = sign + text
+    if len(out) > w and text.startswith("0."):
+        out = sign + text[1:]
+    if len(out) > w:
+        return "*" * w
+    return out.rjust(w)
+
+
+def i_edit(n: int, w: int, m: int | None = None) -> str:
+    """The ``Iw`` / ``Iw.m`` field for an INTEGER value."""
+    n = int(n)
+    digits = str(abs(n))
+    if m is not None:
+        digits = digits.zfill(m) if m > 0 else ("" if n == 0 else digits)
+    text = ("-" if n < 0 else "") + digits
+    if len(text) > w:
+        return "*" * w
+    return text.rjust(w)
+
+
+def list_real(x: np.float32) -> str:
+    """One REAL(4) item of a list-directed record (without its separator): 16 characters."""
+    v = float(x)
+    if not math.isfinite(v):
+        return _nonfinite(v, 16)
+    neg = math.copysign(1.0, v) < 0
+    sign = "-" if neg else ""
+    if v == 0:
+        return (sign + "0.00000000").rjust(12) + "    "
+    digits, e10 = _digits(v, 9)
+    if -1 <= e10 <= 8:
+        if e10 == -1:
+            text = "0." + digits
+        else:
+            text = digits[:e10 + 1] + "." + digits[e10 + 1:]
+        return (sign + text).rjust(12) + "    "
+    etext = f"E{'-' if e10 < 0 else '+'}{abs(e10):02d}"
+    return (sign + digits[0] + "." + digits[1:] + etext).rjust(16)
+
+
+def _kind(item: object) -> str:
+    if isinstance(item, str):
+        return "CHARACTER"
+    if isinstance(item, (bool, np.bool_)):
+        raise TypeError("LOGICAL items are not supported")
+    if isinstance(item, np.float32):
+        return REAL
+    if isinstance(item, (int, np.integer)):
+        return INTEGER
+    raise TypeError(f"{item!r} ({type(item).__name__}) is neither REAL (numpy.float32), INTEGER "
+                    "(int) nor CHARACTER (str): a float64 here means the port left single precision")
+
+
+def list_directed(*items: np.float32 | int | str) -> str:
+    """The record that ``WRITE(u,*) items`` / ``PRINT*, items`` writes, with its newline.
+    REAL items must be ``numpy.float32``, INTEGER items ``int``, CHARACTER items ``str``
+    (array sections: unpack them, e.g. ``list_directed(*a[1:n+1])``)."""
+    out = []
+    prev_char = False
+    for k, item in enumerate(items):
+        kind = _kind(item)
+        if k == 0:
+            out.append(" ")
+        elif not (kind == "CHARACTER" and prev_char):
+            out.append(" ")
+        if kind == "CHARACTER":
+            out.append(item)
+        elif kind == REAL:
+            out.append(list_real(item))
+        else:
+            n = int(item)
+            if not INT_MIN <= n <= INT_MAX:
+                raise OverflowError(f"INTEGER(4) item {n} out of range")
+            out.append(str(n).rjust(11))
+        prev_char = kind == "CHARACTER"
+    if not items:
+        out.append("")
+    return "".join(out) + "\n"
+
+
+# --------------------------------------------------------------------------------------------
+# output: FORMAT statements
+
+@dataclass
+class _Desc:
+    """One edit descriptor: kind in E F I A X / ' (literal); w, d, e, m its numbers."""
+    kind: str
+    w: int | None = None
+    d: int | None = None
+    e: int | None = None
+    text: str = ""
+
+
+@dataclass
+class _Group:
+    repeat: int
+    items: list = field(default_factory=list)
+
+
+_TOKEN = re.compile(r"""\s*(?:
+    (?P<lit>'(?:[^']|'')*'|"(?:[^"]|"")*")
+  | (?P<open>(?P<rep>\d+)?\s*\()
+  | (?P<close>\))
+  | (?P<comma>,)
+  | (?P<slash>(?P<srep>\d+)?/)
+  | (?P<x>(?P<xn>\d+)?\s*[xX])
+  | (?P<ed>(?P<erep>\d+)?\s*(?P<letter>[eEfFiIaAgG]|[eE][sS])\s*(?P<w>\d+)?(?:\.(?P<d>\d+))?(?:[eE](?P<e>\d+))?)
+  )""", re.VERBOSE)
+
+
+def parse_format(fmt: str) -> _Group:
+    """Parse a FORMAT specification such as ``'(5(X,E12.5))'`` or ``'5(X,E12.5)'``."""
+    s = fmt.strip()
+    if not (s.startswith("(") and s.endswith(")")):
+        s = "(" + s + ")"
+    pos = 0
+    stack: list[_Group] = []
+    root: _Group | None = None
+    while pos < len(s):
+        m = _TOKEN.match(s, pos)
+        if not m or m.end() == pos:
+            if s[pos:].strip() == "":
+                break
+            raise ValueError(f"format {fmt!r}: cannot read {s[pos:]!r}")
+        pos = m.end()
+        if m.group("open"):
+            g = _Group(int(m.group("rep") or 1))
+            if stack:
+                stack[-1].items.append(g)
+            else:
+                root = g
+            stack.append(g)
+        elif m.group("close"):
+            if not stack:
+                raise ValueError(f"format {fmt!r}: unbalanced ')'")
+            stack.pop()
+        elif m.group("comma"):
+            continue
+        elif not stack:
+            raise ValueError(f"format {fmt!r}: text after the final ')'")
+        elif m.group("lit"):
+            q = m.group("lit")
+            stack[-1].items.append(_Desc("'", text=q[1:-1].replace(q[0] * 2, q[0])))
+        elif m.group("slash"):
+            for _ in range(int(m.group("srep") or 1)):
+                stack[-1].items.append(_Desc("/"))
+        elif m.group("x"):
+            stack[-1].items.append(_Desc("X", w=int(m.group("xn") or 1)))
+        else:
+            letter = m.group("letter").upper()
+            if letter in ("G", "ES"):
+                raise ValueError(f"format {fmt!r}: {letter} editing is not implemented")
+            w = m.group("w")
+            if letter != "A" and w is None:
+                raise ValueError(f"format {fmt!r}: {letter} needs a width")
+            d = m.group("d")
+            if letter in ("E", "F") and d is None:
+                raise ValueError(f"format {fmt!r}: {letter}{w} needs .d")
+            desc = _Desc(letter, int(w) if w else None, int(d) if d is not None else None,
+                         int(m.group("e")) if m.group("e") else None)
+            for _ in range(int(m.group("erep") or 1)):
+                stack[-1].items.append(desc)
+    if stack or root is None:
+        raise ValueError(f"format {fmt!r}: unbalanced '('")
+    return root
+
+
+def _has_data(g: _Group) -> bool:
+    return any(_has_data(i) if isinstance(i, _Group) else i.kind in "EFIA" for i in g.items)
+
+
+def _walk(g: _Group) -> Iterator[_Desc]:
+    for _ in range(g.repeat):
+        for item in g.items:
+            if isinstance(item, _Group):
+                yield from _walk(item)
+            else:
+                yield item
+
+
+def formatted(fmt: str, values: Iterable[np.float32 | int | str]) -> str:
+    """The records that ``WRITE(u,fmt) values`` writes (each with its newline), with format
+    reversion, e.g. ``formatted('(X,E12.5)', f[1:n+1])`` gives one value per record."""
+    root = parse_format(fmt)
+    vals = list(values)
+    if vals and not _has_data(root):
+        raise FortranError("Insufficient data descriptors in format after reversion")
+    # reversion point: the last top-level group, else the whole format
+    groups = [i for i in root.items if isinstance(i, _Group)]
+    rev = _Group(1, [groups[-1]]) if groups else _Group(1, list(root.items))
+    records: list[str] = []
+    line: list[str] = []
+    col = 0          # the column the next character goes to
+    k = 0
+
+    def put(text: str) -> None:
+        nonlocal col
+        cur = sum(len(t) for t in line)
+        if col > cur:
+            line.append(" " * (col - cur))
+        elif col < cur:  # pragma: no cover - T/TL editing is not supported
+            raise ValueError("tab left not supported")
+        line.append(text)
+        col += len(text)
+
+    current = root
+    while True:
+        for desc in _walk(current):
+            if desc.kind in "EFIA":
+                if k == len(vals):
+                    break
+                v = vals[k]
+                k += 1
+                kind = _kind(v)
+                if desc.kind in "EF":
+                    if kind != REAL:
+                        raise FortranError(f"Expected REAL for item {k} in formatted transfer, got {kind}")
+                    put(e_edit(v, desc.w, desc.d, desc.e) if desc.kind == "E" else f_edit(v, desc.w, desc.d))
+                elif desc.kind == "I":
+                    if kind != INTEGER:
+                        raise FortranError(f"Expected INTEGER for item {k} in formatted transfer, got {kind}")
+                    put(i_edit(v, desc.w, desc.d))
+                else:
+                    if kind != "CHARACTER":
+                        raise FortranError(f"Expected CHARACTER for item {k} in formatted transfer, got {kind}")
+                    put(v if desc.w is None else (v[:desc.w] if len(v) >= desc.w else v.rjust(desc.w)))
+            elif desc.kind == "X":
+                col += desc.w
+            elif desc.kind == "'":
+                put(desc.text)
+            elif desc.kind == "/":
+                records.append("".join(line))
+                line, col = [], 0
+        else:
+            if k < len(vals):
+                records.append("".join(line))
+                line, col = [], 0
+                current = rev
+                continue
+        break
+    records.append("".join(line))
+    return "".join(r + "\n" for r in records)
+
+
+# --------------------------------------------------------------------------------------------
+# input
+
+def _split_values(record: str) -> Iterator[tuple[str, str]]:
+    """The list-input values of one record as (text, ends) with ends one of ',', ' ', '/', ''."""
+    i, n = 0, len(record)
+    while i < n:
+        while i < n and record[i] in " \t":
+            i += 1
+        if i >= n:
+            return
+        if record[i] == "/":
+            yield "", "/"
+            return
+        if record[i] == ",":
+            yield "", ","   # null value
+            i += 1
+            continue
+        j = i
+        while j < n and record[j] not in " \t,/":
+            j += 1
+        text = record[i:j]
+        # consume separator: blanks, optionally one comma
+        while j < n and record[j] in " \t":
+            j += 1
+        if j < n and record[j] == ",":
+            j += 1
+        yield text, ""
+        i = j
+
+
+class InputUnit:
+    """A sequential formatted unit read record by record (stdin or an OPENed file)."""
+
+    def __init__(self, lines: Iterable[str], unit: int | str, name: str):
+        self._lines = iter(lines)
+        self.unit = unit
+        self.name = name
+
+    def _next_record(self) -> str | None:
+        try:
+            line = next(self._lines)
+        except StopIteration:
+            return None
+        if line.endswith("\n"):
+            line = line[:-1]
+        return line
+
+    def _eof(self) -> FortranError:
+        return FortranError("End of file", self.unit, self.name)
+
+    def read_a(self, width: int) -> str:
+        """``READ(u,'(Aw)') C`` into CHARACTER*w: the first w characters of the next record,
+        padded with blanks."""
+        rec = self._next_record()
+        if rec is None:
+            raise self._eof()
+        return rec[:width].ljust(width)
+
+    def read_list(self, kinds: Sequence[str], old: Sequence[object] | None = None) -> list:
+        """``READ(u,*) v1, v2, ...`` with each ``kinds[i]`` REAL or INTEGER: the values read,
+        where a null value or a slash leaves ``old[i]`` (None if not given)."""
+        result: list = list(old) if old is not None else [None] * len(kinds)
+        k = 0
+        while k < len(kinds):
+            rec = self._next_record()
+            if rec is None:
+                raise self._eof()
+            for text, ends in _split_values(rec):
+                if ends == "/":
+                    return result
+                if text == "":
+                    items: list[str | None] = [None]
+                else:
+                    m = re.fullmatch(r"(\d+)\*(.*)", text)
+                    if m:
+                        r = int(m.group(1))
+                        if r == 0:
+                            raise FortranError(f"Zero repeat count in item {k + 1} of list input",
+                                               self.unit, self.name)
+                        items = [m.group(2) or None] * r
+                    else:
+                        items = [text]
+                for item in items:
+                    if k >= len(kinds):
+                        break
+                    if item is not None:
+                        result[k] = self._convert(item, kinds[k], k + 1)
+                    k += 1
+                if k >= len(kinds):
+                    break
+        return result
+
+    def _convert(self, text: str, kind: str, item: int) -> np.float32 | int:
+        if kind == REAL:
+            v = _parse_real_text(text, flush_subnormal=False)
+            if v is None:
+                raise FortranError(f"Bad real number in item {item} of list input", self.unit, self.name)
+            return v
+        if kind == INTEGER:
+            if not re.fullmatch(r"[+-]?\d+", text):
+                raise FortranError(f"Bad integer for item {item} in list input", self.unit, self.name)
+            n = int(text)
+            if not INT_MIN <= n <= INT_MAX:
+                raise FortranError(f"Integer overflow while reading item {item}", self.unit, self.name)
+            return n
+        raise ValueError(f"kind {kind!r} is neither REAL nor INTEGER")
+
+    def read_real(self, old: np.float32 | None = None) -> np.float32:
+        """``READ(u,*) X`` for one REAL X (a null value or slash keeps ``old``)."""
+        (v,) = self.read_list([REAL], [old])
+        return v
+
+    def read_integer(self, old: int | None = None) -> int:
+        """``READ(u,*) N`` for one INTEGER N (a null value or slash keeps ``old``)."""
+        (v,) = self.read_list([INTEGER], [old])
+        return v
+
+
+# --------------------------------------------------------------------------------------------
+# the program and its units
+
+@dataclass
+class ProgramResult:
+    """What a port produced when run by :meth:`FortranProgram.run`."""
+    stdout: str
+    stderr: str
+    returncode: int
+    files: dict[str, bytes]
+
+
+class FortranProgram:
+    """The units of one run: ``*``/5 is stdin, ``*``/6 and PRINT are stdout, other units are
+    files in ``folder`` (``fort.<n>`` unless OPENed with a name).
+
+    Use it as a context manager (the files are closed on the way out, also on an error), or
+    through :meth:`run` (tests) and :meth:`main` (``python -m legacy.<program>``).
+    ``source`` (e.g. ``'HINGE.f'``) only serves the "At line N of file ..." error text.
+    """
+
+    def __init__(self, stdin: TextIO | str | None = None, stdout: TextIO | None = None,
+                 folder: str | Path = ".", source: str | None = None):
+        if isinstance(stdin, str):
+            stdin = iter(stdin.splitlines(keepends=True))
+        elif stdin is None:
+            stdin = sys.stdin
+        self.stdin = InputUnit(stdin, 5, "stdin")
+        self.stdout = stdout if stdout is not None else sys.stdout
+        self.folder = Path(folder)
+        self.source = source
+        self._inputs: dict[int, InputUnit] = {}
+        self._outputs: dict[int, TextIO] = {}
+
+    # -- context
+    def __enter__(self) -> "FortranProgram":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close_all()
+
+    def close_all(self) -> None:
+        """END: every unit is closed (written records stay in their files)."""
+        for f in self._outputs.values():
+            f.close()
+        self._outputs.clear()
+        self._inputs.clear()
+        try:
+            self.stdout.flush()
+        except (AttributeError, ValueError):  # pragma: no cover
+            pass
+
+    def _located(self, err: FortranError, line: int | None) -> FortranError:
+        err.line = line
+        err.source = self.source
+        return err
+
+    # -- OPEN / CLOSE
+    def open(self, unit: int, file: str, status: str = "OLD", line: int | None = None) -> None:
+        """``OPEN(UNIT=unit,FILE=file,STATUS='OLD')``: the name loses its trailing blanks; a
+        missing file is "Cannot open file 'NAME': No such file or directory"."""
+        if status.upper() != "OLD":
+            raise NotImplementedError("only STATUS='OLD' is used by the originals")
+        name = file.rstrip(" ")
+        path = self.folder / name
+        if name == "" or not path.is_file():
+            raise self._located(FortranError(f"Cannot open file '{name}': No such file or directory",
+                                             unit), line)
+        with open(path, encoding="latin-1", newline="\n") as fh:
+            lines = fh.read().split("\n")
+        if lines and lines[-1] == "":
+            lines.pop()
+        self._inputs[unit] = InputUnit(lines, unit, name)
+
+    def close(self, unit: int) -> None:
+        """``CLOSE(UNIT=unit)``."""
+        self._inputs.pop(unit, None)
+        f = self._outputs.pop(unit, None)
+        if f is not None:
+            f.close()
+
+    # -- READ
+    def _input(self, unit: int | str) -> InputUnit:
+        if unit in ("*", 5):
+            return self.stdin
+        try:
+            return self._inputs[unit]
+        except KeyError:
+            raise NotImplementedError(f"READ from unit {unit} that was never OPENed") from None
+
+    def read_a(self, unit: int | str, width: int = 8, line: int | None = None) -> str:
+        """``READ(unit,8) FILNAM`` with ``8 FORMAT(A8)`` and ``CHARACTER*8 FILNAM``."""
+        try:
+            return self._input(unit).read_a(width)
+        except FortranError as err:
+            raise self._located(err, line)
+
+    def read(self, unit: int | str, *kinds: str, old: Sequence[object] | None = None,
+             line: int | None = None) -> list:
+        """``READ(unit,*) v1, ...``: kinds are REAL / INTEGER; see :meth:`InputUnit.read_list`."""
+        try:
+            return self._input(unit).read_list(kinds, old)
+        except FortranError as err:
+            raise self._located(err, line)
+
+    def read_real(self, unit: int | str, old: np.float32 | None = None, line: int | None = None) -> np.float32:
+        """``READ(unit,*) X`` for one REAL."""
+        return self.read(unit, REAL, old=[old], line=line)[0]
+
+    def read_integer(self, unit: int | str, old: int | None = None, line: int | None = None) -> int:
+        """``READ(unit,*) N`` for one INTEGER."""
+        return self.read(unit, INTEGER, old=[old], line=line)[0]
+
+    # -- WRITE / PRINT
+    def _output(self, unit: int | str) -> TextIO:
+        if unit in ("*", 6):
+            return self.stdout
+        f = self._outputs.get(unit)
+        if f is None:
+            f = open(self.folder / f"fort.{unit}", "w", encoding="latin-1", newline="\n")
+            self._outputs[unit] = f
+        return f
+
+    def print(self, *items: np.float32 | int | str) -> None:
+        """``PRINT*, items``."""
+        self.stdout.write(list_directed(*items))
+
+    def write(self, unit: int | str, *items: np.float32 | int | str) -> None:
+        """``WRITE(unit,*) items`` (one record)."""
+        self._output(unit).write(list_directed(*items))
+
+    def write_fmt(self, unit: int | str, fmt: str, values: Iterable[np.float32 | int | str] = ()) -> None:
+        """``WRITE(unit,label) values`` with the FORMAT of that label, e.g.
+        ``p.write_fmt(1, '(X,E12.5)', f[1:n+1])``."""
+        self._output(unit).write(formatted(fmt, values))
+
+    # -- running
+    @classmethod
+    def run(cls, body: Callable[["FortranProgram"], None], stdin: str, folder: str | Path,
+            source: str | None = None) -> ProgramResult:
+        """Run ``body(program)`` in ``folder`` answering ``stdin``; a FortranError becomes the
+        gfortran stderr text and return code 2, as the compiled original would end."""
+        import io
+        out = io.StringIO()
+        prog = cls(stdin=stdin, stdout=out, folder=folder, source=source)
+        stderr, rc = "", 0
+        try:
+            with prog:
+                body(prog)
+        except FortranError as err:
+            stderr, rc = err.report(), 2
+        files = {p.name: p.read_bytes() for p in Path(folder).iterdir() if p.is_file()}
+        return ProgramResult(out.getvalue(), stderr, rc, files)
+
+    @classmethod
+    def main(cls, body: Callable[["FortranProgram"], None], source: str | None = None) -> int:
+        """``python -m legacy.<program>``: stdin/stdout of the process, the current folder;
+        a FortranError is reported on stderr and the exit status is 2, as gfortran's."""
+        prog = cls(source=source)
+        try:
+            with prog:
+                body(prog)
+        except FortranError as err:
+            sys.stdout.flush()
+            sys.stderr.write(err.report())
+            return 2
+        return 0
