@@ -1,0 +1,51 @@
+"""Errors raised by the clean solver.
+
+Every input error names the field, the value and the rule (DESIGN.md, "Input that is wrong").
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+
+class ValidationError(ValueError):
+    """An input field breaks a rule. ``field``, ``value`` and ``rule`` are kept as attributes."""
+
+    def __init__(self, field: str, value: Any, rule: str):
+        self.field, self.value, self.rule = field, value, rule
+        super().__init__(f"{field} = {value!r}: {rule}")
+
+
+class SingularSystemError(ArithmeticError):
+    """The equilibrium system is singular or indefinite: no unique static answer exists."""
+
+
+class CyclingError(RuntimeError):
+    """The hinged-rigid load path revisits a state or exceeds its event budget."""
+
+
+def finite(field: str, value: Any) -> float:
+    """``value`` as a float; ValidationError unless it is a finite real number."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValidationError(field, value, "must be a real number") from None
+    if not math.isfinite(x):
+        raise ValidationError(field, value, "must be finite (not NaN or infinity)")
+    return x
+
+
+def positive(field: str, value: Any) -> float:
+    """``value`` as a float; ValidationError unless it is finite and > 0."""
+    x = finite(field, value)
+    if x <= 0:
+        raise ValidationError(field, value, "must be positive")
+    return x
+
+
+def non_negative(field: str, value: Any) -> float:
+    """``value`` as a float; ValidationError unless it is finite and >= 0."""
+    x = finite(field, value)
+    if x < 0:
+        raise ValidationError(field, value, "must not be negative")
+    return x

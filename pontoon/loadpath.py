@@ -1,0 +1,220 @@
+"""The event-driven load path for hinged-rigid joints (thesis sections 4.1.8-4.1.10, figure 4.4).
+
+The load grows proportionally, ``lambda * loads`` for lambda from 0 to 1.  Between events the
+structure is linear, so each step solves one increment (the response to the whole load with the
+current joint states, locked joints held at their stop) and finds the smallest step to the next
+event:
+
+* a FREE hinged-rigid joint locks when its relative rotation phi reaches +lock_positive or
+  -lock_negative;
+* a LOCKED joint unlocks when the moment its stop carries (mu >= 0 at the positive stop,
+  mu <= 0 at the negative one) returns to zero: it would otherwise have to pull.
+
+Unlike PONTOON (which tests a chord rotation against the stop) a joint unlocks at zero moment, so
+a hinge never keeps a moment.  At an event every joint within a relative 1e-9 of the smallest
+step is critical (ties: symmetric joints).  The new states of the critical joints are chosen so
+that the next rates are consistent (a newly locked joint's moment grows into its stop, a newly
+opened joint turns away from it, a joint at a stop that stays free turns inward); the
+combinations are tried in a fixed order (all change first, then fewer changes, joints by index),
+so the result is deterministic.  A path that revisits (lambda, states), takes more zero-length
+steps than there are joints, or exceeds its event budget stops with CyclingError.
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+
+from .errors import CyclingError
+from .model import JointState, Kind, Structure
+from .rigid import FREE, LOCKED, SPRING
+
+TIE = 1e-9
+MAX_CRITICAL = 12
+
+
+@dataclass
+class Increment:
+    """The response to the whole load with fixed joint states: ``phi`` and ``mu`` per joint (n+1)
+    and ``vector``, every other linear output flattened (the formulation unpacks it)."""
+
+    phi: np.ndarray
+    mu: np.ndarray
+    vector: np.ndarray
+
+
+class Formulation(Protocol):
+    structure: Structure
+
+    def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment: ...
+
+
+@dataclass
+class Event:
+    """One change of joint state: at ``load_factor`` the joint ``joint`` (0-based; 1-based in
+    reports) changed by ``change`` ('lock +', 'lock -', 'unlock +', 'unlock -')."""
+
+    load_factor: float
+    joint: int
+    change: str
+
+
+@dataclass
+class Step:
+    """The state at the end of one load step: ``load_factor``, ``states`` (JointState per joint),
+    and the accumulated ``phi``, ``mu`` and output ``vector``."""
+
+    load_factor: float
+    states: np.ndarray
+    phi: np.ndarray
+    mu: np.ndarray
+    vector: np.ndarray
+
+
+@dataclass
+class Path:
+    events: list[Event] = field(default_factory=list)
+    steps: list[Step] = field(default_factory=list)
+    solves: int = 0
+
+    @property
+    def final(self) -> Step:
+        return self.steps[-1]
+
+
+def joint_modes(structure: Structure, states: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solver mode (FREE/SPRING/LOCKED) and compliance 1/k of each joint 0..n for ``states``."""
+    n = structure.n
+    mode = np.full(n + 1, FREE)
+    compliance = np.zeros(n + 1)
+    for j, c in enumerate(structure.connections, start=1):
+        if c.kind == Kind.RIGID:
+            mode[j] = LOCKED
+        elif c.kind == Kind.ELASTIC and c.stiffness > 0:
+            mode[j], compliance[j] = SPRING, 1.0 / c.stiffness
+        elif c.kind == Kind.HINGED_RIGID and states[j] != JointState.FREE:
+            mode[j] = LOCKED
+    if structure.symmetric_half:
+        mode[n] = LOCKED  # the axis of symmetry: zero slope
+    return mode, compliance
+
+
+def _stops(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    n = structure.n
+    hr = np.zeros(n + 1, bool)
+    up, lo = np.full(n + 1, np.inf), np.full(n + 1, np.inf)
+    for j, c in enumerate(structure.connections, start=1):
+        if c.kind == Kind.HINGED_RIGID:
+            hr[j], up[j], lo[j] = True, c.lock_positive, c.lock_negative
+    return hr, up, lo
+
+
+def _consistent(new: np.ndarray, crit: list[int], at: dict[int, int], inc: Increment,
+                tol_phi: float, tol_mu: float) -> bool:
+    """Do the rates of ``inc`` keep every critical joint in its new state?"""
+    for j in crit:
+        s = new[j]
+        if s == JointState.LOCKED_POSITIVE and inc.mu[j] < -tol_mu:
+            return False
+        if s == JointState.LOCKED_NEGATIVE and inc.mu[j] > tol_mu:
+            return False
+        if s == JointState.FREE and at[j] * inc.phi[j] > tol_phi:
+            return False
+    return True
+
+
+def load_path(model: Formulation, keep_steps: bool = True,
+              max_events: int | None = None) -> Path:
+    """Follow the load from 0 to 1 through every lock and unlock; see the module docstring."""
+    st = model.structure
+    n = st.n
+    hr, up, lo = _stops(st)
+    states = np.zeros(n + 1, dtype=int)
+    lam = 0.0
+    phi = np.zeros(n + 1)
+    mu = np.zeros(n + 1)
+    vec = None
+    path = Path()
+    budget = max_events if max_events is not None else 20 * (n + 1) + 100
+    seen: set = set()
+    zero_steps = 0
+
+    def solve(s: np.ndarray) -> Increment:
+        path.solves += 1
+        mode, comp = joint_modes(st, s)
+        return model.increment(mode, comp)
+
+    inc = solve(states)
+    while True:
+        if vec is None:
+            vec = np.zeros_like(inc.vector)
+        steps = np.full(n + 1, np.inf)
+        sp = np.abs(inc.phi[hr]).max(initial=0.0) * 1e-12 + 1e-300
+        sm = np.abs(inc.mu[hr]).max(initial=0.0) * 1e-12 + 1e-300
+        free = hr & (states == JointState.FREE)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            grow = free & (inc.phi > sp)
+            steps[grow] = (up[grow] - phi[grow]) / inc.phi[grow]
+            fall = free & (inc.phi < -sp)
+            steps[fall] = (-lo[fall] - phi[fall]) / inc.phi[fall]
+            pos = hr & (states == JointState.LOCKED_POSITIVE) & (inc.mu < -sm)
+            steps[pos] = -mu[pos] / inc.mu[pos]
+            neg = hr & (states == JointState.LOCKED_NEGATIVE) & (inc.mu > sm)
+            steps[neg] = -mu[neg] / inc.mu[neg]
+        steps = np.maximum(steps, 0.0)
+        dmin = steps.min(initial=np.inf)
+        if lam + dmin >= 1.0 or not np.isfinite(dmin):
+            d = 1.0 - lam
+            phi, mu, vec = phi + d * inc.phi, mu + d * inc.mu, vec + d * inc.vector
+            path.steps.append(Step(1.0, states.copy(), phi, mu, vec))
+            return path
+        phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
+        lam += dmin
+        crit = [int(j) for j in np.flatnonzero(steps <= dmin * (1 + TIE) + 1e-14)]
+        if len(crit) > MAX_CRITICAL:
+            raise CyclingError(f"{len(crit)} joints change state together at load factor {lam:.12g}"
+                               f" (more than {MAX_CRITICAL}); the tie cannot be resolved")
+        at: dict[int, int] = {}
+        for j in crit:
+            if states[j] == JointState.FREE:
+                target = up[j] if inc.phi[j] > 0 else -lo[j]
+                phi[j] = target
+                at[j] = 1 if target > 0 else -1
+            else:
+                mu[j] = 0.0
+                at[j] = int(states[j])
+        new_states, inc = _resolve(states, crit, at, solve, sp, sm)
+        for j in crit:
+            if new_states[j] != states[j]:
+                sign = "+" if at[j] > 0 else "-"
+                change = "lock" if new_states[j] != JointState.FREE else "unlock"
+                path.events.append(Event(lam, j, f"{change} {sign}"))
+        states = new_states
+        zero_steps = zero_steps + 1 if dmin <= 1e-14 else 0
+        key = (round(lam, 12), tuple(states))
+        if key in seen or zero_steps > n + 1 or len(path.events) > budget:
+            raise CyclingError(f"the load path cycles at load factor {lam:.12g} after "
+                               f"{len(path.events)} events (states revisit or no progress)")
+        seen.add(key)
+        if keep_steps:
+            path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
+
+
+def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], solve: Callable,
+             sp: float, sm: float):
+    """Choose consistent new states for the critical joints (deterministic order)."""
+    k = len(crit)
+    for flips in sorted(itertools.product((1, 0), repeat=k), key=lambda f: -sum(f)):
+        new = states.copy()
+        for j, flip in zip(crit, flips):
+            if flip:
+                new[j] = at[j] if states[j] == JointState.FREE else JointState.FREE
+        if all(f == 0 for f in flips):
+            continue
+        inc = solve(new)
+        if _consistent(new, crit, at, inc, 1e3 * sp, 1e3 * sm):
+            return new, inc
+    raise CyclingError(f"no consistent joint states for joints {[j + 1 for j in crit]} "
+                       "(1-based): the path cannot continue")

@@ -1,0 +1,109 @@
+"""The rigid-module formulation (chapter 3) against an independent dense solve, and its load path
+against the QP end state and the thesis's section 4.1.10.1 event order."""
+import numpy as np
+import pytest
+
+from pontoon.loadpath import load_path
+from pontoon.model import Connection, Loads, Module, Structure, Water
+from pontoon.qp import solve_qp
+from pontoon.rigid import FREE, LOCKED, SPRING, RigidModules
+
+TABLE1 = Module(0.6, 0.28, 0.2, 0.03, 5.04)
+G = 9.81
+
+
+def table1(n=9, connection=Connection.hinged(), gap=0.01, **loads):
+    return Structure.uniform(TABLE1, n, connection, Loads(n, **loads), Water(1000, G), gap)
+
+
+def dense_reference(st, kinds):
+    """Eq 3.7 with the hinge constraints 3.20 and rigid/elastic joints as Lagrange rows (z, theta
+    unknowns), solved densely: an independent assembly of the same physics."""
+    n, A, B = st.n, st.hydro[0].heave, st.hydro[0].pitch
+    a = (st.modules[0].length + st.gap) / 2
+    K = np.diag([A, B] * n).astype(float)
+    f = np.zeros(2 * n)
+    f[0::2] = st.loads.centre_forces + st.loads.uniform * st.modules[0].length
+    f[1::2] = st.loads.centre_moments
+    rows = []
+    for j in range(n - 1):
+        g = np.zeros(2 * n); g[2 * j], g[2 * j + 1], g[2 * j + 2], g[2 * j + 3] = 1, a, -1, a
+        rows.append(g)
+    for j, kind in enumerate(kinds):
+        r = np.zeros(2 * n); r[2 * j + 1], r[2 * j + 3] = 1, -1   # phi = theta_j - theta_{j+1}
+        if kind == "rigid":
+            rows.append(r)
+        elif isinstance(kind, float):
+            K += kind * np.outer(r, r)
+    G_ = np.array(rows)
+    M = np.block([[K, G_.T], [G_, np.zeros((len(rows), len(rows)))]])
+    x = np.linalg.solve(M, np.concatenate([f, np.zeros(len(rows))]))
+    return x[0:2 * n:2], x[1:2 * n:2]
+
+
+@pytest.mark.parametrize("kind", ["hinged", "rigid", 3.0])
+def test_banded_solve_equals_dense_constraint_solve(kind):
+    cf = np.zeros(9); cf[4] = 15 * G; cf[1] = 3 * G
+    st = table1(centre_forces=cf, centre_moments=np.linspace(-1, 1, 9))
+    mode = {"hinged": FREE, "rigid": LOCKED}.get(kind, SPRING)
+    comp = np.full(10, 1 / kind if isinstance(kind, float) else 0.0)
+    sol = RigidModules(st).solve(np.full(10, mode), comp, np.zeros(10))
+    z, th = dense_reference(st, [kind] * 8)
+    scale = np.abs(z).max()
+    np.testing.assert_allclose(sol.z, z, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(sol.theta, th, rtol=0, atol=1e-12 * np.abs(th).max())
+
+
+def test_rigid_chain_heaves_uniformly_under_any_load():
+    cf = np.zeros(9); cf[4] = 15 * G
+    sol = RigidModules(table1(centre_forces=cf)).solve(np.full(10, LOCKED), np.zeros(10), np.zeros(10))
+    expected = 15 * G / (9 * 1000 * G * 0.6 * 0.28)          # total load / total heave stiffness
+    np.testing.assert_allclose(sol.z, expected, rtol=1e-12)
+    np.testing.assert_allclose(sol.theta, 0, atol=1e-12 * expected)
+
+
+def test_pin_equilibrium_and_module_equilibrium():
+    rng = np.random.default_rng(1)
+    n = 7
+    loads = dict(centre_forces=rng.normal(size=n), joint_forces=rng.normal(size=n + 1),
+                 uniform=rng.normal(size=n), centre_moments=rng.normal(size=n),
+                 joint_moments=rng.normal(size=n + 1))
+    st = table1(n, **loads)
+    model = RigidModules(st)
+    sol = model.solve(np.array([0, 1, 2, 0, 1, 2, 0, 0]), np.full(n + 1, 0.01), np.zeros(n + 1))
+    vl, vr = sol.shear[:, 0], sol.shear[:, 1]
+    # pins: the two module-end forces balance the joint force; free ends carry nothing
+    pin = np.concatenate([[vl[0]], vr[:-1] + vl[1:], [vr[-1]]])
+    np.testing.assert_allclose(pin, st.loads.joint_forces, atol=1e-12 * np.abs(pin).max())
+    total = st.loads.total_force(st.lengths)
+    buoyancy = sum(h.heave * z for h, z in zip(st.hydro, sol.z))
+    assert buoyancy == pytest.approx(total, rel=1e-12)
+
+
+def test_table1_event_order_matches_section_4_1_10_1_first_five_steps():
+    """Thesis 4.1.10.1 (beam program, unknown EI, no gap): joints 4,7 lock -, 5,6 lock +, 4,7
+    unlock, 3,8 lock -, 2,9 lock -.  The rigid-module model (gap 0.01 m, chosen) gives the same
+    joints in the same order; the load factors differ (0.0738/0.1298/0.1608/0.3291/0.6669 against
+    the printed 0.0775/0.1298/0.1512/0.3296/0.6915)."""
+    cf = np.zeros(9); cf[4] = 15 * G
+    path = load_path(RigidModules(table1(connection=Connection.hinged_rigid(0.011765), centre_forces=cf)))
+    got = [(e.joint + 1, e.change) for e in path.events]
+    assert got == [(4, "lock -"), (7, "lock -"), (5, "lock +"), (6, "lock +"), (4, "unlock -"),
+                   (7, "unlock -"), (3, "lock -"), (8, "lock -"), (2, "lock -"), (9, "lock -")]
+    lf = [e.load_factor for e in path.events]
+    assert lf == sorted(lf) and lf[0] == lf[1] and lf[-1] < 1
+
+
+@pytest.mark.parametrize("solver", ["clarabel", "slsqp"])
+def test_load_path_end_state_is_the_qp_minimiser(solver):
+    if solver == "clarabel":
+        pytest.importorskip("clarabel")
+    cf = np.zeros(9); cf[4] = 15 * G; cf[2] = 4 * G
+    st = table1(connection=Connection.hinged_rigid(0.011765, 0.008), centre_forces=cf)
+    model = RigidModules(st)
+    end = load_path(model).final
+    qp = solve_qp(model, solver).check(1e-6 if solver == "slsqp" else 1e-9)
+    w = end.vector[:10]
+    tol = 1e-9 if solver == "clarabel" else 1e-5
+    np.testing.assert_allclose(qp.w, w, rtol=0, atol=tol * np.abs(w).max())
+    np.testing.assert_allclose(qp.mu, end.mu, rtol=0, atol=tol * np.abs(end.mu).max())
