@@ -55,7 +55,11 @@ def test_appendix_h_has_exactly_300_fields_in_printed_order(golden):
 
 
 def test_every_numeric_field_parses_as_an_exact_decimal(golden):
+    """And every field of a kind prints the same count of decimals (a lost digit would show):
+    R 16, DEFL.Y and ROTN.Z 6, SHEAR.Y and MOMENT.Z 4."""
+    places = {"R": 16, "DEFL.Y": 6, "ROTN.Z": 6, "SHEAR.Y": 4, "MOMENT.Z": 4, "COND.": 0}
     for f in golden:
+        assert f.places == places[f.kind], f
         if f.kind == "COND.":
             assert f.value is None and f.text in ("pin", "fixed (-)", "fixed (+)")
         else:
@@ -120,19 +124,67 @@ def test_shear_is_continuous_at_unloaded_pinned_joints(golden):
         assert g[(c, "SHEAR.Y", j, j - 1)].text == g[(c, "SHEAR.Y", j, j)].text, (c, j)
 
 
-def test_moment_is_zero_at_joints_that_were_pinned_in_every_earlier_cycle(golden):
-    """COND. is the state at the end of a cycle; a joint pinned through cycles 1..c-1 has carried
-    no moment increment, so both member ends at it print 0 in cycle c."""
+def _pinned_before(g, c: int, j: int) -> bool:
+    """Joint j was pinned at the end of cycle c - 1 (COND. is the state after a cycle's event;
+    before cycle 1 every joint is open except the symmetry joint 9, PONTOON lines 58-60)."""
+    return j != 9 if c == 1 else g[(c - 1, "COND.", j, None)].text == "pin"
+
+
+def test_moment_and_rotation_do_not_change_in_a_cycle_that_a_joint_starts_pinned(golden):
+    """PONTOON adds each cycle's increments (lines 86-94); a pinned joint gets no moment and no
+    rotation increment (FA(I+1) = 0, lines 111-112), so both member-end moments and ROTN.Z at it
+    print the previous cycle's values (0 before cycle 1): e.g. joint 7 keeps -1945.3101 /
+    -1945.9689 and 0.002118 through cycles 4-5 after it unlocked in cycle 3."""
     g = by_key(golden)
     checked = 0
     for c in range(1, 6):
         for j in range(1, 9):
-            if all(g[(s, "COND.", j, None)].text == "pin" for s in range(1, c)):
-                for m in (j - 1, j):
-                    if 1 <= m <= 8:
-                        assert g[(c, "MOMENT.Z", j, m)].value == 0, (c, j, m)
-                        checked += 1
-    assert checked > 40
+            if not _pinned_before(g, c, j):
+                continue
+            keys = [(c, "ROTN.Z", j, None)] + [(c, "MOMENT.Z", j, m) for m in (j - 1, j)
+                                                if 1 <= m <= 8]
+            for key in keys:
+                before = Decimal(0) if c == 1 else g[(c - 1,) + key[1:]].value
+                assert g[key].value == before, key
+                checked += 1
+    assert checked > 80
+
+
+def _relative_rotation(g, c: int, j: int) -> Decimal:
+    """Slope of member j minus slope of member j - 1 from the printed deflections (members are
+    nearly rigid: EI / (K L^4) is about 270); member 8 is the half member, L / 2 = 6 m."""
+    ln = {m: Decimal(12) for m in range(1, 8)} | {8: Decimal(6)}
+    w = {i: g[(c, "DEFL.Y", i, None)].value for i in (j - 1, j, j + 1)}
+    return (w[j + 1] - w[j]) / ln[j] - (w[j] - w[j - 1]) / ln[j - 1]
+
+
+def test_joints_lock_and_unlock_at_the_printed_rotation_limit_of_0_01(golden):
+    """At every lock (COND. turns fixed in a cycle) and unlock (fixed turns pin) the relative
+    rotation of the two members from the printed deflections is the limit 0.01 of the header,
+    to the rounding of four 6-decimal deflections (0.5e-6 each, divided by the lengths), with
+    'fixed (-)' on the side of a positive slope difference.  Except the last cycle's lock of
+    joint 5: that cycle is cut at R = 1 (PONTOON line 196) after the event's joint state was
+    already set (lines 189/194), so joint 5 prints 'fixed (-)' at 0.00956, short of the limit."""
+    g = by_key(golden)
+    limit = ah.header()["positive_rotation"]
+    events = []
+    for c in range(1, 6):
+        for j in range(2, 9):
+            was = "pin" if c == 1 else g[(c - 1, "COND.", j, None)].text
+            now = g[(c, "COND.", j, None)].text
+            if was != now:
+                events.append((c, j, was, now))
+    assert [(c, j) for c, j, *_ in events] == [(1, 7), (2, 8), (3, 7), (4, 6), (5, 5)]
+    for c, j, was, now in events:
+        rel = _relative_rotation(g, c, j)
+        ln = (12, 12) if j < 8 else (12, 6)
+        bound = Decimal("0.5e-6") * 2 * (Decimal(1) / ln[0] + Decimal(1) / ln[1])
+        lock = now if now != "pin" else was
+        assert (rel > 0) == (lock == "fixed (-)"), (c, j, rel)
+        if c < 5:
+            assert abs(abs(rel) - limit) <= bound, (c, j, rel)
+        else:
+            assert Decimal("0.0095") < rel < limit - 100 * bound
 
 
 # ---------------------------------------------------------------- parse_report and compare
@@ -249,3 +301,102 @@ def test_compare_rule_on_single_fields():
     assert not ah.field_matches(f("fixed (-)", "COND."), f("fixed (+)", "COND."))
     c = ah.compare([f("0.1")], [])
     assert (c.matched, c.total, c.mismatches) == (0, 1, [(f("0.1"), None)])
+
+
+# ---------------------------------------------------------------- section 4.1.10.1
+
+from golden import section_4_1_10_1 as s41  # noqa: E402
+from golden import tables  # noqa: E402
+
+
+def test_section_4_1_10_1_texts_occur_on_the_lines_they_cite(thesis_lines):
+    assert s41.LOAD_TEXT in thesis_lines[s41.LOAD_LINE - 1]
+    for st in s41.steps():
+        line = thesis_lines[st.line - 1]
+        for text in (st.changes_text, st.r_text, st.load_text, st.events_text, st.figure_text):
+            if text is not None:
+                assert text in line, (st.step, text)
+    assert thesis_lines[1429 - 1].endswith("**4.1.10.1 Example for experimental dimensions**")
+
+
+def test_section_4_1_10_1_load_factors_increase_and_each_load_is_r_times_15_kg():
+    r = s41.r_values()
+    assert r == [Decimal(x) for x in ("0.0775", "0.1298", "0.1512", "0.3296", "0.6915", "1")]
+    assert all(a < b for a, b in zip(r, r[1:]))
+    for st in s41.steps():
+        assert st.step == s41.steps().index(st) + 1
+        if st.r is not None:
+            assert st.r == Decimal(st.r_text) and st.load_kg == st.r * s41.LOAD_KG, st.step
+            assert Decimal(st.load_text.split()[0].split("-")[0]) == st.load_kg
+
+
+def _ends(state: dict[int, str], element: int) -> str:
+    """End conditions of an element from the states of its joints (element e: joints e, e+1)."""
+    left = "rigid" if state[element] != "open" else "hinged"
+    right = "rigid" if state[element + 1] != "open" else "hinged"
+    return f"{left}-{right}"
+
+
+def test_section_4_1_10_1_element_changes_follow_from_the_joint_events():
+    """Replaying the printed lock/unlock events joint by joint gives exactly the printed element
+    end-condition changes at the start of the next step (and none at step 1)."""
+    state = {j: "open" for j in range(1, s41.N_JOINTS + 1)}
+    elements = range(1, s41.N_PONTOONS + 1)
+    before = {e: _ends(state, e) for e in elements}
+    for st in s41.steps():
+        changes = {c.element: (c.before, c.after) for c in st.changes}
+        derived = {e: (before[e], _ends(state, e)) for e in elements
+                   if before[e] != _ends(state, e)}
+        assert changes == derived, st.step
+        before = {e: _ends(state, e) for e in elements}
+        for ev in st.events:
+            assert ev.joint not in (1, s41.N_JOINTS), "end joints are free"
+            if ev.action == "lock":
+                assert state[ev.joint] == "open", (st.step, ev)
+                state[ev.joint] = ev.direction
+            else:
+                assert ev.action == "unlock" and state[ev.joint] == ev.direction, (st.step, ev)
+                state[ev.joint] = "open"
+    # final state (step 7): joints 2, 3, 8, 9 negative, 4-7 positive; symmetric about pontoon 5
+    assert [state[j] for j in range(1, 11)] == (
+        ["open"] + ["negative"] * 2 + ["positive"] * 4 + ["negative"] * 2 + ["open"])
+
+
+# ---------------------------------------------------------------- Tables 1-4
+
+
+def test_tables_1_to_4_texts_occur_on_the_lines_they_cite(thesis_lines):
+    rs = tables.rows()
+    assert [(t, len([r for r in rs if r.table == t])) for t in tables.TABLES] == [(t, 7) for t in
+                                                                                  range(1, 5)]
+    for r in rs:
+        assert thesis_lines[r.caption_line - 1] == f"Table {r.table}"
+        assert thesis_lines[r.line - 1].split("\t")[1] == r.text, r
+        assert r.text.split()[0 if r.unit != "deg" else 2] == str(r.value), r
+
+
+def test_tables_1_2_4_print_the_same_experimental_pontoon():
+    assert tables.pontoon(1) == tables.pontoon(2) == tables.pontoon(4)
+    assert tables.pontoon(1) != tables.pontoon(3)
+    with pytest.raises(ValueError, match="table 5"):
+        tables.table(5)
+
+
+@pytest.mark.parametrize("n", tables.TABLES)
+def test_table_mass_is_the_displaced_fresh_water_and_degrees_match_radians(n):
+    """Archimedes with fresh water (1000 kg/m^3) gives the printed mass exactly; the printed
+    degrees are the printed radians converted and rounded to the printed 3 decimals."""
+    import math
+    p = tables.pontoon(n)
+    assert p["mass"] == Decimal(1000) * p["length"] * p["width"] * p["draft"]
+    assert 0 < p["draft"] < p["height"]
+    deg = float(p["lock_angle_rad"]) * 180 / math.pi
+    assert Decimal(f"{deg:.3f}") == p["lock_angle_deg"]
+
+
+def test_appendix_h_input_fits_the_full_size_pontoon_unit_of_table_3():
+    """Appendix H's member length is the pontoon length of Table 3, and its foundation modulus
+    K (kgf/m per m) is fresh water's 1000 kgf/m^3 times the unit width, 4 pontoons x 3 m."""
+    h, p = ah.header(), tables.pontoon(3)
+    assert h["length"] == p["length"]
+    assert h["K"] == 1000 * 4 * p["width"]
