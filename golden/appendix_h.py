@@ -213,8 +213,9 @@ def _split_run_together(token: str) -> list[str]:
 
 
 def _clean(line: str) -> str:
-    """A report line without its markdown ('##' headers) and surrounding whitespace."""
-    return line.strip().lstrip("#").strip()
+    """A report line without its markdown ('##' headers), surrounding whitespace and the DOS
+    end-of-file mark Ctrl-Z that GW-BASIC (and pcbasic) writes after the last line."""
+    return line.strip().strip("\x1a").lstrip("#").strip()
 
 
 def _data_line(raw: str) -> tuple[list[int], list[str], str]:
@@ -241,7 +242,8 @@ def _data_line(raw: str) -> tuple[list[int], list[str], str]:
 def parse_report(text: str) -> list[Field]:
     """Parse a PONTOON report (pont.out, or the thesis's Appendix H print) into printed fields.
 
-    Tolerates layout: markdown '#' marks, blank lines, tabs or blanks between fields, the real
+    Tolerates layout: markdown '#' marks, blank lines, CR LF line ends and the final Ctrl-Z,
+    tabs or blanks between fields, the real
     program's fixed-width fields (5-character integers, '%' overflow marks, numbers run together),
     one or two integers on a force line, 'R( 1 )=' or 'R (1)=' or 'R(1) ='.  Never tolerates
     digits: each field's text is kept exactly as printed, and a line inside a joint or force block

@@ -400,3 +400,74 @@ def test_appendix_h_input_fits_the_full_size_pontoon_unit_of_table_3():
     h, p = ah.header(), tables.pontoon(3)
     assert h["length"] == p["length"]
     assert h["K"] == 1000 * 4 * p["width"]
+
+
+# ---------------------------------------------------------------- parse_report on pcbasic output
+
+# Appendix G's subroutine NO.1 (program lines 96-108, the statements that write each cycle of
+# pont.out), verbatim, driven by a few assignments instead of the solver.  (S is double under
+# DEFDBL A-Z, and GW-BASIC refuses a double FOR variable with "Type mismatch", so S counts with
+# GOTO as in PONTOON's lines 61-62 and 95.)
+PRINT_CYCLE_BAS = """10 DEFDBL A-Z: DEFINT I-J
+20 DIM Y(3), RT(3), TL(2), ML(2), TR(2), MR(2), J(3), R(2)
+30 J$(0) = "fixed (-)": J$(1) = "pin": J$(2) = "fixed (+)": N = 3
+40 OPEN "O", #1, "PONT.OUT"
+50 R(1) = .1074984088234942#: R(2) = .5#
+60 Y(1) = -.0000152#: Y(2) = .074641#: Y(3) = 12345.5#
+61 RT(1) = 0: RT(2) = .0021184#: RT(3) = -1234.5#
+70 TL(1) = -737.1422#: ML(1) = 11519.6418#: TR(1) = -52117.721#: MR(1) = 478846.4062#
+80 TL(2) = -.00000001#: ML(2) = 0: TR(2) = 99999.5#: MR(2) = -99999.5#
+90 J(1) = 0: J(2) = -1: J(3) = 1
+92 S = 0
+93 S = S + 1: GOSUB 96: IF S < 2 THEN 93
+95 CLOSE: SYSTEM
+96 REM SUBROUTINE NO.1
+97 PRINT #1, "CYCLE LOADS;": R(S) = R(S) + R(S - 1)
+98 PRINT #1, "R("; S; ")="; R(S)
+99 PRINT #1, " ": PRINT #1, "  DISPLACEMENTS OF ALL JOINTS:"
+100 PRINT #1, "  JNT  DEFL.Y    ROTN.Z    COND."
+101 FOR I = 1 TO N: PRINT #1, USING "#####"; I; : PRINT #1, USING "#####.#####"; Y(I); RT(I); : PRINT #1, "    "; J$(J(I) + 1): NEXT I
+102 PRINT #1, " ": PRINT #1, " FORCES AT END OF MEMBERS"
+103 PRINT #1, " MBR JNT  SHEAR.Y    MOMENT.Z"
+104 FOR I = 1 TO N - 1
+105 PRINT #1, USING "#####"; I; : PRINT #1, USING "#####.#####"; TL(I); : PRINT #1, USING "#####.#####"; ML(I)
+106 PRINT #1, USING "#####"; I + 1; : PRINT #1, USING "#####.#####"; TR(I); : PRINT #1, USING "#####.#####"; MR(I)
+107 NEXT: PRINT #1, "*****"
+108 RETURN
+"""
+
+
+def test_parse_report_reads_the_pont_out_that_pcbasic_writes_with_appendix_g_statements(tmp_path):
+    """The real interpreter's layout (CR LF, Ctrl-Z, 5 decimals, '%' overflow, numbers run
+    together): every parsed number is the assigned value rounded to 5 decimals (no ties)."""
+    import subprocess
+    from conftest import require_tool
+
+    pcbasic = require_tool("pcbasic")
+    (tmp_path / "CYCLE.BAS").write_bytes(PRINT_CYCLE_BAS.replace("\n", "\r\n").encode("ascii"))
+    subprocess.run([pcbasic, "CYCLE.BAS", "--interface=none", "--quit=True"], cwd=tmp_path,
+                   check=True, timeout=60, capture_output=True)
+    raw = (tmp_path / "PONT.OUT").read_bytes().decode("latin-1")
+    assert "\r\n" in raw and raw.endswith("\x1a")
+    assert "611519.6418011519.64180" not in raw  # member 1's first line is '    1 -737.14220...'
+    assert "    1 -737.1422011519.64180" in raw and "%-52117.72100" in raw
+    fields = ah.parse_report(raw)
+    assert len(fields) == 2 * (1 + 3 * 3 + 2 * 2 * 2)
+    got = by_key(fields)
+    assert got[(1, "R", None, None)].text == ".1074984088234942"
+    assert abs(got[(2, "R", None, None)].value - D(".6074984088234942")) < D("1e-15")
+    joints = {1: ("-.0000152", "0", "pin"), 2: (".074641", ".0021184", "fixed (-)"),
+              3: ("12345.5", "-1234.5", "fixed (+)")}
+    ends = {(1, 1): ("-737.1422", "11519.6418"), (2, 1): ("-52117.721", "478846.4062"),
+            (2, 2): ("-.00000001", "0"), (3, 2): ("99999.5", "-99999.5")}
+    q = D("0.00001")
+    for s in (1, 2):
+        for j, (y, rt, cond) in joints.items():
+            assert got[(s, "DEFL.Y", j, None)].value == D(y).quantize(q)
+            assert got[(s, "ROTN.Z", j, None)].value == D(rt).quantize(q)
+            assert got[(s, "COND.", j, None)].text == cond
+        for (j, m), (sh, mo) in ends.items():
+            assert got[(s, "SHEAR.Y", j, m)].value == D(sh).quantize(q)
+            assert got[(s, "MOMENT.Z", j, m)].value == D(mo).quantize(q)
+    assert got[(1, "SHEAR.Y", 3, 2)].text == "99999.50000"
+    assert got[(1, "MOMENT.Z", 3, 2)].text == "%-99999.50000"
