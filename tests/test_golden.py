@@ -72,6 +72,26 @@ def test_every_golden_text_occurs_on_the_thesis_line_it_cites(golden, thesis_lin
         assert f.text in line.split("\t") or f.text in line.split(), (f, line)
 
 
+def test_each_thesis_line_of_appendix_h_holds_exactly_the_fields_that_cite_it(golden, thesis_lines):
+    """Rebuild every cited line from its fields (joint/member numbers, then the texts) and compare
+    it, blank-normalised, with the thesis line: no printed number is left out or invented."""
+    from itertools import groupby
+    for line, group in groupby(golden, key=lambda f: f.line):
+        fs = list(group)
+        printed = " ".join(thesis_lines[line - 1].split())
+        if fs[0].kind == "R":
+            assert len(fs) == 1 and printed.endswith("= " + fs[0].text.lstrip()), printed
+            continue
+        if fs[0].member is None:
+            ints = [fs[0].joint]
+        elif fs[0].joint == fs[0].member:
+            ints = [fs[0].member, fs[0].joint]
+        else:
+            ints = [fs[0].joint]
+        rebuilt = " ".join([str(i) for i in ints] + [f.text for f in fs])
+        assert rebuilt == printed, (line, rebuilt, printed)
+
+
 def test_parsing_the_thesis_print_of_appendix_h_gives_the_transcription(golden, thesis_lines):
     first, last = ah.THESIS_LINES
     parsed = ah.parse_report("\n".join(thesis_lines[first - 1:last]))
@@ -471,3 +491,34 @@ def test_parse_report_reads_the_pont_out_that_pcbasic_writes_with_appendix_g_sta
             assert got[(s, "MOMENT.Z", j, m)].value == D(mo).quantize(q)
     assert got[(1, "SHEAR.Y", 3, 2)].text == "99999.50000"
     assert got[(1, "MOMENT.Z", 3, 2)].text == "%-99999.50000"
+
+
+# ---------------------------------------------------------------- section 4.1.10.2
+
+from golden import section_4_1_10_2 as s42  # noqa: E402
+
+
+def test_section_4_1_10_2_texts_occur_on_the_lines_they_cite(thesis_lines):
+    for f in s42.FACTS:
+        line = thesis_lines[f.line - 1]
+        assert f.text in line, f
+        words = {"2": "Two", "8": "eight"}
+        assert str(f.value) in f.text or words.get(str(f.value), "?") in f.text, f
+
+
+def test_section_4_1_10_2_fits_table_3_and_appendix_h():
+    """The printed sizes agree with each other, with Table 3 and with Appendix H's input: 60 =
+    4 x 15 pontoons, 180 m = 15 units x 12 m, unit width = 4 x 3 m, freeboard = height - draft;
+    Appendix H's half structure (load on the middle unit 8 of 15) has 8 members, the last one
+    half a unit, carrying the printed 12000 kg/m, i.e. 12000 x 6 = 72000 kg on the half."""
+    f = {k: v.value for k, v in s42.facts().items()}
+    p = tables.pontoon(3)
+    h = ah.header()
+    assert f["pontoons"] == f["rows"] * f["columns"] == f["units"] * f["pontoons_per_unit"]
+    assert f["total_length"] == f["units"] * p["length"] == f["units"] * f["unit_length"]
+    assert f["total_width"] == f["unit_width"] == f["rows"] * p["width"]
+    assert f["draft_own_weight"] == p["draft"]
+    assert f["freeboard_loaded"] == p["height"] - f["draft_loaded"]
+    assert f["appendix_h_loaded_unit"] == (f["units"] + 1) / 2 == h["members"]
+    assert h["member_loads"] == {8: f["load_per_length"]}
+    assert f["load_per_length"] * h["length"] / 2 == f["load_mass"]
