@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from decimal import Decimal, InvalidOperation
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal, InvalidOperation
 from importlib import resources
 
 KINDS = ("R", "DEFL.Y", "ROTN.Z", "COND.", "SHEAR.Y", "MOMENT.Z")
@@ -315,12 +315,25 @@ def normalise_cond(text: str) -> str:
 
 
 def field_matches(expected: Field, actual: Field) -> bool:
-    """True when ``actual`` prints every digit that ``expected`` prints (rule of :func:`compare`)."""
+    """True when ``actual`` determines every digit that ``expected`` prints (rule of :func:`compare`).
+
+    Same number of decimals: the same exact decimal.  More decimals in ``actual``: rounded half
+    away from zero to the expected decimals it gives the expected decimal, and it is not a tie
+    (its extra digits are not exactly 5, 50, ...: the unprinted value could round either way).
+    Fewer decimals: never (an expected digit is not printed).
+    """
     if expected.kind != actual.kind:
         return False
     if expected.kind not in NUMERIC_KINDS:
         return normalise_cond(expected.text) == normalise_cond(actual.text)
-    return actual.value == expected.value and actual.places >= expected.places
+    a, e = actual.value, expected.value
+    if actual.places < expected.places:
+        return False
+    if actual.places == expected.places:
+        return a == e
+    q = Decimal(1).scaleb(-expected.places)
+    tie = abs(a - a.quantize(q, rounding=ROUND_DOWN)) == q / 2
+    return a.quantize(q, rounding=ROUND_HALF_UP) == e and not tie
 
 
 def _interval(f: Field) -> tuple[Decimal, Decimal]:
@@ -364,11 +377,11 @@ class Comparison:
         out = [f"{self.matched}/{self.total} printed fields reproduced "
                f"({self.consistent} consistent to the printed precision)"]
         for e, a in self.mismatches:
-            where = f"cycle {e.cycle} {e.kind} joint {e.joint}" + (
+            where = f"cycle {e.cycle} {e.kind}" + (f" joint {e.joint}" if e.joint else "") + (
                 f" member {e.member}" if e.member is not None else "")
-            out.append(f"  {where}: expected {e.text!r}"
-                       + (f" (thesis line {e.line})" if e.line else "")
-                       + f", got {a.text!r}" if a else f"  {where}: expected {e.text!r}, missing")
+            cited = f" (thesis line {e.line})" if e.line else ""
+            got = f"got {a.text!r}" if a is not None else "missing"
+            out.append(f"  {where}: expected {e.text!r}{cited}, {got}")
         return "\n".join(out)
 
 
@@ -376,12 +389,16 @@ def compare(expected: list[Field], actual: list[Field]) -> Comparison:
     """Count the expected fields that ``actual`` reproduces to every printed digit.
 
     Fields are paired by (cycle, kind, joint, member).  A numeric field (R, DEFL.Y, ROTN.Z,
-    SHEAR.Y, MOMENT.Z) matches when the two printed texts are the same exact decimal and the
-    actual text prints at least as many decimals as the expected one:
+    SHEAR.Y, MOMENT.Z) matches when the actual text determines every digit of the expected one:
+    with as many decimals, the two texts are the same exact decimal; with more decimals, the
+    actual one rounded half away from zero to the expected decimals is the expected decimal and
+    is not a tie; with fewer decimals, never.  So:
 
     - layout is ignored: '-0.000015' matches '-.000015', '%-52117.72100' matches '-52117.721';
     - digits are not: '-0.000015' does not match '-0.000016', nor '-0.00002' (a rounding of it
       to 5 decimals), and '0.000020' is not matched by '0.00002' (its 6th digit is not printed);
+    - more digits are fine when they decide: '-1.0659' is matched by '-1.06590' and '-1.06593',
+      not by '-1.06585' (the value behind it may print -1.0658 or -1.0659) nor '-1.06596';
     - the sign of zero is not a digit: '-0.0000' matches '0.0000' (both are the decimal 0).
 
     A COND. field matches when the texts are equal after removing blanks and case

@@ -303,6 +303,7 @@ def test_compare_counts_layout_as_equal_and_a_changed_digit_as_a_mismatch(golden
     c = ah.compare(golden, changed)
     assert c.matched == 298 and [e.text for e, _ in c.mismatches] == ["-0.000015", "478846.4062"]
     assert c.consistent == 298
+    assert "expected '478846.4062' (thesis line 5191), got '478846.4063'" in c.report()
 
 
 def test_compare_rule_on_single_fields():
@@ -317,6 +318,15 @@ def test_compare_rule_on_single_fields():
     assert ah.field_consistent(f("-0.000015"), f("-0.00002"))
     assert not ah.field_consistent(f("-0.000015"), f("-0.00003"))
     assert not ah.field_matches(f("0.000020"), f("0.00002"))  # 6th digit not printed
+    sh = "SHEAR.Y"
+    assert ah.field_matches(f("-1.0659", sh), f("-1.06590", sh))
+    assert ah.field_matches(f("-1.0659", sh), f("-1.06593", sh))
+    assert ah.field_matches(f("-1.0659", sh), f("-1.065851", sh))
+    assert not ah.field_matches(f("-1.0659", sh), f("-1.06585", sh))  # tie: either way
+    assert ah.field_consistent(f("-1.0659", sh), f("-1.06585", sh))
+    assert not ah.field_matches(f("-1.0659", sh), f("-1.06596", sh))
+    assert ah.field_matches(f("-0.0000", sh), f("0.00004", sh))
+    assert ah.field_matches(f(".9999999999999999", "R"), f(".99999999999999994", "R"))
     assert ah.field_matches(f("fixed (-)", "COND."), f("Fixed(-)", "COND."))
     assert not ah.field_matches(f("fixed (-)", "COND."), f("fixed (+)", "COND."))
     c = ah.compare([f("0.1")], [])
