@@ -315,7 +315,7 @@ def normalise_cond(text: str) -> str:
 
 
 def field_matches(expected: Field, actual: Field) -> bool:
-    """True when ``actual`` determines every digit that ``expected`` prints (rule of :func:`compare`).
+    """True when ``actual`` determines every digit that ``expected`` prints (:func:`compare`).
 
     Same number of decimals: the same exact decimal.  More decimals in ``actual``: rounded half
     away from zero to the expected decimals it gives the expected decimal, and it is not a tie

@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from decimal import Decimal
 
-LOAD_KG = Decimal("15")       # line 1431: "A 15 kg load is applied on the centre of pontoon number five"
+LOAD_KG = Decimal("15")       # line 1431, LOAD_TEXT
 LOAD_TEXT = "A 15 kg load is applied on the centre of pontoon number five"
 LOAD_LINE = 1431
 N_PONTOONS = 9                # line 1431: "nine pontoons in-line"

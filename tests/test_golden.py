@@ -9,6 +9,9 @@ from pathlib import Path
 import pytest
 
 from golden import appendix_h as ah
+from golden import section_4_1_10_1 as s41
+from golden import section_4_1_10_2 as s42
+from golden import tables
 
 ROOT = Path(__file__).resolve().parents[1]
 THESIS = ROOT.parent / "shared" / "seed" / "articulations-in-floating-arrays.txt"
@@ -335,9 +338,6 @@ def test_compare_rule_on_single_fields():
 
 # ---------------------------------------------------------------- section 4.1.10.1
 
-from golden import section_4_1_10_1 as s41  # noqa: E402
-from golden import tables  # noqa: E402
-
 
 def test_section_4_1_10_1_texts_occur_on_the_lines_they_cite(thesis_lines):
     assert s41.LOAD_TEXT in thesis_lines[s41.LOAD_LINE - 1]
@@ -504,8 +504,6 @@ def test_parse_report_reads_the_pont_out_that_pcbasic_writes_with_appendix_g_sta
 
 
 # ---------------------------------------------------------------- section 4.1.10.2
-
-from golden import section_4_1_10_2 as s42  # noqa: E402
 
 
 def test_section_4_1_10_2_texts_occur_on_the_lines_they_cite(thesis_lines):
