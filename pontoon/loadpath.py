@@ -11,8 +11,8 @@ event:
   mu <= 0 at the negative one) returns to zero: it would otherwise have to pull.
 
 Unlike PONTOON (which tests a chord rotation against the stop) a joint unlocks at zero moment, so
-a hinge never keeps a moment.  At an event every joint within a relative 1e-9 of the smallest
-step is critical (ties: symmetric joints).  The new states of the critical joints are chosen so
+a hinge never keeps a moment.  At an event every joint whose step ends within 1e-8 (relative to the load
+factor) of the smallest one is critical (ties: symmetric joints).  The new states of the critical joints are chosen so
 that the next rates are consistent (a newly locked joint's moment grows into its stop, a newly
 opened joint turns away from it, a joint at a stop that stays free turns inward); the
 combinations are tried in a fixed order (all change first, then fewer changes, joints by index),
@@ -31,7 +31,7 @@ from .errors import CyclingError
 from .model import JointState, Kind, Structure
 from .rigid import FREE, LOCKED, SPRING
 
-TIE = 1e-9
+TIE = 1e-8
 MAX_CRITICAL = 12
 
 
@@ -146,6 +146,13 @@ def load_path(model: Formulation, keep_steps: bool = True,
         mode, comp = joint_modes(st, s)
         return model.increment(mode, comp)
 
+    commit = getattr(model, "commit", None)
+
+    def accept(s: np.ndarray) -> None:
+        if commit is not None:
+            commit(joint_modes(st, s)[0])
+
+    accept(states)
     inc = solve(states)
     while True:
         if vec is None:
@@ -172,7 +179,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
             return path
         phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
         lam += dmin
-        crit = [int(j) for j in np.flatnonzero(steps <= dmin * (1 + TIE) + 1e-14)]
+        crit = [int(j) for j in np.flatnonzero(steps <= dmin + TIE * lam + 1e-14)]
         if len(crit) > MAX_CRITICAL:
             raise CyclingError(f"{len(crit)} joints change state together at load factor {lam:.12g}"
                                f" (more than {MAX_CRITICAL}); the tie cannot be resolved")
@@ -192,6 +199,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
                 change = "lock" if new_states[j] != JointState.FREE else "unlock"
                 path.events.append(Event(lam, j, f"{change} {sign}"))
         states = new_states
+        accept(states)
         zero_steps = zero_steps + 1 if dmin <= 1e-14 else 0
         key = (round(lam, 12), tuple(states))
         if key in seen or zero_steps > n + 1 or len(path.events) > budget:

@@ -1,0 +1,106 @@
+"""Beam-on-elastic-foundation elements of chapter 4: the one interface the beam formulation uses.
+
+An element is a module of length L, bending stiffness EI on a Winkler foundation K (force per
+length per displacement), with DOFs (y_i, y_i', y_j, y_j').  Its end conditions pick its shape
+functions (section 4.1.4): both ends pinned (linear, eq 4.6), both built in (Hermite cubic,
+eq 4.20), pinned-built-in (eq 4.30) and built-in-pinned (4.1.4.4).  A pinned end's rotation is
+not a DOF (its shape coefficient is 0): the element end slope there follows from the shape.
+
+``Coefficients`` is the interface: the bending matrix A (eq 4.43), the foundation matrix B
+(eq 4.45) and the load vector of a uniform load P (eq 4.47), all in dimensionless form on
+xi = mu/L with DOFs scaled as (y_i, L y_i', y_j, L y_j'), so that
+
+    k = D (EI/L^3 A_hat + K L B_hat) D,   p = P L p_hat D,    D = diag(1, L, 1, L),
+
+and the shape functions themselves (``shape(ends, xi)``, ``slope(ends, xi)``) for point loads
+and end slopes.  ``DERIVED`` integrates the exact shape polynomials (numpy polynomials, exact up
+to round-off).  The printed coefficients of PONTOON (appendix G) are ``pontoon.printed``; the
+sympy derivations of ``symbolic/`` will plug in here (see docs/method.md).
+"""
+from __future__ import annotations
+
+from enum import IntEnum
+from functools import lru_cache
+
+import numpy as np
+from numpy.polynomial import Polynomial as Poly
+
+
+class Ends(IntEnum):
+    """End conditions of an element (left end first); PONTOON subroutines 6-9."""
+
+    PINNED_PINNED = 0
+    PINNED_FIXED = 1
+    FIXED_PINNED = 2
+    FIXED_FIXED = 3
+
+    @classmethod
+    def of(cls, left_fixed: bool, right_fixed: bool) -> "Ends":
+        return cls(2 * bool(left_fixed) + bool(right_fixed))
+
+    @property
+    def left_fixed(self) -> bool:
+        return self in (Ends.FIXED_PINNED, Ends.FIXED_FIXED)
+
+    @property
+    def right_fixed(self) -> bool:
+        return self in (Ends.PINNED_FIXED, Ends.FIXED_FIXED)
+
+
+X = Poly([0, 1])
+ONE = Poly([1])
+ZERO = Poly([0])
+
+
+def shape_polys(ends: Ends) -> list[Poly]:
+    """Shape functions on xi in [0, 1] for the scaled DOFs (y_i, L y_i', y_j, L y_j')."""
+    if ends == Ends.PINNED_PINNED:                                   # eq 4.6
+        return [ONE - X, ZERO, X, ZERO]
+    if ends == Ends.FIXED_FIXED:                                     # eq 4.20
+        return [ONE - 3 * X**2 + 2 * X**3, X - 2 * X**2 + X**3, 3 * X**2 - 2 * X**3, X**3 - X**2]
+    if ends == Ends.PINNED_FIXED:                                    # eq 4.30-4.35, y''(0) = 0
+        return [ONE - 1.5 * X + 0.5 * X**3, ZERO, 1.5 * X - 0.5 * X**3, -0.5 * X + 0.5 * X**3]
+    r = ONE - X                                                      # 4.1.4.4: mirror image
+    return [1.5 * r - 0.5 * r**3, 0.5 * r - 0.5 * r**3, ONE - 1.5 * r + 0.5 * r**3, ZERO]
+
+
+class Coefficients:
+    """Dimensionless element matrices from the shape functions (the derived coefficients)."""
+
+    name = "derived"
+
+    @lru_cache(maxsize=None)
+    def matrices(self, ends: Ends) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(A_hat, B_hat, p_hat) for ``ends``."""
+        N = shape_polys(Ends(ends))
+        d2 = [p.deriv(2) for p in N]
+        A = np.array([[(a * b).integ()(1.0) - (a * b).integ()(0.0) for b in d2] for a in d2])
+        B = np.array([[(a * b).integ()(1.0) - (a * b).integ()(0.0) for b in N] for a in N])
+        p = np.array([a.integ()(1.0) - a.integ()(0.0) for a in N])
+        return A, B, p
+
+    def shape(self, ends: Ends, xi: float) -> np.ndarray:
+        return np.array([p(xi) for p in shape_polys(Ends(ends))])
+
+    def slope(self, ends: Ends, xi: float) -> np.ndarray:
+        """d(shape)/d(xi); divide by L for the slope per scaled DOF."""
+        return np.array([p.deriv()(xi) for p in shape_polys(Ends(ends))])
+
+
+DERIVED = Coefficients()
+
+
+def element_stiffness(coef: Coefficients, ends: Ends, EI: np.ndarray, K: np.ndarray,
+                      L: np.ndarray) -> np.ndarray:
+    """Element stiffness A + B (eqs 4.48-4.57) in physical DOFs, shape (m, 4, 4)."""
+    A, B, _ = coef.matrices(Ends(ends))
+    D = np.stack([np.ones_like(L), L, np.ones_like(L), L], 1)
+    k = (EI / L**3)[:, None, None] * A + (K * L)[:, None, None] * B
+    return D[:, :, None] * k * D[:, None, :]
+
+
+def element_load(coef: Coefficients, ends: Ends, P: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """Consistent load vector of a uniform load P (eqs 4.49, 4.52, 4.55, 4.58), shape (m, 4)."""
+    _, _, p = coef.matrices(Ends(ends))
+    D = np.stack([np.ones_like(L), L, np.ones_like(L), L], 1)
+    return (P * L)[:, None] * p * D

@@ -1,0 +1,112 @@
+"""The beam-on-elastic-foundation formulation (chapter 4): element matrices, limits, Appendix H."""
+import numpy as np
+import pytest
+
+from pontoon.beams import BeamModules
+from pontoon.elements import DERIVED, Ends, shape_polys
+from pontoon.loadpath import joint_modes, load_path
+from pontoon.model import Connection, Loads, Module, Structure, Water
+from pontoon.rigid import RigidModules
+
+# Appendix H (thesis text lines 4967-5190): cycle 1 of the full-scale example
+H_R1 = .1074984088234942
+H_DEFL1 = [-0.000015, 0.000030, -0.000104, 0.000385, -0.001436, 0.005359, -0.020000, 0.074641,
+           0.074643]
+H_SHEAR1 = [(0.0, -1.0659), (-1.0659, 4.2635), (4.2635, -15.9882), (-15.9882, 59.6891),
+            (59.6891, -222.7683), (-222.7683, 831.3842), (831.3842, -3102.7683),
+            (-3102.7683, -737.1422)]
+H_MOMENT_AXIS1 = 11519.6418
+
+
+def appendix_h_structure():
+    """Appendix H input: 9 joints (symmetric half), E = 2.1e10, I = 3.2, K = 12000 (kgf/m per m),
+    lock angles +-0.01, L = 12, P(8) = 12000 kgf/m on the axis member."""
+    u = np.zeros(8); u[7] = 12000.0
+    module = Module(12.0, 12.0, 2.0, 0.5, EI=2.1e10 * 3.2)   # K = 1000 kgf/m^3 * 12 m
+    return Structure.uniform(module, 8, Connection.hinged_rigid(0.01), Loads(8, uniform=u),
+                             Water(1000.0, 1.0), symmetric_half=True)
+
+
+def test_appendix_h_cycle_1_with_printed_coefficients():
+    model = BeamModules(appendix_h_structure(), "printed")
+    path = load_path(model)
+    first = path.events[0]
+    assert (first.joint + 1, first.change) == (7, "lock -")
+    # PONTOON ran in GW-BASIC double precision with single-precision literals (.0976 ...),
+    # emulated in pontoon.printed: the printed 16 digits agree to 1e-12
+    assert first.load_factor == pytest.approx(H_R1, rel=1e-12)
+    sol = model.unpack(path.steps[0].vector, path.steps[0].mu, path.steps[0].phi)
+    np.testing.assert_allclose(sol.y, H_DEFL1, rtol=0, atol=5.01e-7)         # 6 printed decimals
+    shears = sol.forces[:, [0, 2]]
+    np.testing.assert_allclose(shears, H_SHEAR1, rtol=0, atol=5.01e-5)       # 4 printed decimals
+    assert sol.forces[-1, 3] == pytest.approx(H_MOMENT_AXIS1, abs=5.01e-5)
+
+
+def test_appendix_h_axis_shear_is_the_01524_typo():
+    """The printed shear -737.1422 at the axis (where symmetry allows none) is PONTOON line 329's
+    .01524 for 17/35 - 1/3 = .1524: with derived coefficients the axis shear vanishes."""
+    model = BeamModules(appendix_h_structure(), "derived")
+    step = load_path(model).steps[0]
+    sol = model.unpack(step.vector, step.mu, step.phi)
+    assert abs(sol.forces[-1, 2]) < 1e-9 * np.abs(sol.forces).max()
+
+
+def _integral(f, n=20):
+    x, w = np.polynomial.legendre.leggauss(n)
+    return sum(wi * f(0.5 * (xi + 1)) for xi, wi in zip(x, w)) * 0.5
+
+
+@pytest.mark.parametrize("ends", list(Ends))
+def test_element_matrices_equal_gauss_quadrature_of_the_shapes(ends):
+    N = shape_polys(ends)
+    A, B, p = DERIVED.matrices(ends)
+    Bq = np.array([[_integral(lambda x: a(x) * b(x)) for b in N] for a in N])
+    Aq = np.array([[_integral(lambda x: a.deriv(2)(x) * b.deriv(2)(x)) for b in N] for a in N])
+    np.testing.assert_allclose(B, Bq, atol=1e-14)
+    np.testing.assert_allclose(A, Aq, atol=1e-12)
+    # end conditions: pinned ends have zero curvature, the shapes interpolate the end values
+    assert [q(0.0) for q in N] == pytest.approx([1, 0, 0, 0], abs=1e-15)
+    assert [q(1.0) for q in N] == pytest.approx([0, 0, 1, 0], abs=1e-15)
+    if not ends.left_fixed:
+        assert [q.deriv(2)(0.0) for q in N] == pytest.approx([0] * 4, abs=1e-14)
+
+
+def test_built_in_element_matches_eqs_4_50_and_4_51():
+    A, B, p = DERIVED.matrices(Ends.FIXED_FIXED)
+    np.testing.assert_allclose(A, [[12, 6, -12, 6], [6, 4, -6, 2], [-12, -6, 12, -6], [6, 2, -6, 4]],
+                               atol=1e-12)
+    np.testing.assert_allclose(420 * B, [[156, 22, 54, -13], [22, 4, 13, -3], [54, 13, 156, -22],
+                                         [-13, -3, -22, 4]], atol=1e-11)
+    np.testing.assert_allclose(p, [1 / 2, 1 / 12, 1 / 2, -1 / 12], atol=1e-15)       # eq 4.52
+
+
+def _chain(connection, EI, n=9, height=0.03):
+    cf = np.zeros(n); cf[4] = 15 * 9.81; cf[1] = 2.0
+    return Structure.uniform(Module(0.6, 0.28, height, 0.03, EI=EI), n, connection,
+                             Loads(n, centre_forces=cf, uniform=np.linspace(0, 3, n)),
+                             Water(1000, 9.81))
+
+
+def test_hinged_beams_are_rigid_modules_when_gm_is_l2_over_12d():
+    """A pinned-pinned element is rigid (y'' = 0); its foundation pitch stiffness K L^3/12 equals
+    B of eq 3.4 exactly when height = draft and the gap is 0."""
+    st = _chain(Connection.hinged(), EI=1.0)
+    mode, comp = joint_modes(st, np.zeros(10, int))
+    r = RigidModules(st).solve(mode, comp, np.zeros(10))
+    b = BeamModules(st).solve(mode, comp, np.zeros(10))
+    np.testing.assert_allclose(b.y, r.w, rtol=0, atol=1e-13 * np.abs(r.w).max())
+    np.testing.assert_allclose(b.forces[:, [0, 2]], np.c_[r.shear[:, 0], -r.shear[:, 1]],
+                               rtol=0, atol=1e-12 * np.abs(r.shear).max())
+
+
+@pytest.mark.parametrize("EI", [1e5, 1e7, 1e9])
+def test_stiff_beams_tend_to_rigid_modules(EI):
+    """The difference falls as 1/EI (measured ~1e4/EI on this chain) until round-off."""
+    rel = 2e4 / EI
+    st = _chain(Connection.rigid(), EI)
+    mode, comp = joint_modes(st, np.zeros(10, int))
+    r = RigidModules(st).solve(mode, comp, np.zeros(10))
+    b = BeamModules(st).solve(mode, comp, np.zeros(10))
+    err = np.abs(b.y - r.w).max() / np.abs(r.w).max()
+    assert err < rel
+    assert np.abs(b.mu - r.mu).max() < 10 * rel * np.abs(r.mu).max()
