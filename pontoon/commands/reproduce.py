@@ -1,0 +1,57 @@
+"""``pontoon reproduce [--out DIR]``: regenerate the thesis's numbers and figures as a report.
+
+Runs each section of :mod:`pontoon.reproduction.sections` in turn, printing progress, and writes
+the report with :func:`pontoon.reproduction.report.write_report` (whole, or not at all).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+TITLE = "Articulations in floating arrays: the thesis reproduced"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--out", type=Path, default=Path("reproduction"),
+                        help="folder for report.md, report.html, figures/, tables/, summary.json "
+                             "(default: ./reproduction; replaced whole)")
+    parser.add_argument("--only", action="append", metavar="SECTION",
+                        help="run only this section (repeatable); see --list")
+    parser.add_argument("--list", action="store_true", help="list the sections and exit")
+
+
+def run(args: argparse.Namespace) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from pontoon.reproduction.sections import SECTIONS
+
+    if args.list:
+        for key, (title, _) in SECTIONS.items():
+            print(f"{key:24s} {title}")
+        return 0
+    wanted = args.only or list(SECTIONS)
+    unknown = [k for k in wanted if k not in SECTIONS]
+    if unknown:
+        print(f"pontoon reproduce: --only {unknown[0]!r} is not a section; "
+              f"choose from {', '.join(SECTIONS)}", file=sys.stderr)
+        return 2
+    from pontoon.reproduction.report import write_report
+
+    sections = []
+    start = time.perf_counter()
+    for n, key in enumerate(wanted, 1):
+        title, build = SECTIONS[key]
+        t0 = time.perf_counter()
+        print(f"[{n}/{len(wanted)}] {title} ...", flush=True)
+        section = build()
+        sections.append(section)
+        brief = ", ".join(f"{k}={v}" for k, v in section.summary.items()
+                          if isinstance(v, (int, float, str)) and not isinstance(v, bool))
+        print(f"      done in {time.perf_counter() - t0:.1f} s  {brief}", flush=True)
+    out = write_report(args.out, TITLE, sections)
+    print(f"report written to {out}/report.md and report.html "
+          f"({time.perf_counter() - start:.1f} s in all)")
+    return 0

@@ -1,0 +1,20 @@
+"""The sections of ``pontoon reproduce``, in report order: key -> (title, builder).
+
+Each builder takes no argument and returns a :class:`pontoon.reproduction.report.Section`. A
+section whose ingredient is missing on this machine (pcbasic not installed, say) says so in its
+text and in its summary instead of failing the whole report.
+"""
+from __future__ import annotations
+
+from importlib import import_module
+
+
+def _lazy(module: str, title: str):
+    def build():
+        return import_module(f"pontoon.reproduction.sections.{module}").build()
+    return title, build
+
+
+SECTIONS = {
+    "appendix_h": _lazy("appendix_h", "Appendix H: PONTOON on the full-scale example, field by field"),
+}

@@ -1,0 +1,37 @@
+"""Helpers shared by the report sections: optional ingredients and the golden comparison table."""
+from __future__ import annotations
+
+import importlib
+
+from pontoon.reproduction.report import Table
+
+
+def optional(module: str):
+    """Import ``module`` or return None when it is not built or installed."""
+    try:
+        return importlib.import_module(module)
+    except ModuleNotFoundError:
+        return None
+
+
+def have_tool(name: str) -> bool:
+    """Whether the legacy oracle can find ``name`` (gfortran or pcbasic)."""
+    from legacy import oracle
+
+    try:
+        oracle.tool_path(name)
+        return True
+    except oracle.OracleUnavailable:
+        return False
+
+
+def mismatch_table(name: str, caption: str, comparison) -> Table:
+    """The mismatches of a golden.appendix_h.Comparison as a table."""
+    rows = []
+    for e, a in comparison.mismatches:
+        rows.append([e.cycle, e.kind, e.joint if e.joint is not None else "",
+                     e.member if e.member is not None else "", e.text,
+                     a.text if a is not None else "(missing)", e.line or ""])
+    return Table(name, ["cycle", "field", "joint", "member", "thesis", "here", "thesis line"],
+                 rows, caption)
+
