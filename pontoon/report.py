@@ -1,0 +1,90 @@
+"""The Appendix H text report (PONTOON's pont.out, appendix G lines 24-52 and 96-108).
+
+One block per load step ("cycle"): the cumulative load factor R(s) at the end of the step, the
+displacement, rotation and state of every joint, and the shear and moment at both ends of every
+member, all accumulated up to R(s).  Numbers are printed as the thesis prints them in Appendix H:
+6 decimals for displacements and rotations, 4 for forces (the program's PRINT USING images
+"#####.#####" are OCR-damaged in the listing).  The rotation column is the mean of the slopes on
+the two sides of the joint (PONTOON accumulates the rotation DOF, which a pinned joint lacks).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .model import Structure
+from .results import Result
+
+STRUCTURE = {True: "SYMMETRIC STRUCTURE", False: "ANTISYMMETRIC STRUCTURE"}
+
+
+def _num(x: float) -> str:
+    """GW-BASIC PRINT of a number: a leading space for non-negative values, up to 16 digits."""
+    text = repr(float(x))
+    if text.endswith(".0"):
+        text = text[:-2]
+    if text.startswith("0."):
+        text = text[1:]
+    elif text.startswith("-0."):
+        text = "-" + text[2:]
+    return (" " if x >= 0 else "") + text
+
+
+def header(structure: Structure) -> list[str]:
+    s, n = structure, structure.n
+    joints = n + 1
+    lines = ["IN THE NAME OF GOD", "ANALYSIS OF THE FLOATING STRUCTUR",
+             STRUCTURE[s.symmetric_half], f"NUMBER OF JOINTS:{_num(joints)}",
+             f"NUMBER OF MEMBERS:{_num(n)}"]
+    EI = [m.EI for m in s.modules]
+    K = [h.foundation for h in s.hydro]
+    lines.append("MEMBER PROPERTIES:")
+    if all(e == EI[0] for e in EI):
+        lines.append(f"CONSTANT EI{_num(EI[0]) if EI[0] is not None else ' none'} ALL")
+    else:
+        lines += [f"EI({i + 1})={_num(e)}" for i, e in enumerate(EI)]
+    lines.append("SPRING COEFICENT:")
+    if all(k == K[0] for k in K):
+        lines.append(f"CONSTANT K{_num(K[0])} ALL")
+    else:
+        lines += [f"K({i + 1})={_num(k)}" for i, k in enumerate(K)]
+    lines.append("CONNECTIONS:")
+    for j, c in enumerate(s.connections, start=2):
+        extra = ""
+        if c.stiffness is not None:
+            extra = f" k={_num(c.stiffness)}"
+        if c.lock_positive is not None:
+            extra = f" +{_num(c.lock_positive).strip()} -{_num(c.lock_negative).strip()}"
+        lines.append(f"JOINT {j}: {c.kind.name.lower().replace('_', '-')}{extra}")
+    L = s.lengths
+    lines.append(f"CONSTANT MEMBERS LENGTH:{_num(L[0])} ALL" if np.all(L == L[0])
+                 else "MEMBERS LENGTH: " + " ".join(_num(v) for v in L))
+    lines.append("LOADING CASES:")
+    ld = s.loads
+    for name, arr, unit in (("P", ld.uniform, "MEMBERS LOADS:"), ("FC", ld.centre_forces,
+                            "MEMBER CENTRE LOADS:"), ("F", ld.joint_forces, "JOINT LOADS:"),
+                            ("M", ld.joint_moments, "JOINT MOMENTS:")):
+        if np.any(arr != 0):
+            lines.append(unit)
+            lines += [f"{name}({i + 1})={_num(v)}" for i, v in enumerate(arr) if v != 0]
+    return lines
+
+
+def report(structure: Structure, result: Result) -> str:
+    """The whole report text for ``result`` of ``structure``."""
+    lines = header(structure)
+    lines.append(f"FORMULATION: {result.formulation}  COEFFICIENTS: {result.coefficients}")
+    for s, step in enumerate(result.steps, start=1):
+        lines += ["CYCLE LOADS;", f"R({_num(s)} )={_num(step.load_factor)}", " ",
+                  "  DISPLACEMENTS OF ALL JOINTS:", "  JNT  DEFL.Y    ROTN.Z    COND."]
+        rot, labels = step.rotation, step.labels()
+        for j in range(len(step.displacement)):
+            lines.append(f"{j + 1:5d}{step.displacement[j]:12.6f}{rot[j]:12.6f}    {labels[j]}")
+        lines += [" ", " FORCES AT END OF MEMBERS", " MBR JNT  SHEAR.Y    MOMENT.Z"]
+        for m in range(len(step.end_shear)):
+            lines.append(f"{m + 1:5d}{m + 1:5d}{step.end_shear[m, 0]:12.4f}{step.end_moment[m, 0]:12.4f}")
+            lines.append(f"{'':5s}{m + 2:5d}{step.end_shear[m, 1]:12.4f}{step.end_moment[m, 1]:12.4f}")
+        lines.append("*****")
+    lines.append("EVENTS:")
+    for e in result.events:
+        lines.append(f"R={_num(e.load_factor)} JOINT {e.joint + 1} {e.change}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,66 @@
+"""One entry point: ``solve(structure, formulation, coefficients)`` -> pontoon.results.Result.
+
+Linear connections (hinged, elastic, rigid) take one banded solve; hinged-rigid joints follow
+the event-driven load path (pontoon.loadpath) in either formulation.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .beams import BeamModules
+from .errors import ValidationError
+from .loadpath import Path, load_path
+from .model import Structure
+from .results import Result, State
+from .rigid import RigidModules
+
+FORMULATIONS = ("rigid-modules", "beams")
+COEFFICIENTS = ("printed", "derived")
+
+
+def build(structure: Structure, formulation: str = "rigid-modules",
+          coefficients: str = "derived"):
+    """The formulation object (RigidModules or BeamModules) for ``structure``."""
+    if formulation not in FORMULATIONS:
+        raise ValidationError("formulation", formulation, f"must be one of {FORMULATIONS}")
+    if coefficients not in COEFFICIENTS:
+        raise ValidationError("coefficients", coefficients, f"must be one of {COEFFICIENTS}")
+    if formulation == "rigid-modules":
+        return RigidModules(structure)
+    return BeamModules(structure, coefficients)
+
+
+def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
+          keep_steps: bool = True, max_events: int | None = None) -> Result:
+    """Solve ``structure`` from load factor 0 to 1; see pontoon.loadpath for the events."""
+    model = build(structure, formulation, coefficients)
+    path = load_path(model, keep_steps=keep_steps, max_events=max_events)
+    return to_result(model, path, formulation, coefficients)
+
+
+def to_result(model, path: Path, formulation: str, coefficients: str) -> Result:
+    states = [state_of(model, s) for s in path.steps]
+    heave = pitch = None
+    notes = []
+    if isinstance(model, RigidModules):
+        sol = model.unpack(path.final.vector, path.final.mu)
+        heave, pitch = sol.z, sol.theta
+        coefficients = "n/a"
+        notes.append("rigid modules: the element coefficients do not apply")
+    elif model.structure.gap:
+        notes.append(f"beams: the gap {model.structure.gap} between modules is not modelled")
+    return Result(formulation, coefficients, path.events, states, path.solves,
+                  model.structure.symmetric_half, heave, pitch, notes)
+
+
+def state_of(model, step) -> State:
+    n = model.n
+    if isinstance(model, RigidModules):
+        sol = model.unpack(step.vector, step.mu)
+        slope = np.zeros((n + 1, 2))
+        slope[1:, 0], slope[:-1, 1] = sol.theta, sol.theta
+        return State(step.load_factor, step.states, sol.w, slope, step.phi, step.mu,
+                     np.stack([sol.shear[:, 0], -sol.shear[:, 1]], 1), sol.moment, model.half)
+    sol = model.unpack(step.vector, step.mu, step.phi)
+    return State(step.load_factor, step.states, sol.y, sol.slope, step.phi, step.mu,
+                 sol.forces[:, [0, 2]], sol.forces[:, [1, 3]], model.half)
