@@ -48,13 +48,21 @@ Formatted ``WRITE(u,fmt)`` (:func:`formatted`):
 
 Input rules
 -----------
+- records end at LF; a CR before the LF is dropped (CR LF files and stdin read as LF ones);
+  a last record without LF is read.
 - list-directed ``READ(u,*) v``: each READ starts at a new record; blank records are skipped
   until a value is found; the rest of the last record used is discarded.  Values are separated
-  by blanks, commas or the end of the record; ``r*c`` repeats c r times; a null value (``,,``
-  or ``r*``) and a slash (which ends the READ) leave the variables unchanged.  A REAL value is
+  by blanks, tabs, commas, semicolons (gfortran 12 takes ``;`` like ``,``) or the end of the
+  record; ``r*c`` repeats c r times; a null value (``,,`` or ``r*``) and a slash (which ends
+  the READ) leave the variables unchanged; ``0*c`` is "Zero repeat count in item 1 of list
+  input".  A REAL value is
   [sign] digits [. digits] [exponent], exponent E/D/Q [sign] digits or just sign digits,
   converted correctly rounded to float32 (``strtof``); ``inf``, ``infinity``, ``nan`` are taken.
-  An INTEGER value must be [sign] digits (``9.`` is "Bad integer for item 1 in list input").
+  A mantissa with a point but no digit (``.``, ``-.``, ``.e5``) is "Error during floating
+  point read"; other malformed values (``15.x``, ``1.e``, ``e5``, ``+``) "Bad real number in
+  item 1 of list input".  ``1e39`` reads as Infinity, ``1e-46`` as 0 (no error).
+  An INTEGER value must be [sign] digits (``9.`` is "Bad integer for item 1 in list input",
+  ``99999999999`` "Integer overflow while reading item 1").
 - ``READ(*,8) FILNAM`` with ``8 FORMAT(A8)``, ``CHARACTER*8``: the first 8 characters of the
   record, blank-padded; OPEN uses the name with trailing blanks removed.
 - errors (gfortran writes them on stderr and exits with status 2):
@@ -181,6 +189,8 @@ def _parse_real_text(text: str, flush_subnormal: bool) -> np.float32 | None:
         return None
     sign, ip, fp, e1, e2 = m.groups()
     if not ip and not fp:
+        if fp is not None:   # '.', '+.', '.e5': gfortran hands it to strtof, which fails
+            raise _FloatReadError()
         return None
     exp = e1 if e1 is not None else e2
     try:
@@ -188,6 +198,10 @@ def _parse_real_text(text: str, flush_subnormal: bool) -> np.float32 | None:
     except InvalidOperation:  # pragma: no cover - the regex admits only valid numbers
         return None
     return _f32_from_fraction(Fraction(dec), sign == "-", flush_subnormal)
+
+
+class _FloatReadError(ValueError):
+    """A value with a decimal point but no digit ('.', '-.', '.e5')."""
 
 
 def f32(literal: str | int) -> np.float32:
@@ -198,7 +212,10 @@ def f32(literal: str | int) -> np.float32:
         return real(int(literal))
     if not isinstance(literal, str):
         raise TypeError(f"f32: give the constant as text (got {literal!r}) to avoid double rounding")
-    value = _parse_real_text(literal, flush_subnormal=True)
+    try:
+        value = _parse_real_text(literal, flush_subnormal=True)
+    except _FloatReadError:
+        value = None
     if value is None or not np.isfinite(value):
         raise ValueError(f"f32: {literal!r} is not a finite Fortran REAL constant")
     return value
@@ -583,9 +600,20 @@ def formatted(fmt: str, values: Iterable[np.float32 | int | str]) -> str:
 # --------------------------------------------------------------------------------------------
 # input
 
-def _split_values(record: str) -> Iterator[tuple[str, str]]:
-    """The list-input values of one record as (text, ends) with ends one of ',', ' ', '/', ''."""
+def _split_values(record: str, absorb_comma: bool = False) -> Iterator[tuple[str, str]]:
+    """The list-input values of one record as (text, ends): ends is '/' for a slash, else ''.
+    gfortran 12 takes ';' as a separator like ',' even with DECIMAL='POINT' (measured).
+    ``absorb_comma``: the record follows a record end that already separates (a blank record
+    at the start of the READ, or a value that ended its record): gfortran then takes a first
+    ',' (not a ';') as that same separator, not as a null value (measured: "\n,5" reads 5,
+    ",5" and "\n;5" read a null value)."""
     i, n = 0, len(record)
+    if absorb_comma:
+        while i < n and record[i] in " \t":
+            i += 1
+        if i < n and record[i] == ",":
+            i += 1
+    record = record.replace(";", ",")
     while i < n:
         while i < n and record[i] in " \t":
             i += 1
@@ -611,13 +639,27 @@ def _split_values(record: str) -> Iterator[tuple[str, str]]:
         i = j
 
 
+def _records(text: str) -> list[str]:
+    """The records of a text: split at LF only (a last record without LF counts)."""
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
+
+
 class InputUnit:
-    """A sequential formatted unit read record by record (stdin or an OPENed file)."""
+    """A sequential formatted unit read record by record (stdin or an OPENed file).
+    ``lines`` are the records, with or without their line ends."""
 
     def __init__(self, lines: Iterable[str], unit: int | str, name: str):
         self._lines = iter(lines)
         self.unit = unit
         self.name = name
+
+    @classmethod
+    def from_text(cls, text: str, unit: int | str, name: str) -> "InputUnit":
+        """A unit reading the records of ``text`` (the content of a file)."""
+        return cls(_records(text), unit, name)
 
     def _next_record(self) -> str | None:
         try:
@@ -625,6 +667,8 @@ class InputUnit:
         except StopIteration:
             return None
         if line.endswith("\n"):
+            line = line[:-1]
+        if line.endswith("\r"):   # gfortran ends a record at CR LF too (measured: 'P1\r\n' -> 'P1')
             line = line[:-1]
         return line
 
@@ -644,11 +688,16 @@ class InputUnit:
         where a null value or a slash leaves ``old[i]`` (None if not given)."""
         result: list = list(old) if old is not None else [None] * len(kinds)
         k = 0
+        first = True
+        ended_by_comma = False
         while k < len(kinds):
             rec = self._next_record()
             if rec is None:
                 raise self._eof()
-            for text, ends in _split_values(rec):
+            absorb = not first and not ended_by_comma
+            first = False
+            ended_by_comma = rec.rstrip(" \t").endswith((",", ";"))
+            for text, ends in _split_values(rec, absorb):
                 if ends == "/":
                     return result
                 if text == "":
@@ -675,7 +724,10 @@ class InputUnit:
 
     def _convert(self, text: str, kind: str, item: int) -> np.float32 | int:
         if kind == REAL:
-            v = _parse_real_text(text, flush_subnormal=False)
+            try:
+                v = _parse_real_text(text, flush_subnormal=False)
+            except _FloatReadError:
+                raise FortranError("Error during floating point read", self.unit, self.name) from None
             if v is None:
                 raise FortranError(f"Bad real number in item {item} of list input", self.unit, self.name)
             return v
@@ -716,14 +768,16 @@ class FortranProgram:
     files in ``folder`` (``fort.<n>`` unless OPENed with a name).
 
     Use it as a context manager (the files are closed on the way out, also on an error), or
-    through :meth:`run` (tests) and :meth:`main` (``python -m legacy.<program>``).
+    through :meth:`run` (tests) and :meth:`main` (``python -m legacy.<program>``); these two
+    run the body under ``numpy.errstate(all='ignore')``: gfortran does not trap, so 0/0 is a
+    quiet NaN and an overflow an Infinity, without numpy's RuntimeWarnings.
     ``source`` (e.g. ``'HINGE.f'``) only serves the "At line N of file ..." error text.
     """
 
     def __init__(self, stdin: TextIO | str | None = None, stdout: TextIO | None = None,
                  folder: str | Path = ".", source: str | None = None):
         if isinstance(stdin, str):
-            stdin = iter(stdin.splitlines(keepends=True))
+            stdin = iter(_records(stdin))
         elif stdin is None:
             stdin = sys.stdin
         self.stdin = InputUnit(stdin, 5, "stdin")
@@ -768,10 +822,7 @@ class FortranProgram:
             raise self._located(FortranError(f"Cannot open file '{name}': No such file or directory",
                                              unit), line)
         with open(path, encoding="latin-1", newline="\n") as fh:
-            lines = fh.read().split("\n")
-        if lines and lines[-1] == "":
-            lines.pop()
-        self._inputs[unit] = InputUnit(lines, unit, name)
+            self._inputs[unit] = InputUnit.from_text(fh.read(), unit, name)
 
     def close(self, unit: int) -> None:
         """``CLOSE(UNIT=unit)``."""
@@ -846,7 +897,7 @@ class FortranProgram:
         prog = cls(stdin=stdin, stdout=out, folder=folder, source=source)
         stderr, rc = "", 0
         try:
-            with prog:
+            with prog, np.errstate(all="ignore"):
                 body(prog)
         except FortranError as err:
             stderr, rc = err.report(), 2
@@ -859,7 +910,7 @@ class FortranProgram:
         a FortranError is reported on stderr and the exit status is 2, as gfortran's."""
         prog = cls(source=source)
         try:
-            with prog:
+            with prog, np.errstate(all="ignore"):
                 body(prog)
         except FortranError as err:
             sys.stdout.flush()

@@ -7,6 +7,7 @@ Golden values are what the compiled probes print, never what legacy/fortran.py c
 from __future__ import annotations
 
 import subprocess
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -105,7 +106,7 @@ def test_edge_values_list_directed_and_formatted_match_gfortran(probes):
     check_probe_out(probes, EDGES, [0, 1, -1, 99, -99, 999, 12345, -12345, 2**31 - 1, -2**31])
 
 
-@settings(max_examples=40)
+@settings(max_examples=60)
 @given(xs=st.lists(float32s, min_size=1, max_size=400), js=st.lists(int32s, max_size=50))
 def test_random_float32_output_is_byte_identical_to_gfortran(probes, xs, js):
     check_probe_out(probes, xs, js)
@@ -145,7 +146,7 @@ def canon_nan(text: str) -> str:
     return " ".join(words)
 
 
-@settings(max_examples=20)
+@settings(max_examples=30)
 @given(xs=st.lists(float32s, min_size=1, max_size=300),
        pairs=st.lists(st.tuples(st.integers(-10**6, 10**6), st.integers(-50, 50).filter(bool)),
                       max_size=50))
@@ -206,7 +207,7 @@ int_texts = st.one_of(st.integers(-2**31, 2**31 - 1).map(str),
                       st.sampled_from(["9", " 9", "+9", "9,", "2*4", "/", ",", "3 4", "-0"]))
 
 
-@settings(max_examples=20)
+@settings(max_examples=60)
 @given(rows=st.lists(st.tuples(real_texts, int_texts, st.booleans()), min_size=1, max_size=200))
 def test_list_directed_read_matches_gfortran(probes, rows):
     reals, ints = [], []
@@ -216,18 +217,56 @@ def test_list_directed_read_matches_gfortran(probes, rows):
         reals.append(rt)
         ints.append(it)
     files = {"REALS": "\n".join(reals) + "\n", "INTS": "\n".join(ints) + "\n"}
-    run = oracle.run_fortran(probes["probe_in"], files, f"{len(rows)}\n")
-    assert run.returncode == 0, run.stderr
-    # the same with legacy.fortran
-    u10 = ft.InputUnit(files["REALS"].splitlines(), 10, "REALS")
-    u11 = ft.InputUnit(files["INTS"].splitlines(), 11, "INTS")
-    want = []
-    for _ in rows:
-        x = u10.read_real(ft.f32("-7."))
-        k = u11.read_integer(-7)
-        want.append(ft.list_directed(bits(x), k))
-    got = run.text("fort.1").splitlines(keepends=True)
-    assert [canon_nan(g) for g in got] == [canon_nan(w) for w in "".join(want).splitlines(keepends=True)]
+    with tempfile.TemporaryDirectory() as tmp:
+        compare_probe_in(probes, Path(tmp), files, f"{len(rows)}\n")
+
+
+def probe_in_port(p: ft.FortranProgram) -> None:
+    """tests/fortran_runtime/probe_in.f, statement by statement."""
+    (n,) = p.read("*", ft.INTEGER, line=9)           # READ(*,*) N
+    p.open(10, "REALS", line=10)                      # OPEN(UNIT=10,FILE='REALS',STATUS='OLD')
+    p.open(11, "INTS", line=11)                       # OPEN(UNIT=11,FILE='INTS',STATUS='OLD')
+    for _ in range(n):                                # DO 10 I=1,N
+        x = ft.f32("-7.")                             # X=-7.
+        k = -7                                        # K=-7
+        x = p.read_real(10, x, line=15)               # READ(10,*) X
+        k = p.read_integer(11, k, line=16)            # READ(11,*) K
+        p.write(1, bits(x), k)                        # WRITE(1,*) IX, K
+
+
+READ_CASES = [  # (REALS, INTS, stdin): what gfortran takes, refuses, and how it says so
+    (".\n", "1\n", "1\n"), ("+.\n", "1\n", "1\n"), (".e5\n", "1\n", "1\n"), ("2*.\n", "1\n", "1\n"),
+    ("15.x\n", "1\n", "1\n"), ("1.e\n", "1\n", "1\n"), ("e5\n", "1\n", "1\n"), ("+\n", "1\n", "1\n"),
+    ("1..2\n", "1\n", "1\n"), ("0x10\n", "1\n", "1\n"), ("'a'\n", "1\n", "1\n"), ("T\n", "1\n", "1\n"),
+    ("1*2*3\n", "1\n", "1\n"), ("0*5\n", "1\n", "1\n"), ("infinit\n", "1\n", "1\n"), ("1d\n", "1\n", "1\n"),
+    ("1;2\n", "3;4\n", "1\n"), (";\n", ";\n", "1\n"), ("3*;\n", "2*\n", "1\n"), ("1.5\t2\n", "\t7\n", "1\n"),
+    ("7\r\n", "3\r\n", "1\r\n"), ("1.5 ,\n", "9,\n", "1\n"), ("nan(0x1)\n", "1\n", "1\n"),
+    ("1\n", "1.5\n", "1\n"), ("1\n", "+\n", "1\n"), ("1\n", "99999999999\n", "1\n"),
+    ("1\n2\n", "1\n", "2\n"), ("1\n", "1\n", "1.\n"), ("1\n", "1\n", ""), ("1", "1", "1"),
+    ("\n\n  \n4.5", "\n 6", "\n\n 1"), ("1\n/\n", "1\n/\n", "2\n"),
+    ("   \n,\n", "1\n", "1\n"), ("\n,5\n", "\n,5\n", "1\n"), ("\n;5\n", "\n;5\n", "1\n"),
+    (" ,5\n", " ,5\n", "1\n"), ("\n\n,,5\n", "\n\n,,5\n", "1\n"), ("\n3*,5\n", "\n2*,5\n", "1\n"),
+    ("\n,\n2\n", "1\n1\n", "2\n"), ("1\n\n,\n", "1\n1\n", "2\n"), ("1\n,\n", "1\n1\n", "2\n"),
+]
+
+
+@pytest.mark.parametrize("reals,ints,stdin", READ_CASES)
+def test_list_directed_read_edge_cases_and_errors_match_gfortran(probes, tmp_path, reals, ints, stdin):
+    compare_probe_in(probes, tmp_path, {"REALS": reals, "INTS": ints}, stdin)
+
+
+def compare_probe_in(probes, tmp_path: Path, files: dict, stdin: str) -> None:
+    """PROBE_IN compiled and ported: same return code, fort.1 and error text."""
+    orig = oracle.run_fortran(probes["probe_in"], files, stdin)
+    for name, text in files.items():
+        (tmp_path / name).write_bytes(text.encode("latin-1"))
+    port = ft.FortranProgram.run(probe_in_port, stdin, tmp_path, source="probe_in.f")
+    assert port.returncode == orig.returncode
+    assert {k: canon_nan(v.decode()) for k, v in port.files.items() if k == "fort.1"} == \
+        {k: canon_nan(v.decode()) for k, v in orig.files.items() if k == "fort.1"}
+    want = [ln for ln in orig.stderr.splitlines() if ln.startswith(("Fortran runtime error", "At line"))]
+    got = [ln for ln in port.stderr.splitlines() if ln.startswith(("Fortran runtime error", "At line"))]
+    assert got == [ln.replace(str(PROBES / "probe_in.f"), "probe_in.f") for ln in want]
 
 
 # ------------------------------------------------------------------------------------------
