@@ -1,0 +1,171 @@
+"""Checks of the exact element derivation (symbolic/elements) by things other than itself:
+numeric Gauss quadrature, textbook matrices, symmetry, rigid-body and settlement modes, the exact
+static solution of EI y'''' = p, and the numeric API."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from symbolic.elements import (Ends, assembly_increment, bending_matrix, element_matrices,
+                               fixed_end_forces, foundation_matrix, load_vector, shape_functions,
+                               stiffness_matrix)
+from symbolic.elements.derive import KIND_MODULES, definition
+from symbolic.symbols import EI, K, L, mu, p
+
+ALL = list(Ends)
+VALUES = {L: sp.Rational(37, 10), EI: sp.Rational(53, 3), K: sp.Rational(7, 2)}
+
+
+def _num(expr_matrix):
+    return np.array(expr_matrix.subs(VALUES).evalf(), dtype=float)
+
+
+def test_every_element_kind_has_its_own_derivation_module():
+    assert set(KIND_MODULES) == set(Ends)
+    for e in Ends:
+        d = definition(e)
+        assert d.ends == e and d.source.startswith("thesis 4.1.4")
+
+
+def test_thesis_and_pontoon_numbering_of_end_conditions():
+    assert [e.name for e in Ends] == ["PINNED_PINNED", "BUILTIN_BUILTIN", "PINNED_BUILTIN",
+                                      "BUILTIN_PINNED"]
+    assert [Ends.from_joints(a, b).pontoon_kb_subroutine
+            for a, b in [(0, 0), (0, 1), (1, 0), (1, 1)]] == [6, 7, 8, 9]
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_shape_functions_take_their_dof_values(ends):
+    N = shape_functions(ends)
+    dofs = definition(ends).dofs
+    for n in range(4):
+        vals = [N[n].subs(mu, 0), sp.diff(N[n], mu).subs(mu, 0), N[n].subs(mu, L),
+                sp.diff(N[n], mu).subs(mu, L)]
+        for d in dofs:
+            assert sp.simplify(vals[d] - (1 if n == d else 0)) == 0
+        if n not in dofs:
+            assert N[n] == 0
+
+
+def test_pinned_ends_carry_no_moment_in_the_shape_functions():
+    for e in (Ends.PINNED_BUILTIN, Ends.BUILTIN_PINNED):
+        at = 0 if e == Ends.PINNED_BUILTIN else L
+        for n in range(4):
+            assert sp.simplify(sp.diff(shape_functions(e)[n], mu, 2).subs(mu, at)) == 0
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_matrices_match_numpy_gauss_quadrature(ends):
+    """Gauss-Legendre with 6 points is exact for the degree-6 integrands of cubic shape functions."""
+    N = shape_functions(ends).subs(VALUES)
+    n0 = sp.lambdify(mu, list(N), "numpy")
+    n2 = sp.lambdify(mu, list(sp.diff(N, mu, 2)), "numpy")
+    Lv, EIv, Kv = (float(VALUES[s]) for s in (L, EI, K))
+    x, w = np.polynomial.legendre.leggauss(6)
+    m = (x + 1) * Lv / 2
+    w = w * Lv / 2
+    Y = np.array([np.broadcast_to(np.asarray(v, float), m.shape) for v in n0(m)])
+    Y2 = np.array([np.broadcast_to(np.asarray(v, float), m.shape) for v in n2(m)])
+    A = EIv * (Y2 * w) @ Y2.T
+    B = Kv * (Y * w) @ Y.T
+    P = (Y * w).sum(axis=1)
+    np.testing.assert_allclose(_num(bending_matrix(ends)), A, rtol=1e-12, atol=1e-12 * abs(A).max())
+    np.testing.assert_allclose(_num(foundation_matrix(ends)), B, rtol=1e-12, atol=1e-12 * abs(B).max())
+    np.testing.assert_allclose(_num(load_vector(ends).subs(p, 1)).ravel(), P, rtol=1e-12, atol=1e-14)
+
+
+def test_textbook_hermite_stiffness_12_6_4_2():
+    expected = EI / L**3 * sp.Matrix([[12, 6 * L, -12, 6 * L], [6 * L, 4 * L**2, -6 * L, 2 * L**2],
+                                      [-12, -6 * L, 12, -6 * L], [6 * L, 2 * L**2, -6 * L, 4 * L**2]])
+    assert sp.simplify(bending_matrix(Ends.BUILTIN_BUILTIN) - expected) == sp.zeros(4, 4)
+
+
+def test_textbook_consistent_foundation_matrix_over_420():
+    expected = K * L / 420 * sp.Matrix([[156, 22 * L, 54, -13 * L], [22 * L, 4 * L**2, 13 * L, -3 * L**2],
+                                        [54, 13 * L, 156, -22 * L], [-13 * L, -3 * L**2, -22 * L, 4 * L**2]])
+    assert sp.simplify(foundation_matrix(Ends.BUILTIN_BUILTIN) - expected) == sp.zeros(4, 4)
+
+
+def test_textbook_propped_cantilever_stiffness():
+    """Pinned-built-in: the condensed Hermite element, 3EI/L^3 [1, L; L, L^2] pattern."""
+    A = bending_matrix(Ends.PINNED_BUILTIN)
+    assert sp.simplify(A[0, 0] - 3 * EI / L**3) == 0
+    assert sp.simplify(A[3, 3] - 3 * EI / L) == 0
+    assert sp.simplify(A[0, 3] - 3 * EI / L**2) == 0
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_matrices_are_symmetric(ends):
+    for M in (bending_matrix(ends), foundation_matrix(ends)):
+        assert sp.simplify(M - M.T) == sp.zeros(4, 4)
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_rigid_body_modes_cost_no_bending_energy(ends):
+    """A rigid translation and a rigid rotation about mid-span are in the null space of A."""
+    d = definition(ends).dofs
+    translation = sp.Matrix([1, 0, 1, 0])
+    rotation = sp.Matrix([-L / 2, 1 if 1 in d else 0, L / 2, 1 if 3 in d else 0])
+    A = bending_matrix(ends)
+    assert sp.simplify(A * translation) == sp.zeros(4, 1)
+    assert sp.simplify(A * rotation) == sp.zeros(4, 1)
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_uniform_load_gives_uniform_settlement_p_over_K(ends):
+    d = list(definition(ends).dofs)
+    S = stiffness_matrix(ends).extract(d, d)
+    P = load_vector(ends).extract(d, [0])
+    expected = sp.Matrix([p / K if i in (0, 2) else 0 for i in d])
+    assert S.subs(VALUES).det() != 0          # so the settlement is the only solution
+    assert (S * expected - P).applyfunc(sp.simplify) == sp.zeros(len(d), 1)
+
+
+@pytest.mark.parametrize("ends", ALL)
+def test_fixed_end_forces_from_the_beam_equation_equal_the_consistent_loads(ends):
+    """The reactions of EI y'''' = p, restrained, are minus the consistent load vector."""
+    assert sp.simplify(fixed_end_forces(ends) + load_vector(ends)) == sp.zeros(4, 1)
+
+
+def test_textbook_fixed_end_moments():
+    assert fixed_end_forces(Ends.BUILTIN_BUILTIN)[1] == -p * L**2 / 12
+    assert fixed_end_forces(Ends.PINNED_BUILTIN)[3] == p * L**2 / 8
+    assert fixed_end_forces(Ends.PINNED_BUILTIN)[0] == -3 * p * L / 8
+
+
+@pytest.mark.parametrize("ends", ALL)
+@pytest.mark.parametrize("coefficients", ["derived", "printed"])
+def test_numeric_api_evaluates_the_exact_matrices(ends, coefficients):
+    fn = element_matrices(ends, coefficients)
+    Lv, EIv, Kv = 12.0, 21e9 * 3.2, 12000.0
+    k, f = fn(Lv, EIv, Kv)
+    sub = {L: Lv, EI: EIv, K: Kv}
+    exact_k = np.array(stiffness_matrix(ends).subs(sub).evalf(), dtype=float)
+    exact_f = np.array((load_vector(ends) / p).subs(sub).evalf(), dtype=float).ravel()
+    np.testing.assert_allclose(k, exact_k, rtol=1e-13, atol=1e-13 * abs(exact_k).max())
+    np.testing.assert_allclose(f, exact_f, rtol=1e-13, atol=0)
+
+
+def test_numeric_api_broadcasts_over_arrays():
+    k, f = element_matrices(Ends.BUILTIN_BUILTIN)(np.array([1.0, 2.0, 3.0]), 5.0, 7.0)
+    assert k.shape == (3, 4, 4) and f.shape == (3, 4)
+    k1, _ = element_matrices(Ends.BUILTIN_BUILTIN)(2.0, 5.0, 7.0)
+    np.testing.assert_array_equal(k[1], k1)
+
+
+def test_numeric_api_rejects_an_unknown_switch():
+    with pytest.raises(ValueError, match="coefficients"):
+        element_matrices(Ends.PINNED_PINNED, "rounded")
+    with pytest.raises(ValueError, match="no subroutine"):
+        assembly_increment(Ends.PINNED_PINNED, Ends.BUILTIN_BUILTIN, "printed")
+
+
+def test_derived_increments_are_path_independent():
+    a = assembly_increment(Ends.PINNED_PINNED, Ends.PINNED_BUILTIN).stiffness + \
+        assembly_increment(Ends.PINNED_BUILTIN, Ends.BUILTIN_BUILTIN).stiffness
+    b = assembly_increment(Ends.PINNED_PINNED, Ends.BUILTIN_PINNED).stiffness + \
+        assembly_increment(Ends.BUILTIN_PINNED, Ends.BUILTIN_BUILTIN).stiffness
+    assert sp.simplify(a - b) == sp.zeros(4, 4)
+    c = assembly_increment(None, Ends.PINNED_PINNED).stiffness + a
+    assert sp.simplify(c - stiffness_matrix(Ends.BUILTIN_BUILTIN)) == sp.zeros(4, 4)
