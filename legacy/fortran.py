@@ -81,6 +81,7 @@ the records written before a failure stay in the file, as gfortran leaves them.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 import sys
@@ -229,6 +230,13 @@ def idiv(a: int, b: int) -> int:
     return q if (a >= 0) == (b >= 0) else -q
 
 
+def wrap32(n: int) -> int:
+    """An INTEGER(4) result as the x86-64 code gfortran -O0 emits leaves it: modulo 2**32
+    (``N=2*NP`` with NP = 2**30 gives -2**31).  Python ints never overflow; apply this where an
+    original's INTEGER arithmetic can leave the range."""
+    return (n + 2**31) % 2**32 - 2**31
+
+
 def imod(a: int, b: int) -> int:
     """``MOD(A,B)`` for INTEGER: A - INT(A/B)*B, the sign of A (MOD(-7,2) = -1)."""
     return a - idiv(a, b) * b
@@ -279,14 +287,6 @@ def powi(x: np.float32, n: int) -> np.float32:
 # --------------------------------------------------------------------------------------------
 # output: edit descriptors
 
-def _digits(x: float, sig: int) -> tuple[str, int]:
-    """``sig`` significant digits of |x| (correctly rounded, ties to even) and the decimal
-    exponent e of the first digit (value = 0.d1d2... * 10**(e+1) = d1.d2... * 10**e)."""
-    s = f"{abs(x):.{sig - 1}e}"
-    mant, exp = s.split("e")
-    return mant.replace(".", ""), int(exp)
-
-
 def _nonfinite(x: float, w: int) -> str:
     if math.isnan(x):
         text = "NaN"
@@ -309,11 +309,12 @@ def e_edit(x: np.float32 | float, w: int, d: int, e: int | None = None) -> str:
     neg = math.copysign(1.0, v) < 0
     if v == 0:
         digits, exp = "0" * d, 0
+    elif d > 0:
+        t = "%.*e" % (d - 1, abs(v))      # d significant digits, correctly rounded, ties to even
+        digits = t[0] + t[2:d + 1] if d > 1 else t[0]
+        exp = int(t[d + 2 if d > 1 else 2:]) + 1
     else:
-        digits, e10 = _digits(v, d) if d > 0 else _digits(v, 1)
-        exp = e10 + 1
-        if d == 0:
-            digits = ""
+        raise ValueError(f"E{w}.0 editing (no digit after the point) is not implemented")
     ae = abs(exp)
     if e is None:
         if ae <= 99:
@@ -376,21 +377,21 @@ def i_edit(n: int, w: int, m: int | None = None) -> str:
 def list_real(x: np.float32) -> str:
     """One REAL(4) item of a list-directed record (without its separator): 16 characters."""
     v = float(x)
-    if not math.isfinite(v):
+    if v != v or v == math.inf or v == -math.inf:
         return _nonfinite(v, 16)
-    neg = math.copysign(1.0, v) < 0
-    sign = "-" if neg else ""
-    if v == 0:
-        return (sign + "0.00000000").rjust(12) + "    "
-    digits, e10 = _digits(v, 9)
-    if -1 <= e10 <= 8:
-        if e10 == -1:
-            text = "0." + digits
-        else:
-            text = digits[:e10 + 1] + "." + digits[e10 + 1:]
-        return (sign + text).rjust(12) + "    "
-    etext = f"E{'-' if e10 < 0 else '+'}{abs(e10):02d}"
-    return (sign + digits[0] + "." + digits[1:] + etext).rjust(16)
+    if v == 0.0:
+        return " -0.00000000    " if math.copysign(1.0, v) < 0 else "  0.00000000    "
+    s = "%.8e" % v            # 9 significant digits, correctly rounded, ties to even
+    neg = s[0] == "-"
+    if neg:
+        s = s[1:]
+    e10 = int(s[11:])
+    if -1 <= e10 <= 8:        # F form: 0.1 <= |r| < 1e9
+        digits = s[0] + s[2:10]
+        text = ("0." + digits) if e10 < 0 else digits[:e10 + 1] + "." + digits[e10 + 1:]
+        return (("-" + text) if neg else text).rjust(12) + "    "
+    etext = ("E-%02d" % -e10) if e10 < 0 else ("E+%02d" % e10)
+    return (("-" if neg else "") + s[:10] + etext).rjust(16)
 
 
 def _kind(item: object) -> str:
@@ -412,7 +413,13 @@ def list_directed(*items: np.float32 | int | str) -> str:
     (array sections: unpack them, e.g. ``list_directed(*a[1:n+1])``)."""
     out = []
     prev_char = False
+    f32type = np.float32
     for k, item in enumerate(items):
+        if type(item) is f32type:      # the common case, without the checks of _kind
+            out.append(" ")
+            out.append(list_real(item))
+            prev_char = False
+            continue
         kind = _kind(item)
         if k == 0:
             out.append(" ")
@@ -463,6 +470,7 @@ _TOKEN = re.compile(r"""\s*(?:
   )""", re.VERBOSE)
 
 
+@functools.lru_cache(maxsize=256)
 def parse_format(fmt: str) -> _Group:
     """Parse a FORMAT specification such as ``'(5(X,E12.5))'`` or ``'5(X,E12.5)'``."""
     s = fmt.strip()
@@ -546,17 +554,16 @@ def formatted(fmt: str, values: Iterable[np.float32 | int | str]) -> str:
     records: list[str] = []
     line: list[str] = []
     col = 0          # the column the next character goes to
+    cur = 0          # the length of the record so far (col > cur after X: pending blanks)
     k = 0
 
     def put(text: str) -> None:
-        nonlocal col
-        cur = sum(len(t) for t in line)
+        nonlocal col, cur
         if col > cur:
             line.append(" " * (col - cur))
-        elif col < cur:  # pragma: no cover - T/TL editing is not supported
-            raise ValueError("tab left not supported")
         line.append(text)
         col += len(text)
+        cur = col
 
     current = root
     while True:
@@ -585,11 +592,11 @@ def formatted(fmt: str, values: Iterable[np.float32 | int | str]) -> str:
                 put(desc.text)
             elif desc.kind == "/":
                 records.append("".join(line))
-                line, col = [], 0
+                line, col, cur = [], 0, 0
         else:
             if k < len(vals):
                 records.append("".join(line))
-                line, col = [], 0
+                line, col, cur = [], 0, 0
                 current = rev
                 continue
         break

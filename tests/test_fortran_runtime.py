@@ -131,7 +131,7 @@ def expected_arith(xs: list, pairs: list) -> str:
             out.append(ft.list_directed(*[bits(y) for y in ys], ft.ifix(x),
                                         ft.ifix(ft.f32("1E6") * x)))
     for a, b in pairs:
-        out.append(ft.list_directed(ft.idiv(a, b), ft.imod(a, b)))
+        out.append(ft.list_directed(ft.idiv(a, b), ft.imod(a, b), ft.wrap32(ft.wrap32(a * a) * b)))
     return "".join(out)
 
 
@@ -281,15 +281,16 @@ def dialogue_port(p: ft.FortranProgram) -> None:
     b = p.read_real(10, line=12)                   # READ(10,*) B
     p.print("ENTER NO. OF PON. NP=")               # PRINT*, 'ENTER NO. OF PON. NP='
     np_ = p.read_integer("*", line=14)             # READ(*,*) NP
-    n = 2 * np_                                    # N=2*NP
+    n = ft.wrap32(2 * np_)                         # N=2*NP
     p.write(1, "*****EP,AA,BB*****")               # WRITE(1,*)'*****EP,AA,BB*****'
     p.write(1, l, b, l * b)                        # WRITE(1,*) L, B, L*B
+    p.write(1, n)                                  # WRITE(1,*) N
     p.print("INPUT FILE NAME FOR F(I)")            # PRINT*, 'INPUT FILE NAME FOR F(I)'
-    filnam = p.read_a("*", 8, line=19)             # READ(*,8) FILNAM
-    p.open(11, filnam, "OLD", line=20)             # OPEN(UNIT=11,FILE=FILNAM,STATUS='OLD')
+    filnam = p.read_a("*", 8, line=20)             # READ(*,8) FILNAM
+    p.open(11, filnam, "OLD", line=21)             # OPEN(UNIT=11,FILE=FILNAM,STATUS='OLD')
     f = [r32(0)] * 51
     for i in range(1, n + 1):                      # DO 70 I=1,N
-        f[i] = p.read_real(11, f[i], line=22)      # 70 READ(11,*) F(I)
+        f[i] = p.read_real(11, f[i], line=23)      # 70 READ(11,*) F(I)
     p.close(10)
     p.close(11)
     p.write(1, "*****F(I)*****")
@@ -309,6 +310,10 @@ DIALOGUES = {
     "bad-np": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "T1PARAM\n3.\nT1LOAD\n"),
     "stdin-ends": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "T1PARAM\n"),
     "empty-name": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "\n3\nT1LOAD\n"),
+    "leading-blank-name": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, " T1PARAM\n3\nT1LOAD\n"),
+    "tab-in-name": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "T1PARAM\t\n3\nT1LOAD\n"),
+    "crlf-stdin": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "T1PARAM\r\n3\r\nT1LOAD\r\n"),
+    "np-overflows": ({"T1PARAM": PARAM, "T1LOAD": LOAD}, "T1PARAM\n1073741824\nT1LOAD\n"),
     "np-then-more": ({"T1PARAM": "0.6 1\n\n0.28,\n", "T1LOAD": LOAD}, "T1PARAM\n 2 7\nT1LOAD   \n"),
 }
 

@@ -15,6 +15,7 @@ C     tests/test_fortran_runtime.py.
       N=2*NP
       WRITE(1,*)'*****EP,AA,BB*****'
       WRITE(1,*) L, B, L*B
+      WRITE(1,*) N
       PRINT*, 'INPUT FILE NAME FOR F(I)'
       READ(*,8) FILNAM
       OPEN(UNIT=11,FILE=FILNAM,STATUS='OLD')

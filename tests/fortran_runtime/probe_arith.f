@@ -2,7 +2,7 @@ C     PROBE_ARITH: arithmetic probe for tests/test_fortran_runtime.py.
 C     Reads from file VALUES: N, then N float32 bit patterns (as INTEGER),
 C     then M, then M pairs of integers; writes, as bit patterns, X**2, X**3,
 C     X**5, X**(-2), X**(-1), then INT(X), INT(1E6*X), and for the pairs
-C     I/J and MOD(I,J).
+C     I/J, MOD(I,J) and I*I*J (INTEGER(4) overflow wraps).
       INTEGER N, M, I, IX(5000), IY(7), K1, K2, IA, IB
       REAL X(5000), Y(7)
       EQUIVALENCE (X, IX), (Y, IY)
@@ -25,6 +25,6 @@ C     I/J and MOD(I,J).
 20    CONTINUE
       DO 30 I=1,M
       READ(10,*) IA, IB
-      WRITE(1,*) IA/IB, MOD(IA,IB)
+      WRITE(1,*) IA/IB, MOD(IA,IB), IA*IA*IB
 30    CONTINUE
       END
