@@ -208,6 +208,8 @@ class Arith:
     int_round_half_even = True
     #: False: division by zero is the run-time error "Division by zero" (QuickBASIC)
     soft_division_by_zero = False
+    #: the error for a negative subscript: GW-BASIC (pcbasic) says "Illegal function call"
+    negative_subscript = "Subscript out of range"
 
     def __init__(self) -> None:
         self.messages: list[str] = []   # soft error messages for the screen (GW-BASIC)
@@ -340,15 +342,16 @@ class IEEE(Arith):
 
 
 def arith_for(name: str) -> Arith:
-    """A fresh arithmetic model by name: "x87" (default), "ieee" or "mbf"."""
+    """A fresh arithmetic model by name: "x87" (default), "ieee", "mbf" (pcbasic as it runs by
+    default) or "mbf-double" (pcbasic --double: SQR and ^ in double precision)."""
     if name == "x87":
         return X87()
     if name == "ieee":
         return IEEE()
-    if name == "mbf":
+    if name in ("mbf", "mbf-double"):
         from legacy.mbf import MBF
-        return MBF()
-    raise ValueError(f"arithmetic: {name!r} is not one of 'x87', 'ieee', 'mbf'")
+        return MBF(double_math=name == "mbf-double")
+    raise ValueError(f"arithmetic: {name!r} is not one of 'x87', 'ieee', 'mbf', 'mbf-double'")
 
 
 # ------------------------------------------------------------------------------------------
@@ -380,7 +383,9 @@ class Array:
         flat = 0
         for k, d in zip(idx, self.dims):
             k = k if type(k) is int else self.arith.cint(k)
-            if not 0 <= k <= d:
+            if k < 0:
+                raise BasicError(self.arith.negative_subscript)
+            if k > d:
                 raise BasicError("Subscript out of range")
             flat = flat * (d + 1) + k
         return flat

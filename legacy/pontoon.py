@@ -36,7 +36,10 @@ from typing import Any
 
 from legacy.basic import (COMMA, SEMI, Array, BasicError, Device, SeqFile, arith_for, basic_for)
 
-__all__ = ["run", "main", "MASKS", "NonTermination", "PontoonError", "MAX_CYCLES"]
+__all__ = ["run", "main", "MASKS", "NonTermination", "PontoonError", "MAX_CYCLES", "ARITHMETICS"]
+
+#: the number models (legacy.basic.arith_for)
+ARITHMETICS = ("x87", "ieee", "mbf", "mbf-double")
 
 #: the PRINT USING masks of lines 101, 105, 106: (integer field, joint values, member forces).
 #: "printed" is appendix G as printed; "appendix-h" is the repair that gives Appendix H's layout
@@ -71,7 +74,7 @@ class _End(Exception):
 
 
 _INTERNAL = frozenset({"arith", "scr", "out", "dat", "masks", "cycles", "max_cycles", "passes",
-                       "line"})
+                       "line", "dim"})
 
 
 class Pontoon:
@@ -97,18 +100,21 @@ class Pontoon:
         return self.arith.zero()
 
     def __init__(self, pont_dat: str, masks: str = "printed", arithmetic: str = "x87",
-                 max_cycles: int = MAX_CYCLES):
+                 max_cycles: int = MAX_CYCLES, dim: int = 200):
         if masks not in MASKS:
             raise ValueError(f"masks: {masks!r} is not one of {sorted(MASKS)}")
         self.arith = arith_for(arithmetic)
         self.masks = MASKS[masks]
         self.scr = Device(self.arith)
         self.out = Device(self.arith)
+        if hasattr(self.arith, "screen"):
+            self.arith.screen = self.scr      # GW-BASIC's soft errors print on the screen
         self.dat = pont_dat
         self.cycles = 0
         self.passes = 0
         self.max_cycles = max_cycles
         self.line = 0
+        self.dim = dim
 
     # -------------------------------------------------------------------------------------
     def c(self, text: str) -> Any:
@@ -134,15 +140,18 @@ class Pontoon:
         # 3 DIM AI(200), K(200, 4), F(200), KK(200), P(200), AF(200), M(200), EI(200), T1(200),
         #   T2(200), M1(200), M2(200), TL(200), TR(200), ML(200), MR(200), T(200), J(200), Y(200),
         #   RT(200), kA(200, 4), KB(4, 4), R(100), FA(200), TT(200)
+        # QUIRK 9: the bound 200 limits N to 100 joints (legacy/sources/PONTOON.BAS has 150 for
+        # pcbasic's memory: run(..., dim=150) to match it)
         self.line = 3
+        d = self.dim
         for name in ("ai", "f", "kk", "p", "af", "m", "ei", "t1", "t2", "m1", "m2", "tl", "tr",
                      "ml", "mr", "t", "y", "rt", "fa", "tt"):
-            setattr(self, name + "_", Array(ar, (200,), "dbl", name.upper()))
-        self.k_ = Array(ar, (200, 4), "dbl", "K")
-        self.ka_ = Array(ar, (200, 4), "dbl", "KA")
+            setattr(self, name + "_", Array(ar, (d,), "dbl", name.upper()))
+        self.k_ = Array(ar, (d, 4), "dbl", "K")
+        self.ka_ = Array(ar, (d, 4), "dbl", "KA")
         self.kb_ = Array(ar, (4, 4), "dbl", "KB")
         self.r_ = Array(ar, (100,), "dbl", "R")
-        self.j_ = Array(ar, (200,), "int", "J")
+        self.j_ = Array(ar, (d,), "int", "J")
         self.j_s_ = Array(ar, (10,), "str", "J$")     # undimensioned: 0 TO 10
         self.s_s_ = Array(ar, (10,), "str", "S$")
         # 4 COLOR 7, 1: CLS : J$(0) = "fixed (-)": J$(1) = "pin": J$(2) = "fixed (+)":
@@ -1553,23 +1562,25 @@ class Pontoon:
 
 def _eof_mark(arith_name: str) -> str:
     """GW-BASIC (pcbasic) ends a sequential output file with Ctrl-Z at CLOSE; QuickBASIC not."""
-    return "\x1a" if arith_name == "mbf" else ""
+    return "\x1a" if arith_name.startswith("mbf") else ""
 
 
 def run(pont_dat_text: str, masks: str = "printed", arithmetic: str = "x87",
-        max_cycles: int = MAX_CYCLES) -> tuple[str, str]:
+        max_cycles: int = MAX_CYCLES, dim: int = 200) -> tuple[str, str]:
     """Run PONTOON on the text of a PONT.DAT; return (pont.out text, screen text).
 
     ``masks``: "printed" (appendix G as printed) or "appendix-h" (the repair giving Appendix H's
     layout). ``arithmetic``: "x87" (QuickBASIC on an x87, what produced Appendix H), "ieee"
     (same with IEEE double intermediates), "mbf" (GW-BASIC as pcbasic runs it).
+    ``dim``: the bound of line 3's arrays (200 as printed; 150 in legacy/sources/PONTOON.BAS).
     Raises :class:`PontoonError` for a BASIC run-time error of the original (Subscript out of
     range, Division by zero, Input past end...), with what it had printed, and
     :class:`NonTermination` after ``max_cycles`` load cycles.
     """
     if not isinstance(pont_dat_text, str):
         raise TypeError("pont_dat_text: must be the text of PONT.DAT (str)")
-    prog = Pontoon(pont_dat_text, masks=masks, arithmetic=arithmetic, max_cycles=max_cycles)
+    prog = Pontoon(pont_dat_text, masks=masks, arithmetic=arithmetic, max_cycles=max_cycles,
+                   dim=dim)
     try:
         prog.program()
     except _End:
@@ -1589,8 +1600,11 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m legacy.pontoon", description=__doc__.split("\n")[0])
     ap.add_argument("--masks", choices=sorted(MASKS), default="printed",
                     help="PRINT USING masks of lines 101, 105, 106 (default: as printed)")
-    ap.add_argument("--arithmetic", choices=("x87", "ieee", "mbf"), default="x87",
-                    help="number model (default x87: QuickBASIC on an x87, as for Appendix H)")
+    ap.add_argument("--arithmetic", choices=ARITHMETICS, default="x87",
+                    help="number model (default x87: QuickBASIC on an x87, as for Appendix H; "
+                         "mbf / mbf-double: GW-BASIC as pcbasic runs it, without / with --double)")
+    ap.add_argument("--dim", type=int, default=200,
+                    help="array bound of line 3 (200 as printed; 150 in PONTOON.BAS)")
     ap.add_argument("--dir", default=".", help="folder holding PONT.DAT (default: current)")
     ap.add_argument("--max-cycles", type=int, default=MAX_CYCLES,
                     help=f"stop after this many load cycles (default {MAX_CYCLES})")
@@ -1604,7 +1618,7 @@ def main(argv: list[str] | None = None) -> int:
     text = src.read_bytes().decode("latin-1")
     try:
         out, screen = run(text, masks=args.masks, arithmetic=args.arithmetic,
-                          max_cycles=args.max_cycles)
+                          max_cycles=args.max_cycles, dim=args.dim)
     except PontoonError as exc:
         sys.stdout.write(exc.screen.replace("\r\n", "\n"))
         print(f"PONTOON stopped with a BASIC error: {exc}; pont.out not written", file=sys.stderr)
