@@ -131,6 +131,13 @@ class FortranError(RuntimeError):
         return f"{head}Fortran runtime error: {self.message}\n\nError termination.\n"
 
 
+class UndefinedValue(RuntimeError):
+    """A READ met a null value or a slash, so the variable keeps what it held before, and the
+    port was not told what that was (``old=None``).  In the compiled originals the scalars of
+    the main program live on the stack (gfortran 12 -O0), so that value is whatever memory
+    held: not reproducible; pass ``old=`` where the original's value is known."""
+
+
 class NonTermination(RuntimeError):
     """The port stopped a loop that, in the original, would never end (the original loops
     forever on this input)."""
@@ -748,13 +755,21 @@ class InputUnit:
         raise ValueError(f"kind {kind!r} is neither REAL nor INTEGER")
 
     def read_real(self, old: np.float32 | None = None) -> np.float32:
-        """``READ(u,*) X`` for one REAL X (a null value or slash keeps ``old``)."""
+        """``READ(u,*) X`` for one REAL X (a null value or slash keeps ``old``; with
+        ``old=None`` that is :class:`UndefinedValue`)."""
         (v,) = self.read_list([REAL], [old])
+        if v is None:
+            raise UndefinedValue(f"READ({self.unit},*) on {self.name!r} met a null value or a slash: "
+                                 "the variable keeps its previous, undefined, value")
         return v
 
     def read_integer(self, old: int | None = None) -> int:
-        """``READ(u,*) N`` for one INTEGER N (a null value or slash keeps ``old``)."""
+        """``READ(u,*) N`` for one INTEGER N (a null value or slash keeps ``old``; with
+        ``old=None`` that is :class:`UndefinedValue`)."""
         (v,) = self.read_list([INTEGER], [old])
+        if v is None:
+            raise UndefinedValue(f"READ({self.unit},*) on {self.name!r} met a null value or a slash: "
+                                 "the variable keeps its previous, undefined, value")
         return v
 
 
@@ -863,12 +878,18 @@ class FortranProgram:
             raise self._located(err, line)
 
     def read_real(self, unit: int | str, old: np.float32 | None = None, line: int | None = None) -> np.float32:
-        """``READ(unit,*) X`` for one REAL."""
-        return self.read(unit, REAL, old=[old], line=line)[0]
+        """``READ(unit,*) X`` for one REAL; see :meth:`InputUnit.read_real`."""
+        try:
+            return self._input(unit).read_real(old)
+        except FortranError as err:
+            raise self._located(err, line)
 
     def read_integer(self, unit: int | str, old: int | None = None, line: int | None = None) -> int:
-        """``READ(unit,*) N`` for one INTEGER."""
-        return self.read(unit, INTEGER, old=[old], line=line)[0]
+        """``READ(unit,*) N`` for one INTEGER; see :meth:`InputUnit.read_integer`."""
+        try:
+            return self._input(unit).read_integer(old)
+        except FortranError as err:
+            raise self._located(err, line)
 
     # -- WRITE / PRINT
     def _output(self, unit: int | str) -> TextIO:

@@ -168,6 +168,13 @@ def test_powers_int_conversion_and_integer_division_match_gfortran(probes, xs, p
             assert g == w, f"record {n}"
 
 
+def test_null_value_without_known_old_value_is_a_clear_error():
+    u = ft.InputUnit.from_text("/\n,\n", 10, "T1PARAM")
+    with pytest.raises(ft.UndefinedValue, match="null value or a slash"):
+        u.read_real()
+    assert u.read_integer(old=3) == 3
+
+
 def test_real_constants_round_like_gfortran():
     # exact decimal -> float32, not via double; gfortran flushes a subnormal constant to 0
     assert ft.f32("0.1") == r32(0.1)
