@@ -82,6 +82,7 @@ the records written before a failure stay in the file, as gfortran leaves them.
 from __future__ import annotations
 
 import functools
+import io
 import math
 import re
 import sys
@@ -798,10 +799,17 @@ class FortranProgram:
 
     def __init__(self, stdin: TextIO | str | None = None, stdout: TextIO | None = None,
                  folder: str | Path = ".", source: str | None = None):
+        self._wrapper: io.TextIOWrapper | None = None
         if isinstance(stdin, str):
             stdin = iter(_records(stdin))
         elif stdin is None:
-            stdin = sys.stdin
+            # records end at LF only, as for gfortran (text-mode sys.stdin would also end one
+            # at a lone CR); Latin-1 passes every byte through
+            buffer = getattr(sys.stdin, "buffer", None)
+            if buffer is not None:
+                self._wrapper = stdin = io.TextIOWrapper(buffer, encoding="latin-1", newline="\n")
+            else:
+                stdin = sys.stdin
         self.stdin = InputUnit(stdin, 5, "stdin")
         self.stdout = stdout if stdout is not None else sys.stdout
         self.folder = Path(folder)
@@ -822,6 +830,9 @@ class FortranProgram:
             f.close()
         self._outputs.clear()
         self._inputs.clear()
+        if self._wrapper is not None:   # give sys.stdin.buffer back open
+            self._wrapper.detach()
+            self._wrapper = None
         try:
             self.stdout.flush()
         except (AttributeError, ValueError):  # pragma: no cover
@@ -909,10 +920,19 @@ class FortranProgram:
         """``WRITE(unit,*) items`` (one record)."""
         self._output(unit).write(list_directed(*items))
 
-    def write_fmt(self, unit: int | str, fmt: str, values: Iterable[np.float32 | int | str] = ()) -> None:
+    def write_fmt(self, unit: int | str, fmt: str, values: Iterable[np.float32 | int | str] = (),
+                  line: int | None = None) -> None:
         """``WRITE(unit,label) values`` with the FORMAT of that label, e.g.
-        ``p.write_fmt(1, '(X,E12.5)', f[1:n+1])``."""
-        self._output(unit).write(formatted(fmt, values))
+        ``p.write_fmt(1, '(X,E12.5)', f[1:n+1])``.  A value of the wrong type is gfortran's
+        "Expected REAL for item 1 in formatted transfer, got INTEGER"."""
+        out = self._output(unit)
+        try:
+            text = formatted(fmt, values)
+        except FortranError as err:
+            err.unit = 6 if unit == "*" else unit
+            err.file = None if unit in ("*", 6) else f"fort.{unit}"
+            raise self._located(err, line)
+        out.write(text)
 
     # -- running
     @classmethod
@@ -920,7 +940,6 @@ class FortranProgram:
             source: str | None = None) -> ProgramResult:
         """Run ``body(program)`` in ``folder`` answering ``stdin``; a FortranError becomes the
         gfortran stderr text and return code 2, as the compiled original would end."""
-        import io
         out = io.StringIO()
         prog = cls(stdin=stdin, stdout=out, folder=folder, source=source)
         stderr, rc = "", 0

@@ -342,3 +342,24 @@ def test_dialogue_port_matches_compiled_program(probes, tmp_path, case):
         assert got == want
         where = orig.stderr.splitlines()[0]
         assert port.stderr.splitlines()[0] == where.replace(str(PROBES / "dialogue.f"), "dialogue.f")
+
+
+@pytest.mark.parametrize("case", ["table1-like", "missing-second"])
+def test_main_uses_process_stdin_stdout_and_working_folder(probes, tmp_path, monkeypatch, capsys, case):
+    """FortranProgram.main, as ``python -m legacy.<program>`` calls it: the same stdout, fort.1
+    in the current folder and exit status as the compiled program."""
+    import io
+    import sys
+    inputs, stdin = DIALOGUES[case]
+    orig = oracle.run_fortran(probes["dialogue"], inputs, stdin)
+    for name, text in inputs.items():
+        (tmp_path / name).write_text(text)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
+    rc = ft.FortranProgram.main(dialogue_port, "dialogue.f")
+    captured = capsys.readouterr()
+    assert rc == orig.returncode
+    assert captured.out == orig.stdout
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == orig.files
+    if rc:
+        assert "Fortran runtime error: Cannot open file 'T1LOAD': No such file or directory" in captured.err
