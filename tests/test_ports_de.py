@@ -210,6 +210,19 @@ def test_load_loop_that_never_ends_stops_the_port_and_times_out_the_original(v9,
         run_fortran("RIGID1", inputs, stdin, timeout=1.0)
 
 
+def test_np_5_takes_its_direction_from_a_rotation_never_computed(run_fortran):
+    """NP = 5 has joints 1-4 only: C2 = EP/DTE(5) = EP/0 = Infinity, so C > 0 and even the
+    downward Table 1 load locks (QUIRK 4); at 12 kg the lock loop then never ends (QUIRK 13)."""
+    inputs = {"T1PARAM": param_text(T1), "LOADS": load_text(5, "15.")}
+    stdin = "T1PARAM\n5\nLOADS\n"
+    locks: list = []
+    with pytest.raises(NonTermination, match=r"F\(9\) = 12 the joints \[3\]"):
+        rigid1.run(stdin, inputs, locks=locks)
+    assert (11.0, (1, 2, 3, 4)) in locks
+    with pytest.raises(oracle.OracleTimeout):
+        run_fortran("RIGID1", inputs, stdin, timeout=1.0)
+
+
 def test_np_25_locking_joint_24_is_refused_where_the_original_indexes_past_its_arrays(run_fortran):
     """EP = 1e-6 on 25 pontoons under 5 kg up: at 2 kg the lock list reaches joint 24, and
     COND(K1,FT,...,R=48,N=50) touches row and column 51 of K1(50,50) and FT(51).  The original
@@ -264,6 +277,18 @@ def test_inputs_the_original_cannot_take_fail_with_its_message(stdin, files, run
     with pytest.raises(FortranError) as err:
         rigid1.run(stdin, inputs)
     assert f"Fortran runtime error: {err.value.message}" == _gfortran_message(orig.stderr)
+
+
+def test_null_value_in_the_parameter_file_leaves_the_zero_of_static_memory(run_fortran):
+    """A null value (``,``) leaves the variable as it was: never set, 0 in gfortran's static
+    main-program memory (QUIRK 5); D null gives the fort.1 of D = 0."""
+    par = param_text(T1[:2] + [","] + T1[3:])
+    inputs = {"PAR": par, "T1LOAD": (CASE / "T1LOAD").read_bytes()}
+    orig = run_fortran("RIGID1", inputs, "PAR\n9\nT1LOAD\n")
+    zero = run_fortran("RIGID1", {**inputs, "PAR": param_text(T1[:2] + ["0."] + T1[3:])},
+                       "PAR\n9\nT1LOAD\n")
+    assert orig.files["fort.1"] == zero.files["fort.1"]
+    assert rigid1.run("PAR\n9\nT1LOAD\n", inputs) == orig.text("fort.1")
 
 
 def test_file_name_longer_than_8_characters_opens_its_first_8(run_fortran):
