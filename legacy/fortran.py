@@ -19,6 +19,23 @@ exactly as gfortran does for |n| < 2**24), and never let a float64 in.
 ``x**2`` is ``x*x`` (gfortran emits ``mulss``); every other integer power calls libgcc's
 ``__powisf2`` (repeated squaring): use :func:`powi`.
 
+This holds for x86-64 code without FMA (the default ``-march=x86-64``): gfortran -O0 keeps
+every REAL operation in an SSE register of single precision, and does not contract ``a*b+c``.
+Python's ``math`` functions return doubles: use ``abs()`` and numpy ufuncs on float32 instead.
+INTEGER arithmetic: :func:`idiv` (``I/J``), :func:`imod` (``MOD``), :func:`ifix` (``INT(X)``,
+``I=X``), :func:`wrap32` (overflow wraps modulo 2**32).
+
+API
+---
+``real``, ``REAL``, ``INTEGER``, ``f32(text)``, ``idiv(a, b)``, ``imod(a, b)``, ``ifix(x)``,
+``flt(n)``, ``wrap32(n)``, ``powi(x, n)``; ``list_directed(*items) -> str``,
+``formatted(fmt, values) -> str``, ``e_edit(x, w, d, e=None)``, ``f_edit(x, w, d)``,
+``i_edit(n, w, m=None)``, ``list_real(x)``, ``parse_format(fmt)``; ``InputUnit`` (``from_text``,
+``read_a``, ``read_list``, ``read_real``, ``read_integer``); ``FortranProgram`` (``print``,
+``write``, ``write_fmt``, ``read_a``, ``read``, ``read_real``, ``read_integer``, ``open``,
+``close``, ``close_all``, ``run``, ``main``) and ``ProgramResult``; errors ``FortranError``,
+``UndefinedValue``, ``NonTermination``.
+
 Output rules (gfortran 12, REAL(4) and INTEGER(4))
 --------------------------------------------------
 List-directed ``WRITE(u,*)`` / ``PRINT*`` (:func:`list_directed`):
@@ -102,7 +119,7 @@ INTEGER = "INTEGER"
 INT_MIN = -2**31
 INT_MAX = 2**31 - 1
 _F32_MAX = Fraction(int(np.finfo(np.float32).max))
-_F32_TINY = Fraction(2) ** -126
+_F32_MIN_SUBNORMAL = Fraction(2) ** -149
 
 
 # --------------------------------------------------------------------------------------------
@@ -152,8 +169,10 @@ def _f32_from_fraction(fr: Fraction, negative: bool, flush_subnormal: bool) -> n
     sign = -1 if negative else 1
     if fr == 0:
         return real(-0.0) if negative else real(0.0)
-    if flush_subnormal and fr < _F32_TINY:
-        # gfortran: "Real constant underflows its kind" -> 0 (measured for 1.4E-45).
+    if flush_subnormal and fr < _F32_MIN_SUBNORMAL:
+        # gfortran: "Real constant underflows its kind" -> 0 below the smallest subnormal
+        # (measured: 1.4E-45 and 7.1E-46 give 0, 1.5E-45 gives 2**-149); above it the
+        # constant is correctly rounded, subnormals included
         return real(-0.0) if negative else real(0.0)
     if fr > 2 * _F32_MAX:
         return real(sign * np.inf)
@@ -215,8 +234,10 @@ class _FloatReadError(ValueError):
 
 def f32(literal: str | int) -> np.float32:
     """A REAL constant as gfortran converts it: correctly rounded to float32 from the decimal
-    text (``f32('0.5')``, ``f32('1E6')``, ``f32('15.')``); below the smallest normal number
-    gfortran warns and gives 0, and so does this.  Pass the text, not a Python float."""
+    text (``f32('0.5')``, ``f32('1E6')``, ``f32('15.')``), subnormals included; below the
+    smallest subnormal 2**-149 gfortran warns and gives 0, and so does this; above the largest
+    REAL gfortran refuses to compile, and this raises ValueError.  Pass the text, not a Python
+    float."""
     if isinstance(literal, (int, np.integer)) and not isinstance(literal, bool):
         return real(int(literal))
     if not isinstance(literal, str):
