@@ -179,6 +179,30 @@ def test_generated_inputs_reach_multi_joint_locks():
     assert counts["four or more"] >= 5, counts
 
 
+@pytest.mark.parametrize("field, value", [
+    (4, "0.005"),      # D1 = D2: EP = 0, every rotation below 1e-6 reads as locked
+    (4, "0.004"),      # D1 < D2: EP < 0
+    (6, "-0.01"),      # negative gap
+    (9, "0."),         # RO = 0: AA = BB = 0, zero pivots, NaN everywhere
+    (3, "0."),         # T = 0: L**2/(12*T) = Infinity
+    (7, "inf"),        # H = Infinity: EP = 0
+])
+@pytest.mark.parametrize("v9", ["15.", "-15."])
+def test_degenerate_parameters_give_the_originals_fort1_or_its_endless_loop(field, value, v9, run_fortran):
+    """Physically meaningless parameters are run as the original runs them (no validation in
+    legacy/): same fort.1, Infinity and NaN included, or the same endless loop."""
+    par = param_text(T1[:field - 1] + [value] + T1[field:])
+    inputs = {"PAR": par, "LOADS": load_text(9, v9)}
+    stdin = "PAR\n9\nLOADS\n"
+    try:
+        port = rigid1.run(stdin, inputs)
+    except NonTermination:
+        with pytest.raises(oracle.OracleTimeout):
+            run_fortran("RIGID1", inputs, stdin, timeout=1.0)
+        return
+    assert port == run_fortran("RIGID1", inputs, stdin).text("fort.1")
+
+
 # ------------------------------------------------------------------------------------------
 # inputs on which the original never ends, or cannot run
 
