@@ -169,18 +169,26 @@ def _f32_from_fraction(fr: Fraction, negative: bool, flush_subnormal: bool) -> n
     sign = -1 if negative else 1
     if fr == 0:
         return real(-0.0) if negative else real(0.0)
-    if flush_subnormal and fr < _F32_MIN_SUBNORMAL:
-        # gfortran: "Real constant underflows its kind" -> 0 below the smallest subnormal
-        # (measured: 1.4E-45 and 7.1E-46 give 0, 1.5E-45 gives 2**-149); above it the
-        # constant is correctly rounded, subnormals included
-        return real(-0.0) if negative else real(0.0)
+    if flush_subnormal:
+        # a REAL constant: gfortran (MPFR) rounds it to 24 significant bits first; below the
+        # smallest subnormal that is "Real constant underflows its kind" -> 0 (measured:
+        # 1.4E-45 and 7.1E-46 give 0, 1.5E-45 gives 2**-149); below the smallest normal it is
+        # then rounded again to the subnormal grid (a double rounding: measured, the exact
+        # midpoint of 2 and 3 * 2**-149 plus 1e-100 gives 2)
+        q = _round_bits(fr, 24)
+        if q < _F32_MIN_SUBNORMAL:
+            return real(-0.0) if negative else real(0.0)
+        if q < Fraction(2) ** -126:
+            fr = _round_grid(q, _F32_MIN_SUBNORMAL)
+        else:
+            fr = q
     if fr > 2 * _F32_MAX:
         return real(sign * np.inf)
     if fr < Fraction(2) ** -151:
         return real(-0.0) if negative else real(0.0)
     with np.errstate(over="ignore"):
         c = np.float32(float(fr))
-    cands = {c, np.nextafter(c, np.float32(np.inf)), np.nextafter(c, np.float32(0))}
+        cands = {c, np.nextafter(c, np.float32(np.inf)), np.nextafter(c, np.float32(0))}
     best = None
     for cand in cands:
         if not np.isfinite(cand):
@@ -195,6 +203,24 @@ def _f32_from_fraction(fr: Fraction, negative: bool, flush_subnormal: bool) -> n
     if fr >= _F32_MAX + half_ulp:
         return real(sign * np.inf)
     return real(sign * cand)
+
+
+def _round_grid(fr: Fraction, step: Fraction) -> Fraction:
+    """``fr`` rounded to a multiple of ``step``, ties to even."""
+    n = fr / step
+    k = n.numerator // n.denominator
+    rest = n - k
+    if rest > Fraction(1, 2) or (rest == Fraction(1, 2) and k % 2):
+        k += 1
+    return k * step
+
+
+def _round_bits(fr: Fraction, bits: int) -> Fraction:
+    """``fr`` > 0 rounded to ``bits`` significant binary digits, ties to even."""
+    e = fr.numerator.bit_length() - fr.denominator.bit_length()
+    if Fraction(2) ** e > fr:
+        e -= 1
+    return _round_grid(fr, Fraction(2) ** (e - bits + 1))
 
 
 _NUMBER = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:(?:[eEdDqQ]([+-]?\d+))|([+-]\d+))?$")

@@ -6,13 +6,14 @@ Golden values are what the compiled probes print, never what legacy/fortran.py c
 """
 from __future__ import annotations
 
+import os
 import subprocess
 import tempfile
 from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from legacy import fortran as ft
@@ -21,6 +22,14 @@ from tests.conftest import require_tool
 
 PROBES = Path(__file__).resolve().parent / "fortran_runtime"
 r32 = np.float32
+#: FORTRAN_RUNTIME_SOAK=k runs k times the examples, with fresh random seeds; by default the
+#: examples are derandomized, so that CI sees the same cases every run.
+SOAK = int(os.environ.get("FORTRAN_RUNTIME_SOAK", "0"))
+
+
+def budget(n: int):
+    """Hypothesis settings for a test that runs one gfortran process per example."""
+    return settings(max_examples=n * max(SOAK, 1), derandomize=not SOAK)
 
 
 @pytest.fixture(scope="session")
@@ -106,7 +115,7 @@ def test_edge_values_list_directed_and_formatted_match_gfortran(probes):
     check_probe_out(probes, EDGES, [0, 1, -1, 99, -99, 999, 12345, -12345, 2**31 - 1, -2**31])
 
 
-@settings(max_examples=60)
+@budget(60)
 @given(xs=st.lists(float32s, min_size=1, max_size=400), js=st.lists(int32s, max_size=50))
 def test_random_float32_output_is_byte_identical_to_gfortran(probes, xs, js):
     check_probe_out(probes, xs, js)
@@ -146,7 +155,7 @@ def canon_nan(text: str) -> str:
     return " ".join(words)
 
 
-@settings(max_examples=30)
+@budget(30)
 @given(xs=st.lists(float32s, min_size=1, max_size=300),
        pairs=st.lists(st.tuples(st.integers(-10**6, 10**6), st.integers(-50, 50).filter(bool)),
                       max_size=50))
@@ -213,6 +222,7 @@ constant_texts = st.one_of(
               st.integers(-20, 20).flatmap(lambda e: st.integers(0, 2**23 - 1).map(
                   lambda m: r32((1 + m / 2**23) * 2.0 ** e))),
               st.sampled_from(["", "1", "0000001"])),
+    st.builds(_midpoint_text, st.integers(1, 2**10).map(from_bits), st.sampled_from(["", "1"])),
     st.sampled_from(["1.4E-45", "1.5E-45", "7.1E-46", "2.1019476E-45", "2.1019477E-45",
                      "1E-39", "1.1754943E-38", "3.40282356E38", "0.1", "0.6", "9.81", "0.0061765"]),
 )
@@ -224,7 +234,7 @@ def _fixed_form(statement: str) -> str:
     return "".join(("      " if k == 0 else "     &") + c + "\n" for k, c in enumerate(chunks))
 
 
-@settings(max_examples=5)
+@budget(5)
 @given(texts=st.lists(constant_texts, min_size=1, max_size=200))
 def test_real_constants_convert_like_gfortran(probes, texts):
     """REAL constants in a generated program, compiled by gfortran, against f32(text)."""
@@ -258,7 +268,12 @@ def test_numpy_float32_scalar_arithmetic_stays_single():
 # ------------------------------------------------------------------------------------------
 # input
 
+midpoints = st.builds(_midpoint_text,
+                      st.one_of(st.integers(1, 2**23).map(from_bits),
+                                st.integers(0x3f000000, 0x3f800000).map(from_bits)),
+                      st.sampled_from(["", "1", "00001"]))
 real_texts = st.one_of(
+    midpoints,
     st.floats(width=32, allow_nan=False, allow_infinity=False).map(lambda v: repr(v)),
     st.builds(lambda a, b, e, s: f"{s}{a}.{b}{e}", st.integers(0, 10**9), st.sampled_from(["", "5", "0001", "25"]),
               st.sampled_from(["", "e3", "E-2", "d0", "D+01", "e-40", "e-46", "q2", "+3", "-3"]),
@@ -272,7 +287,7 @@ int_texts = st.one_of(st.integers(-2**31, 2**31 - 1).map(str),
                       st.sampled_from(["9", " 9", "+9", "9,", "2*4", "/", ",", "3 4", "-0"]))
 
 
-@settings(max_examples=60)
+@budget(60)
 @given(rows=st.lists(st.tuples(real_texts, int_texts, st.booleans()), min_size=1, max_size=200))
 def test_list_directed_read_matches_gfortran(probes, rows):
     reals, ints = [], []
