@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from legacy.fortran import FortranError, FortranProgram, NonTermination, f32, idiv, ifix, imod, real
+from legacy.fortran import FortranProgram, NonTermination, f32, idiv, ifix, imod, real
 
 SOURCE = "RIGID1.f"
 #: The arrays' extent: A(50,50), F(50), ...; DIS(25), TE(25), DTE(25), Q(25).

@@ -20,7 +20,9 @@ import sys
 
 from legacy import rigid1
 from legacy.fortran import FortranProgram
-from legacy.rigid1 import OutsideArrays  # noqa: F401  (raised here as there)
+from legacy.rigid1 import OutsideArrays  # noqa: F401  (re-exported: raised here as there)
+
+__all__ = ["OutsideArrays", "SOURCE", "main", "program", "run"]
 
 SOURCE = "RIGID2.f"
 
