@@ -17,4 +17,5 @@ def _lazy(module: str, title: str):
 
 SECTIONS = {
     "appendix_h": _lazy("appendix_h", "Appendix H: PONTOON on the full-scale example, field by field"),
+    "chapter3": _lazy("chapter3", "Chapter 3 programs on the Table 1 pontoons (figures 3.4, 3.5)"),
 }
