@@ -115,7 +115,7 @@ def program(p: ft.FortranProgram) -> None:
     np_ = p.read_integer("*", line=29)
     with np.errstate(all="ignore"):  # Inf/NaN propagate silently, as in the original
         #       EP=2*(D1-D2)/H
-        ep = 2 * (d1 - d2) / h  # (HINGE and RIGID: 2*2*(D1-D2)/H)
+        ep = 2 * (d1 - d2) / h  # QUIRK 13: printed only (HINGE and RIGID: 2*2*(D1-D2)/H)
         #       AA=RO*G*L*B
         aa = ro * g * l * b
         #       BB=RO*G*L*B*T*((T/2)+(L**2)/(12*T)-(D/2))
@@ -151,7 +151,7 @@ def program(p: ft.FortranProgram) -> None:
         #       PRINT*, 'ENTER K FOR ELASTIC-CONNECTION KE='
         p.print("ENTER K FOR ELASTIC-CONNECTION KE=")
         #       READ(*,*) KE
-        ke = p.read_real("*", line=50)
+        ke = p.read_real("*", line=50)  # QUIRK 14: REAL, read after the loads
         #       DO 80 I=1,N / DO 80 J=1,N
         # 80    AH(I,J)=0
         ah[1:n + 1, 1:n + 1] = 0
@@ -211,7 +211,7 @@ def program(p: ft.FortranProgram) -> None:
         p.write(1, *[ag[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
         #       WRITE(1,*)'*****'
         p.write(1, "*****")
-        #       WRITE(1,*)((AT(I,J),J=1,N),I=1,N)
+        #       WRITE(1,*)((AT(I,J),J=1,N),I=1,N)   (QUIRK 12: AT is the condensed matrix by now)
         p.write(1, *[at[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
         #       CALL WR1(EP,AA,BB,ALPHA,BETA,GAMA,PSI,ALPHA1,BETA1,GAMA1,PSI1)
         wr1(p, ep, aa, bb, alpha, beta, gama, psi, alpha1, beta1, gama1, psi1)

@@ -4,7 +4,8 @@ Translated statement by statement from ``legacy/sources/HINGE.f`` (thesis sectio
 equations 3.15-3.33). REAL is IEEE single precision: every REAL operation is one ``numpy.float32``
 operation, in the original's order; INTEGER arithmetic is Python ``int``. Arrays keep the
 original's 1-based indices (one extra slot at index 0, never used). Quirks are numbered as in
-``legacy/quirks/HINGE.md``.
+``legacy/quirks/HINGE.md``; numbers 3-10 (the shared routines and dialogue) mean the same in
+``legacy/quirks/ELASTIC.md`` and ``legacy/quirks/RIGID.md``.
 
 Names are the original's, in lower case:
 
@@ -150,6 +151,7 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
     a[i + 3, i] = psi * a[i, i]
     #       DO 42 J=I+1,I+3
     # 42    F(I)=F(I)-ALPHA*A(J,I)
+    # QUIRK 7: F(I) is changed here, used below and then overwritten (no effect: ALPHA = 0)
     for j in range(i + 1, i + 3 + 1):
         f[i] = f[i] - alpha * a[j, i]
     #       F(I+1)=BETA*F(I)+F(I+1)+ALPHA*BETA*A(I,I)
@@ -203,7 +205,8 @@ def gauss(a: np.ndarray, y: np.ndarray, x: np.ndarray, n: int, rig: np.ndarray, 
 def def_(x: np.ndarray, y, z, n: int, dis, te, dis1, dis2, dte) -> None:
     """SUBROUTINE DEF(X,Y,Z,N,DIS,TE,DIS1,DIS2,DTE) (HINGE.f 148-162); called with Y=L, Z=L1.
 
-    DIS1, DIS2: displacement at the two ends, half of L+L1 from the centre (QUIRK 7).
+    DIS1, DIS2: displacement at the two ends, half of L+L1 from the centre, i.e. at the hinge in
+    mid-gap rather than at the physical ends (QUIRK 12 of HINGE.md).
     """
     #       DO 140 I=1,N/2
     for i in range(1, n // 2 + 1):
@@ -342,7 +345,7 @@ def program(p: ft.FortranProgram) -> None:
         #       DO 76 I=1,N
         # 76    F(I)=F(I)*G
         for i in range(1, n + 1):
-            f[i] = f[i] * g
+            f[i] = f[i] * g  # QUIRK 11: loads in mass units
         #       DO 80 I=1,N / DO 80 J=1,N
         # 80    A(I,J)=0
         a[1:n + 1, 1:n + 1] = 0

@@ -159,6 +159,7 @@ def program(p: ft.FortranProgram) -> None:
             i = i + 2
             if not i <= n - 3:
                 break
+        # QUIRK 2: the rigid constraints, a second COND pass over the condensed matrix
         #       I=2
         i = 2
         # 26    CALL COND(A,F,ALPHA1,BETA1,GAMA1,PSI1,I,N)

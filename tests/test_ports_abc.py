@@ -268,3 +268,32 @@ def test_np_below_1_port_refuses(prog, run_fortran):
     assert orig.returncode == 0  # measured: it ends normally, with empty blocks
     with pytest.raises(ValueError, match="not a positive number"):
         PORTS[prog].run(table1()["T1PARAM"], table1()["T1LOAD"], 0)
+
+
+def _dis(fort1: str) -> list[str]:
+    """The printed DIS(I) of a fort.1 (first column of the DIS(I),TE(I) block)."""
+    return fort1.split(" *****DIS(I),TE(I)*****\n")[1].split(" *****")[0].split()[0::2]
+
+
+def test_elastic_quirk1_effect_of_accumulating_the_springs(fortran_exes, run_fortran, tmp_path):
+    """legacy/quirks/ELASTIC.md QUIRK 1: the same source with the two diagonal spring terms
+    accumulated (AG(2*I,2*I)=AG(2*I,2*I)+CE*KE, ...) moves DIS(5) at KE = 100 from 0.046785 m
+    to 0.041178 m; both numbers are those of compiled sources."""
+    import subprocess
+    src = (ROOT / "legacy" / "sources" / "ELASTIC.f").read_text()
+    fixed = (src.replace("      AG(2*I,2*I)=CE*KE\n", "      AG(2*I,2*I)=AG(2*I,2*I)+CE*KE\n")
+                .replace("      AG(2*I+2,2*I+2)=CE*KE\n", "      AG(2*I+2,2*I+2)=AG(2*I+2,2*I+2)+CE*KE\n"))
+    assert fixed.count("+CE*KE") == 2
+    (tmp_path / "ELASTICX.f").write_text(fixed)
+    exe = tmp_path / "elasticx"
+    subprocess.run([oracle.tool_path("gfortran"), *oracle.GFORTRAN_FLAGS, "-o", str(exe),
+                    str(tmp_path / "ELASTICX.f")], check=True, capture_output=True)
+    stdin = dialogue("ELASTIC", "T1PARAM", 9, "T1LOAD", "100")
+    as_printed = run_fortran("ELASTIC", table1(), stdin).text("fort.1")
+    accumulated = oracle.run_fortran(exe, table1(), stdin).text("fort.1")
+    assert _dis(as_printed)[4] == "0.46785E-01"
+    assert _dis(accumulated)[4] == "0.41178E-01"
+    # KE = 0: no springs, ELASTIC's solution is HINGE's
+    stdin0 = dialogue("ELASTIC", "T1PARAM", 9, "T1LOAD", "0")
+    hinge_x = run_fortran("HINGE", table1(), dialogue("HINGE", "T1PARAM", 9, "T1LOAD")).text("fort.1")
+    assert _dis(run_fortran("ELASTIC", table1(), stdin0).text("fort.1")) == _dis(hinge_x)
