@@ -399,15 +399,9 @@ def f_edit(x: np.float32 | float, w: int, d: int) -> str:
     if not math.isfinite(v):
         return _nonfinite(v, w)
     neg = math.copysign(1.0, v) < 0
-    text = f"{abs(v):.{d}f}"
-    if text.startswith("0") and len(text) > 1:
-        ip, fp = text.split(".") if "." in text else (text, "")
-        if d == 0:
-            text = "0."
-        else:
-            text = "0." + fp
-    elif d == 0:
-        text = text + "."
+    text = "%.*f" % (d, abs(v))     # correctly rounded, ties to even
+    if d == 0:
+        text += "."
     sign = "-" if neg else ""
     out = sign + text
     if len(out) > w and text.startswith("0."):
