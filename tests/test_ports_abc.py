@@ -115,18 +115,24 @@ def test_python_m_legacy_hinge_runs_like_the_original(run_fortran, tmp_path):
 # ---------------------------------------------------------------------------------------------
 # generated inputs
 
-@st.composite
-def real_text(draw, lo: float, hi: float) -> str:
-    """A REAL as a person would type it in a list-directed input file."""
-    x = draw(st.floats(lo, hi, allow_nan=False, allow_infinity=False))
-    sig = draw(st.integers(1, 8))
-    style = draw(st.sampled_from(["g", "f", "E", "D"]))
+def type_real(x: float, style: str, sig: int) -> str:
+    """x as a person would type it in a list-directed input file: 'g', 'f', 'E' or 'D' style."""
     if style == "g":
         return f"{x:.{sig}g}"
     if style == "f":
         return f"{x:.{sig}f}"
     text = f"{x:.{sig - 1}E}"
     return text.replace("E", "D") if style == "D" else text
+
+
+STYLES = st.sampled_from(["g", "f", "E", "D"])
+
+
+@st.composite
+def real_text(draw, lo: float, hi: float) -> str:
+    """A REAL in [lo, hi], typed in one of the styles of :func:`type_real`."""
+    x = draw(st.floats(lo, hi, allow_nan=False, allow_infinity=False))
+    return type_real(x, draw(STYLES), draw(st.integers(1, 8)))
 
 
 @st.composite
@@ -157,8 +163,10 @@ def load_file(draw, n: int) -> str:
         for i in draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=4)):
             sign = draw(st.sampled_from(["", "-"]))
             f[i] = sign + draw(real_text(0.01, 1000))
-    else:
-        f = [draw(st.sampled_from(["", "-"])) + draw(real_text(0, 500)) for _ in range(n)]
+    else:  # every entry set: one style for the file keeps the example cheap to generate
+        style, sig = draw(STYLES), draw(st.integers(1, 8))
+        xs = draw(st.lists(st.floats(-500, 500, allow_nan=False), min_size=n, max_size=n))
+        f = [type_real(x, style, sig) for x in xs]
     blank = draw(st.sampled_from(["", "", "\n"]))  # blank records are skipped by READ(11,*)
     return blank.join(v + "\n" for v in f)
 
