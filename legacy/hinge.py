@@ -119,22 +119,32 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
         a[i + 3, s] = psi * a[i, s] + a[i + 3, s]
         #   A(I,S)=0
         a[i, s] = 0
-        #   A(S,I+1)=A(I+1,S) ... A(S,I)=A(I,S)
+        #   A(S,I+1)=A(I+1,S)
         a[s, i + 1] = a[i + 1, s]
+        #   A(S,I+2)=A(I+2,S)
         a[s, i + 2] = a[i + 2, s]
+        #   A(S,I+3)=A(I+3,S)
         a[s, i + 3] = a[i + 3, s]
+        #   A(S,I)=A(I,S)
         a[s, i] = a[i, s]
     # 40    CONTINUE
     #       DO 41 S=I+4,N,1
     for s in range(i + 4, n + 1):
-        #   (the same eight statements as DO 40)
+        #   A(I+1,S)=BETA*A(I,S)+A(I+1,S)
         a[i + 1, s] = beta * a[i, s] + a[i + 1, s]
+        #   A(I+2,S)=GAMA*A(I,S)+A(I+2,S)
         a[i + 2, s] = gama * a[i, s] + a[i + 2, s]
+        #   A(I+3,S)=PSI*A(I,S)+A(I+3,S)
         a[i + 3, s] = psi * a[i, s] + a[i + 3, s]
+        #   A(I,S)=0
         a[i, s] = 0
+        #   A(S,I+1)=A(I+1,S)
         a[s, i + 1] = a[i + 1, s]
+        #   A(S,I+2)=A(I+2,S)
         a[s, i + 2] = a[i + 2, s]
+        #   A(S,I+3)=A(I+3,S)
         a[s, i + 3] = a[i + 3, s]
+        #   A(S,I)=A(I,S)
         a[s, i] = a[i, s]
     # 41    CONTINUE
     #       A(I,I+1)=BETA*A(I,I)
