@@ -6,8 +6,9 @@ is a loop over BASIC line numbers (``line = 17`` is ``GOTO 17``), each branch co
 statement it translates. Names as in :mod:`legacy.pontoon`: scalar ``X`` is ``self.x``, array
 ``X()`` is ``self.x_``, ``M$`` is ``self.m_s``.
 
-The keyboard is a script (standard input): ``INKEY$`` takes the next character (a newline is
-Enter, CHR$(13)); ``INPUT`` takes the next line. A script that runs out raises
+The keyboard is a script (standard input): ``INKEY$`` takes the next character (CR, LF or CR LF
+is Enter, CHR$(13)); ``INPUT`` takes the next line. pcbasic (``--interface=none``, piped stdin)
+needs CR as Enter, so :func:`answers_for` ends each answer with CR and drives both. A script that runs out raises
 :class:`DialogueEnded` instead of waiting forever at ``9 IF INKEY$ = "" THEN 9``.
 
 A dialogue for Appendix H's input (symmetric structure, N = 9...), one answer per line::
@@ -524,9 +525,9 @@ def answers_for(m0: int, n: int, e: str, i: str | list[str], k: str | list[str],
     if m is not None:
         out += ["3", *m]
     out += ["4", ""]                 # leave the loading menu; no correction (<CR>)
-    # line 9 takes one character (the first newline); line 28 another newline
-    text = "\n".join(out) + "\n"
-    return text
+    # Enter is CR: pcbasic's keyboard (--interface=none, piped stdin) takes CR, not LF, as Enter;
+    # line 9 takes one key (the first CR), line 28 another
+    return "\r".join(out) + "\r"
 
 
 def run(answers: str, arithmetic: str = "x87") -> tuple[str, str]:
