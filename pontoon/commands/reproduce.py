@@ -48,8 +48,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"[{n}/{len(wanted)}] {title} ...", flush=True)
         section = build()
         sections.append(section)
-        brief = ", ".join(f"{k}={v}" for k, v in section.summary.items()
-                          if isinstance(v, (int, float, str)) and not isinstance(v, bool))
+        brief = ", ".join([f"{k}={v}" for k, v in section.summary.items()
+                           if isinstance(v, (int, float, str)) and not isinstance(v, bool)][:4])
         print(f"      done in {time.perf_counter() - t0:.1f} s  {brief}", flush=True)
     out = write_report(args.out, TITLE, sections)
     print(f"report written to {out}/report.md and report.html "

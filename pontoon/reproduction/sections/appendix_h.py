@@ -12,26 +12,37 @@ from golden import appendix_h as gh
 from pontoon.reproduction.report import Section, Table
 from pontoon.reproduction.sections.common import have_tool, mismatch_table, optional
 
-CASE = Path(__file__).resolve().parents[3] / "legacy" / "cases" / "appendix_h" / "PONT.DAT"
+CASES = Path(__file__).resolve().parents[3] / "legacy" / "cases" / "appendix_h"
+CASE = CASES / "PONT-exact.DAT"
+#: The PONT.DAT spellings of Appendix H's input (legacy/cases/appendix_h/README.md).
+SPELLINGS = {
+    "PONT-exact.DAT": "values spelled so that every reader gets the exact double (3.2#, .01#)",
+    "PONT-double.DAT": "as PONTINPUT1 writes it when its variables hold the double values",
+    "PONT.DAT": "as PONTINPUT1 under pcbasic writes it (3.2 and .01 read as single precision)",
+}
+ARITHMETIC = {"x87": "x87 extended intermediates (QuickBASIC on an x87)",
+              "ieee": "plain IEEE double", "mbf": "Microsoft Binary Format double (GW-BASIC)"}
 
 
-def _runs(pont_dat: str) -> list[tuple[str, str, str]]:
+def _runs() -> list[tuple[str, str, str]]:
     """(key, what was run, pont.out text) for every ingredient available here."""
     runs = []
+    port = optional("legacy.pontoon")
+    if port is not None:
+        for name, spelling in SPELLINGS.items():
+            text = (CASES / name).read_text(encoding="latin-1")
+            for arith, what in ARITHMETIC.items():
+                out, _ = port.run(text, masks="appendix-h", arithmetic=arith)
+                key = f"port_{arith}_{Path(name).stem.lower().replace('-', '_')}"
+                runs.append((key, f"legacy.pontoon --masks appendix-h "
+                             f"--arithmetic {arith} ({what}) on {name} ({spelling})", out))
     if have_tool("pcbasic"):
         from legacy import oracle
 
-        out = oracle.run_basic("PONTOON", {"PONT.DAT": pont_dat}).text("PONT.OUT")
-        runs.append(("pcbasic", "transcribed PONTOON.BAS under pcbasic 2.0.8 (GW-BASIC, MBF "
-                                "double), output masks as printed", out))
-    port = optional("legacy.pontoon")
-    if port is not None:
-        out, _ = port.run(pont_dat, masks="appendix-h")
-        runs.append(("legacy_port", "legacy.pontoon --masks appendix-h (x87 extended "
-                                    "arithmetic, single-precision literals)", out))
-        out, _ = port.run(pont_dat, masks="appendix-h", arithmetic="ieee")
-        runs.append(("legacy_port_ieee", "legacy.pontoon --masks appendix-h --arithmetic ieee "
-                                         "(plain IEEE double, for comparison)", out))
+        out = oracle.run_basic("PONTOON", {"PONT.DAT": CASE.read_text(encoding="latin-1")}
+                               ).text("PONT.OUT")
+        runs.append(("pcbasic", f"transcribed PONTOON.BAS under pcbasic 2.0.8 (GW-BASIC, MBF "
+                                f"double), output masks as printed, on {CASE.name}", out))
     return runs
 
 
@@ -47,10 +58,12 @@ def build() -> Section:
         s.text.append(f"The input {CASE} is not in this checkout: nothing was run.")
         return s
     rows = []
-    for key, what, out in _runs(CASE.read_text(encoding="latin-1")):
+    for key, what, out in _runs():
         cmp = gh.compare(golden, gh.parse_report(out))
         rows.append([key, what, cmp.matched, cmp.total, cmp.consistent])
         s.summary[f"{key}_matched"] = cmp.matched
+        if key == "port_x87_pont_exact":
+            s.summary["legacy_port_matched"] = cmp.matched
         if cmp.mismatches:
             s.tables.append(mismatch_table(f"appendix_h_mismatches_{key}",
                                            f"Appendix H fields not reproduced by {key}", cmp))
