@@ -62,8 +62,9 @@ def check_np(np_: int, program: str) -> None:
 
     NP < 1: GAUSS writes X(N) = X(0) or X(-2)... outside X (the original then prints empty
     blocks). NP > 25: the original reads F(51).. past F(50) (over EP), then ``DO 80 ... A(I,J)=0``
-    writes past A(50,50) and zeroes its own loop variable: measured with gfortran 12 -O0, HINGE,
-    ELASTIC and RIGID never terminate for NP = 26 (``tests/test_ports_abc.py``).
+    (ELASTIC: ``DO 82 ... AG(I,J)=0``) writes past the 50x50 matrix and zeroes its own loop
+    variable: measured with gfortran 12 -O0 (and gdb), HINGE, ELASTIC and RIGID never terminate
+    for NP = 26 (``tests/test_ports_abc.py``).
     """
     if np_ < 1:
         raise ValueError(f"NP: {np_} is not a positive number of pontoons: {program} would write "
@@ -71,8 +72,8 @@ def check_np(np_: int, program: str) -> None:
     if np_ > NPMAX:
         raise ft.NonTermination(
             f"NP: {np_} > {NPMAX}: {program} dimensions A(50,50) and F(50) for at most {NPMAX} "
-            f"pontoons; the original would write past A and never terminate (its DO 80 loop "
-            f"clears its own loop variable)")
+            f"pontoons; the original would write past its arrays and never terminate (a loop that "
+            f"zeroes a matrix, DO 80 or DO 82, writes past it and clears its own loop variable)")
 
 
 def read_loads(p: ft.FortranProgram, f: np.ndarray, n: int, line: int) -> None:

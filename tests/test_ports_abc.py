@@ -248,8 +248,9 @@ def _loads(n: int) -> str:
 
 @pytest.mark.parametrize("prog", ["HINGE", "ELASTIC", "RIGID"])
 def test_np_26_original_never_terminates_port_stops(prog, run_fortran, tmp_path):
-    """NP = 26: the original writes past A(50,50) in DO 80 and clears its own loop variable; it
-    runs forever (a normal run takes milliseconds). The port stops with NonTermination."""
+    """NP = 26: the original writes past a 50x50 matrix while zeroing it (DO 80; ELASTIC: DO 82)
+    and clears its own loop variable; it runs forever (a normal run takes milliseconds). The port
+    stops with NonTermination."""
     inputs = {"T1PARAM": table1()["T1PARAM"], "LD": _loads(52)}
     stdin = dialogue(prog, "T1PARAM", 26, "LD")
     with pytest.raises(oracle.OracleTimeout):
