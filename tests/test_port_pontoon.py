@@ -71,6 +71,20 @@ def test_appendix_h_all_300_fields_x87():
     assert "R( 5 )= .9999999999999999 " in out
 
 
+CASES = ROOT / "legacy" / "cases" / "appendix_h"
+
+
+@pytest.mark.parametrize("name, matched", [("PONT-double.DAT", 300), ("PONT-exact.DAT", 300),
+                                           ("PONT.DAT", 260)])
+def test_appendix_h_from_the_recorded_pont_dat_files(name, matched):
+    """legacy/cases/appendix_h: PONT-double.DAT (3.2 and .01 as PONTINPUT1 writes them when it
+    reads doubles, as QuickBASIC does) and PONT-exact.DAT (3.2#, .01#) give all 300 fields under
+    the x87 model; PONT.DAT, written by pcbasic's PONTINPUT1 with 3.2 and .01 read as singles
+    (3.200000047683716, 9.999999776482582D-03), gives 260: its input is not Appendix H's."""
+    text = (CASES / name).read_bytes().decode("latin-1")
+    assert _count(run(text, masks="appendix-h")[0]).matched == matched
+
+
 def test_ieee_double_falls_short_of_appendix_h():
     """Measured: IEEE double intermediates (literals still single) reproduce 294 of 300; the
     16-digit R values and one moment differ in their last digits, and R(5) prints as 1."""

@@ -88,3 +88,38 @@ def test_cli_writes_pont_dat(tmp_path):
                           input=ans, capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "PONT.DAT").read_text().startswith(" 2            ; Structure type")
+
+
+CASES = ROOT / "legacy" / "cases" / "appendix_h"
+
+
+def _case(name: str) -> str:
+    return (CASES / name).read_bytes().decode("latin-1")
+
+
+def test_appendix_h_dialogue_gives_the_recorded_pont_dat_files():
+    """legacy/cases/appendix_h: PONT.DAT and PONT-double.DAT were written by the transcribed
+    PONTINP1.BAS under pcbasic (default, and --double) answering PONTINP1.in / PONTINP1-double.in."""
+    assert run(_case("PONTINP1.in"), arithmetic="mbf")[0] == _case("PONT.DAT")
+    assert run(_case("PONTINP1-double.in"), arithmetic="mbf-double")[0] == _case("PONT-double.DAT")
+    # QuickBASIC reads "3.2" as the double 3.2: the same text as pcbasic --double, without Ctrl-Z
+    assert run(_case("PONTINP1.in"))[0] + "\x1a" == _case("PONT-double.DAT")
+
+
+DIALOGUES = [
+    answers_for(1, 9, "21000000000", "3.2", "12000", ".01", ".01", "12", p=["0"] * 7 + ["12000"]),
+    answers_for(2, 4, "2.1D10", ["1", "2.5", "3"], ["100", "200", "300"], ".02", ".03", "6",
+                p="500", f=["0", "-1000", "0", "0"], m=["0", "0", "250", "0"]),
+    "\r".join(answers_for(3, 3, "1000", "1", "10", ".1", ".1", "5", p="1").split("\r")[:-2]
+              + ["Y", "6", "7.5", "9", ""]) + "\r",
+]
+
+
+@pytest.mark.parametrize("k", range(len(DIALOGUES)))
+def test_mbf_port_matches_pcbasic_live(run_basic, k):
+    """The transcribed PONTINP1.BAS under pcbasic and the port's "mbf" model: the same PONT.DAT
+    bytes and the same screen."""
+    r = run_basic("PONTINP1", {}, stdin=DIALOGUES[k])
+    dat, screen = run(DIALOGUES[k], arithmetic="mbf")
+    assert r.text("PONT.DAT") == dat
+    assert r.stdout == screen
