@@ -5,8 +5,9 @@ appendix G, text lines 4328-4966); the first number of each row is the BASIC lin
 second the line of the thesis text file, the third the statement text with the OCR's markdown/LaTeX
 math markup (``$`` around a statement, ``\\quad``) removed and nothing else changed (so OCR damage such as ``FA(2*I1)`` in line 176
 stays: it is an audit item). Rows cover the main-program lines that set element lengths and the
-symmetry joint (56, 60), subroutine 3's joint-angle formula (173-176) and subroutines 5-22
-(lines 225-487), every statement included, REM and control lines too, so that the guard test can
+symmetry joint (56, 60), the member end forces (71-77), the sums over the load cycles (86-94),
+subroutine 3's joint angle and load factors (173-180, 197) and subroutines 5-22 (lines 225-487),
+every statement included, REM and control lines too, so that the guard test can
 compare this table with the listing.
 """
 from __future__ import annotations
@@ -17,9 +18,28 @@ from symbolic.printed import Printed
 LINES: tuple[tuple[int, int, str], ...] = (
     (56, 4403, 'LL = L: LP = L: IF M0 = 1 THEN LL = L / 2'),
     (60, 4411, 'NEXT I: IF M0 = 1 THEN J(N) = 1: SS = N: L = LL: GOSUB 319: L = LP'),
+    (71, 4424, 'T1(I) = 0: M1(I) = 0: T2(I) = 0: M2(I) = 0'),
+    (72, 4425, 'FOR J = 1 TO 4: IXJ = 2 * I - 2 + J'),
+    (73, 4426, 'T1(I) = T1(I) + KB(1, J) * FA(IXJ)'),
+    (74, 4427, 'M1(I) = M1(I) + KB(2, J) * FA(IXJ)'),
+    (75, 4428, 'T2(I) = T2(I) - KB(3, J) * FA(IXJ)'),
+    (76, 4429, 'M2(I) = M2(I) - KB(4, J) * FA(IXJ)'),
+    (77, 4430, 'NEXT J'),
+    (86, 4440, 'PRINT "R="; R: FOR I = 1 TO N - 1: Y(I) = Y(I) + FA(2 * I - 1) * R(S)'),
+    (87, 4441, 'RT(I) = RT(I) + FA(2 * I) * R(S)'),
+    (88, 4442, 'TL(I) = TL(I) + T1(I) * R(S)'),
+    (89, 4443, 'ML(I) = ML(I) + M1(I) * R(S)'),
+    (90, 4444, 'TR(I) = TR(I) + T2(I) * R(S)'),
+    (91, 4445, 'MR(I) = MR(I) + M2(I) * R(S)'),
+    (92, 4451, 'NEXT I'),
+    (93, 4452, 'Y(N) = Y(N) + FA(2 * N - 1) * R(S)'),
+    (94, 4453, 'RT(N) = RT(N) + FA(2 * N) * R(S)'),
     (173, 4550, 'IF M0 = 1 AND N = 3 THEN L2 = L / 2 ELSE L2 = L'),
     (175, 4552, 'FOR I = 2 TO N - 1: IF I = N - 1 THEN L2 = LL'),
     (176, 4553, 'TT(I)=(FA(2 *I - 1)- FA(2 * I + 1))/L2-(FA(2 * I - 3)-FA(2*I1))/ L'),
+    (177, 4554, 'P1 = (T1 - T(I)) / TT(I)'),
+    (180, 4557, 'P2 = (T2 - T(I)) / TT(I)'),
+    (197, 4575, 'FOR I= 2 TO N - 1: T(I)= T(I) + R(S) * TT(I): IF SSX = I THEN 207'),
     (225, 4607, 'IF I = N - 1 THEN L = LL'),
     (226, 4608, 'F(J1) = F(J1) + P(I) * L / 2'),
     (227, 4609, 'F(J1 + 2) = F(J1 + 2) + P(I) * L / 2 + AF(I + 1)'),
@@ -116,7 +136,7 @@ LINES: tuple[tuple[int, int, str], ...] = (
     (318, 4759, 'RETURN'),
     (319, 4761, 'REM SUBROUTINE NO.14'),
     (320, 4763, 'REM ADDING STIFNESS & FORCE MATRIX OF PINNED-FIXED ELEMENT TO TWO'),
-    (321, 4767, "'   0 \\text{-----} 0 \\text{----} > 0 \\text{-----} 1"),
+    (321, 4767, "'   0 \text{-----} 0 \text{----} > 0 \text{-----} 1"),
     (322, 4769, 'J1 = 2 * SS - 3: I = SS - 1'),
     (323, 4771, 'F(J1) = F(J1) - P(I) * L / (8)'),
     (324, 4773, 'F(J1 + 2) = F(J1 + 2) + P(I) * L / (8)'),

@@ -1,0 +1,58 @@
+"""``pontoon audit``: the errata of the thesis's formulas, derived with sympy (symbolic/).
+
+Prints the errata as a table; ``--json FILE`` and ``--md FILE`` write them in full (each file is
+written whole or not at all: to a temporary file in the same folder, then renamed).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", metavar="FILE", help="write every item and the errata as JSON")
+    parser.add_argument("--md", metavar="FILE", help="write the errata as Markdown")
+    parser.add_argument("--all", action="store_true", help="print every checked item, not only "
+                        "the differences")
+    parser.add_argument("--no-effect", action="store_true", help="do not run the legacy port to "
+                        "measure the effect of the code errata")
+
+
+def _write_whole(path: str, text: str) -> None:
+    target = Path(path)
+    if target.is_dir():
+        raise IsADirectoryError(f"{path}: is a folder, not a file")
+    folder = target.parent if str(target.parent) else Path(".")
+    if not folder.is_dir():
+        raise FileNotFoundError(f"{path}: folder {folder} does not exist")
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def run(args: argparse.Namespace) -> int:
+    from symbolic import audit
+
+    measure = not args.no_effect
+    texts = {}
+    try:
+        if args.json:
+            texts[args.json] = audit.to_json(measure)
+        if args.md:
+            texts[args.md] = audit.to_markdown(measure)
+        for path, text in texts.items():
+            _write_whole(path, text)
+    except OSError as exc:
+        print(f"pontoon audit: {exc}", file=sys.stderr)
+        return 2
+    print(audit.table(measure, show_all=args.all))
+    return 0

@@ -1,0 +1,217 @@
+"""The audit: every printed formula and coefficient beside its exact derivation, classified.
+
+``build()`` returns every :class:`~symbolic.audit_entry.Entry` (PONTOON, the Fortran programs,
+the thesis text of chapters 3 and 4); ``errata()`` the ones that differ. For each code erratum the
+effect is measured with the legacy port (:mod:`symbolic.effect`): PONTOON run as printed and with
+that one literal (both lines of its add/subtract pair) or that one subroutine corrected, on
+Appendix H, on section 4.1.10.1's example and on a continuous beam. ``to_json`` / ``to_markdown``
+render the result; ``pontoon audit`` (``pontoon/commands/audit.py``) prints and writes them.
+"""
+from __future__ import annotations
+
+import json
+from fractions import Fraction
+from functools import lru_cache
+
+from symbolic import effect as E
+from symbolic.audit_entry import Entry
+from symbolic.audit_pontoon import ROUNDED_LITERALS, WRONG_LITERALS, entries as pontoon_entries
+from symbolic.audit_pontoon import side_by_side
+from symbolic.audit_text import chapter3_entries, chapter4_entries, fortran_entries
+
+EXACT_ALL = {**{k: v for k, v in ROUNDED_LITERALS.items()}, **WRONG_LITERALS}
+
+
+def correction_for(key: str) -> E.Correction:
+    """The correction that removes one erratum: a literal (``'.01524'``) or a patch name."""
+    if key in WRONG_LITERALS:
+        return E.Correction({key: WRONG_LITERALS[key]}, label=f"{key} -> {WRONG_LITERALS[key]}")
+    if key in ROUNDED_LITERALS:
+        return E.Correction({key: ROUNDED_LITERALS[key]}, label=f"{key} -> {ROUNDED_LITERALS[key]}")
+    if key == "exact_solve":
+        return E.Correction(exact_solve=True, label="exact solve, y'_N = 0 at the axis")
+    if key == "beam_end_fef":
+        return E.Correction(beam_end_fef=True, label="subroutines 11/12 for the end members")
+    if key == "all":
+        return E.Correction(dict(EXACT_ALL), beam_end_fef=True, label="every coefficient exact, "
+                            "subroutines 11/12 for the continuous beam's end members")
+    raise KeyError(key)
+
+
+@lru_cache(maxsize=None)
+def measured_effect(key: str) -> dict:
+    """The measured effect of one correction (cached; needs legacy.pontoon)."""
+    corr = correction_for(key)
+    out = {"correction": corr.label}
+    out.update(E.measure(corr))
+    return out
+
+
+SHORT = {"appendix_h": "Appendix H", "section_4_1_10_1_EI2": "4.1.10.1 (EI=2)",
+         "beam_M0_3": "beam M0=3"}
+
+
+def _changed(h: dict) -> bool:
+    return (not h["same_event_sequence"]) or any((v or 0) > 0 for v in h["max_rel_change"].values())
+
+
+def summary(effect: dict) -> str:
+    """One line for the table: each case where the correction changes anything."""
+    if "appendix_h" not in effect:
+        return effect.get("status", "not yet measured")
+    parts = []
+    for key, h in effect.items():
+        if key not in SHORT or not _changed(h):
+            continue
+        r0, r1 = h["load_factors"]["printed"], h["load_factors"]["corrected"]
+        eq0, eq1 = h["equilibrium"]["printed"], h["equilibrium"]["corrected"]
+        bits = [f"R(1) {r0[0]:.4f}->{r1[0]:.4f}" if r0 and r1 else "",
+                "same events" if h["same_event_sequence"] else
+                f"events differ ({len(r0)}->{len(r1)} cycles)",
+                f"max dY/Y {h['max_rel_change']['y']:.2g}",
+                f"axis/end shear {eq0['shear_at_last_joint']:.4g}->{eq1['shear_at_last_joint']:.4g}",
+                f"moment jump {eq0['max_moment_jump']:.4g}->{eq1['max_moment_jump']:.4g}"]
+        f = h.get("appendix_h_fields")
+        if f:
+            bits.append(f"fields {f['printed_coefficients']['matched']}->{f['corrected']['matched']}/300")
+        parts.append(f"{SHORT[key]}: " + ", ".join(b for b in bits if b))
+    return "; ".join(parts) if parts else "no change in any case measured"
+
+
+def _golden_statement(effect: dict) -> str:
+    h = effect.get("appendix_h", {})
+    f = h.get("appendix_h_fields")
+    if not f:
+        return ""
+    a, b = f["printed_coefficients"]["matched"], f["corrected"]["matched"]
+    if b < a:
+        return (f" Appendix H itself contains it: the port as printed reproduces {a} of the 300 "
+                f"printed fields (IEEE double; 300 with the x87 model), corrected only {b}.")
+    return " Appendix H does not show it (no printed field changes)."
+
+
+def _attach(e: Entry, measure: bool) -> Entry:
+    if e.cls != "code" and not (e.cls == "undecidable" and e.literals == ("exact_solve",)):
+        return e
+    keys = [k for k in e.literals if k in WRONG_LITERALS or k in ROUNDED_LITERALS
+            or k in ("exact_solve", "beam_end_fef")]
+    if not keys:
+        return e
+    if not measure or not E.available():
+        e.effect = "not yet measured" + ("" if measure else " (effect measurement switched off)")
+        return e
+    eff = measured_effect(keys[0])
+    e.effect = eff
+    e.evidence = e.evidence + _golden_statement(eff)
+    if keys[0] in WRONG_LITERALS:
+        e.evidence += (" Not an OCR artefact: the same wrong value stands in both lines of the "
+                       "add/subtract pair, and the port with it reproduces Appendix H.")
+    return e
+
+
+@lru_cache(maxsize=None)
+def build(measure_effects: bool = True) -> tuple[Entry, ...]:
+    """Every audited item, effects attached to the code errata when ``measure_effects``."""
+    items = [*pontoon_entries(), *fortran_entries(), *chapter4_entries(), *chapter3_entries()]
+    import copy
+    return tuple(_attach(copy.copy(e), measure_effects) for e in items)
+
+
+def errata(measure_effects: bool = True) -> list[Entry]:
+    """The items that differ from the derivation."""
+    return [e for e in build(measure_effects) if e.status == "differs"]
+
+
+def counts(items) -> dict:
+    out = {"checked": len(items), "agrees": sum(e.status == "agrees" for e in items)}
+    for c in ("text", "code", "ocr", "undecidable"):
+        out[c] = sum(e.cls == c for e in items)
+    return out
+
+
+def to_json(measure_effects: bool = True) -> str:
+    items = build(measure_effects)
+    doc = {
+        "title": "Errata of 'Articulations in floating arrays': printed forms against the exact "
+                 "derivation (symbolic/, sympy)",
+        "classes": {"text": "typo in the thesis text only; the programs are right",
+                    "code": "error in a program that changes its results",
+                    "ocr": "artefact of the OCR text", "undecidable": "the text does not decide"},
+        "counts": counts(items),
+        "whole_effect": measured_effect("all") if (measure_effects and E.available()) else
+        "not yet measured",
+        "errata": [e.to_json() for e in items if e.status == "differs"],
+        "checked": [e.to_json() for e in items],
+        "side_by_side": side_by_side(),
+    }
+    return json.dumps(doc, indent=1, default=float)
+
+
+def _md_cell(s: object) -> str:
+    return str(s).replace("|", "\\|").replace("\n", " ")
+
+
+def to_markdown(measure_effects: bool = True) -> str:
+    items = build(measure_effects)
+    c = counts(items)
+    lines = ["# Errata of the thesis and its programs", "",
+             "Generated by `pontoon audit --md docs/errata.md` from `symbolic/` (do not edit by "
+             "hand). Each printed formula or coefficient the programs use is compared with its exact "
+             "sympy derivation; the JSON (`pontoon audit --json FILE`) has every item with its "
+             "evidence and the measured effects in full.", "",
+             f"Checked {c['checked']} items: {c['agrees']} agree; differences: {c['code']} code, "
+             f"{c['text']} text, {c['ocr']} OCR, {c['undecidable']} undecidable.", "",
+             "Classes: **code** an error in a program that changes its results; **text** a typo in "
+             "the thesis text only (the programs are right); **ocr** an OCR artefact; "
+             "**undecidable** the text does not decide.", ""]
+    if measure_effects and E.available():
+        w = measured_effect("all")
+        lines += ["## All corrections together", "", summary(w) + ".", ""]
+        for key, title in (("beam_M0_3", "continuous beam"), ("section_4_1_10_1_EI2", "4.1.10.1")):
+            if key in w:
+                eq = w[key]["equilibrium"]
+                lines.append(f"- {w[key]['case']}: load factors {w[key]['load_factors']['printed']}"
+                             f" -> {w[key]['load_factors']['corrected']}; largest shear jump "
+                             f"{eq['printed']['max_shear_jump']:.4g} -> "
+                             f"{eq['corrected']['max_shear_jump']:.4g}, moment jump "
+                             f"{eq['printed']['max_moment_jump']:.4g} -> "
+                             f"{eq['corrected']['max_moment_jump']:.4g}")
+        lines.append("")
+    lines += ["## Errata", "", "| id | location | printed | derived | class | kind | evidence | effect |",
+              "|---|---|---|---|---|---|---|---|"]
+    for e in items:
+        if e.status != "differs":
+            continue
+        eff = summary(e.effect) if isinstance(e.effect, dict) else (e.effect or "")
+        lines.append("| " + " | ".join(_md_cell(x) for x in (e.id, e.location, e.printed, e.derived,
+                                                             e.cls, e.kind, e.evidence, eff)) + " |")
+    lines += ["", "## PONTOON's decimal coefficients beside the fractions they stand for", "",
+              "| line | entry | printed | exact | exact decimal | verdict |", "|---|---|---|---|---|---|"]
+    for r in side_by_side():
+        lines.append(f"| {r['line']} | {r['target']} | {r['printed']} | {r['exact']} | "
+                     f"{r['exact_decimal']} | {r['verdict']} |")
+    lines += ["", "## Items that agree", "", "| id | location | item |", "|---|---|---|"]
+    for e in items:
+        if e.status == "agrees":
+            lines.append(f"| {_md_cell(e.id)} | {_md_cell(e.location)} | {_md_cell(e.item)} |")
+    return "\n".join(lines) + "\n"
+
+
+def table(measure_effects: bool = True, show_all: bool = False) -> str:
+    """The errata (or every item) as a plain-text table for the terminal."""
+    rows = [e for e in build(measure_effects) if show_all or e.status == "differs"]
+    head = f"{'id':<34} {'class':<11} {'kind':<18} printed -> derived"
+    out = [head, "-" * len(head)]
+    for e in rows:
+        out.append(f"{e.id:<34} {(e.cls or 'agrees'):<11} {e.kind[:18]:<18} "
+                   f"{e.printed[:60]} -> {e.derived[:60]}")
+        if isinstance(e.effect, dict):
+            out.append(f"{'':<34} effect: {summary(e.effect)}")
+    c = counts(build(measure_effects))
+    out.append(f"{c['checked']} checked, {c['agrees']} agree, {c['code']} code, {c['text']} text, "
+               f"{c['ocr']} ocr, {c['undecidable']} undecidable")
+    return "\n".join(out)
+
+
+__all__ = ["build", "errata", "to_json", "to_markdown", "table", "measured_effect", "correction_for",
+           "Fraction"]

@@ -1,0 +1,143 @@
+"""The audit (symbolic/audit*.py): PONTOON's coefficients against the derivation, the chapter 3
+algebra, the output files, and the measured effect of the code errata on the legacy port."""
+from __future__ import annotations
+
+import json
+import random
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from symbolic import audit, constraints as C, hydrostatics as H
+from symbolic.elements import Ends, element_matrices
+from symbolic.pontoon_code import TRANSITIONS, increment
+
+WRONG_LINES = {329, 435, 377, 416, 382, 421}
+
+
+@pytest.fixture(scope="module")
+def items():
+    return audit.build(measure_effects=False)
+
+
+def test_every_pontoon_decimal_is_a_rounded_fraction_except_three_add_subtract_pairs(items):
+    pont = [e for e in items if e.program == "PONTOON" and e.cls == "code"]
+    wrong = {e.line for e in pont if e.kind == "wrong coefficient"}
+    rounded = {e.line for e in pont if e.kind == "rounded decimal"}
+    assert wrong == WRONG_LINES
+    assert len(rounded) == 26
+    # the exact fractions of the rounded ones, checked against the element matrices themselves
+    S = {e: element_matrices(e)(1.0, 0.0, 1.0)[0] for e in Ends}
+    assert abs(S[Ends.PINNED_BUILTIN][0, 0] - S[Ends.PINNED_PINNED][0, 0] + 0.0976) < 5e-5
+    assert abs(S[Ends.BUILTIN_PINNED][0, 0] - S[Ends.PINNED_PINNED][0, 0] - 0.1524) < 5e-5
+    assert abs(S[Ends.PINNED_BUILTIN][2, 2] - S[Ends.PINNED_PINNED][2, 2] - 0.01524) > 0.1
+
+
+def test_member_matrices_and_fixed_end_terms_of_subroutines_6_to_13_are_exact(items):
+    for e in items:
+        if e.program == "PONTOON" and e.line is not None and 237 <= e.line <= 317:
+            assert e.status == "agrees", e.id
+
+
+def test_unlock_subroutines_subtract_exactly_what_the_lock_subroutines_add():
+    for lock, unlock in ((14, 20), (15, 18), (16, 21), (17, 19)):
+        assert TRANSITIONS[lock] == TRANSITIONS[unlock][::-1]
+        k1, f1, _ = increment(lock)
+        k2, f2, _ = increment(unlock)
+        assert (k1 + k2).applyfunc(sp.expand) == sp.zeros(4, 4)
+        assert (f1 + f2).applyfunc(sp.expand) == sp.zeros(4, 1)
+
+
+def test_printed_lock_paths_to_built_in_built_in_disagree_by_the_wrong_coefficients():
+    """Through 0-----1 (subroutines 14, 17) or 1-----0 (16, 15): the (y_j, y_j) entry differs by
+    the K*L coefficients .01524 - .1143 against -.0976 + .1357; derived both give 4/105."""
+    via_pb = increment(14)[0] + increment(17)[0]
+    via_bp = increment(16)[0] + increment(15)[0]
+    K, L = sp.Symbol("K", positive=True), sp.Symbol("L", positive=True)
+    R = sp.Rational
+    assert sp.expand(via_pb[2, 2] - via_bp[2, 2]) == \
+        (R("0.01524") - R("0.1143") - (-R("0.0976") + R("0.1357"))) * K * L
+    assert abs(float(-R("0.0976") + R("0.1357")) - 4 / 105) < 1e-4
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_constraint_insertion_gives_the_solution_of_plain_elimination(seed):
+    rnd = random.Random(seed)
+    n, i = 5, 1
+    M = sp.Matrix(n, n, lambda r, c: sp.Rational(rnd.randint(-5, 5), rnd.randint(1, 3)))
+    Kx = M.T * M + sp.eye(n)
+    pv = sp.Matrix([sp.Rational(rnd.randint(-9, 9)) for _ in range(n)])
+    a, b, g, s = (sp.Rational(rnd.randint(-7, 7), rnd.randint(1, 3)) for _ in range(4))
+    A, rhs = C.thesis_insert(Kx, pv, i, a, b, g, s)
+    x = A.LUsolve(rhs)
+    Kc, pc, T, t0 = C.eliminate(Kx, pv, i, a, b, g, s)
+    assert x == T * Kc.LUsolve(pc) + t0
+    # and it is the constrained minimum: the constraint holds, the Lagrange conditions hold
+    assert x[i] == a + b * x[i + 1] + g * x[i + 2] + s * x[i + 3]
+    r = Kx * x - pv
+    lam = -r[i]
+    grad_c = sp.zeros(n, 1)
+    grad_c[i], grad_c[i + 1], grad_c[i + 2], grad_c[i + 3] = 1, -b, -g, -s
+    assert r + lam * grad_c == sp.zeros(n, 1)
+
+
+def test_fortran_cond_is_the_thesis_procedure_for_alpha_zero():
+    Kx = sp.Matrix(5, 5, lambda r, c: sp.Symbol(f"k{min(r, c)}{max(r, c)}"))
+    pv = sp.Matrix(5, 1, lambda r, c: sp.Symbol(f"p{r}"))
+    be, ga, ps = sp.symbols("be ga ps")
+    A1, b1 = C.thesis_insert(Kx, pv, 1, 0, be, ga, ps)
+    A2, b2 = C.fortran_cond(Kx, pv, 1, 0, be, ga, ps)
+    assert (A1 - A2).applyfunc(sp.expand) == sp.zeros(5, 5)
+    assert (b1 - b2).applyfunc(sp.expand) == sp.zeros(5, 1)
+
+
+def test_modified_matrix_3_33_for_three_pontoons_as_printed():
+    A, _ = C.modified_matrix("3.33")
+    Ah, Bh = sp.Symbol("A"), sp.Symbol("B")
+    be, ga, ps = C.BETA, C.GAMMA, C.PSI
+    printed = sp.Matrix([[-Ah, be*Ah, 0, ga*be*Ah + ps*Ah, ga**2*Ah, ga*ps*Ah],
+                         [be*Ah, Bh, 0, 0, 0, 0], [0, 0, -Ah, be*Ah, ga*Ah, ps*Ah],
+                         [ga*be*Ah + ps*Ah, 0, be*Ah, Bh, 0, 0], [ga**2*Ah, 0, ga*Ah, 0, Ah, 0],
+                         [ga*ps*Ah, 0, ps*Ah, 0, 0, Bh]])
+    assert (A - printed).applyfunc(sp.expand) == sp.zeros(6, 6)
+
+
+def test_hydrostatic_pitch_stiffness_from_first_principles_is_eq_3_4():
+    gm = H.d / 2 + H.L**2 / (12 * H.d) - H.D / 2          # eq 3.5 as printed
+    assert sp.simplify(H.pitch_stiffness() - H.rho * H.g * H.L * H.b * H.d * gm) == 0
+    # Table 1: 0.6 x 0.28 x 0.2 m, draft 0.03 m, fresh water, kgf units (g = 1)
+    v = {H.rho: 1000, H.g: 1, H.L: sp.Rational(6, 10), H.b: sp.Rational(28, 100),
+         H.D: sp.Rational(2, 10), H.d: sp.Rational(3, 100)}
+    assert H.heave_stiffness().subs(v) == 168                 # kgf/m
+    # by hand: GM_l = 0.015 + 0.36/0.36 - 0.1 = 0.915 m, B = 5.04 kg * 0.915 m = 4.6116 kgf m
+    assert H.pitch_stiffness().subs(v) == sp.Rational("4.6116")
+
+
+def test_every_difference_has_a_class_and_evidence(items):
+    for e in items:
+        d = e.to_json()
+        for key in ("id", "printed", "derived", "class", "evidence", "status"):
+            assert key in d
+        assert ("program" in d) != ("text" in d)
+        if e.status == "differs":
+            assert d["class"] in ("text", "code", "ocr", "undecidable") and e.evidence
+            if d["class"] == "code":
+                assert "effect" in d
+    assert len({e.id for e in items}) == len(items)
+
+
+def test_pontoon_audit_writes_json_and_markdown_whole(tmp_path, capsys):
+    from pontoon.cli import main
+    j, m = tmp_path / "e.json", tmp_path / "e.md"
+    assert main(["audit", "--no-effect", "--json", str(j), "--md", str(m)]) == 0
+    doc = json.loads(j.read_text())
+    assert {e["line"] for e in doc["errata"] if e.get("program") == "PONTOON"
+            and e["kind"] == "wrong coefficient"} == WRONG_LINES
+    assert "| PONTOON:329 |" in m.read_text()
+    assert "PONTOON:329" in capsys.readouterr().out
+    bad = tmp_path / "missing" / "e.json"
+    assert main(["audit", "--no-effect", "--json", str(bad)]) == 2
+    assert not bad.exists() and not bad.parent.exists()
+    assert [p.name for p in tmp_path.iterdir()] and not any(p.name.endswith(".tmp")
+                                                            for p in tmp_path.iterdir())
