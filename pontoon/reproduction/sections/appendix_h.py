@@ -6,6 +6,7 @@ and compared with the 300 golden fields by :func:`golden.appendix_h.compare` (ev
 """
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 from golden import appendix_h as gh
@@ -32,6 +33,8 @@ def _runs() -> list[tuple[str, str, str]]:
         for name, spelling in SPELLINGS.items():
             text = (CASES / name).read_text(encoding="latin-1")
             for arith, what in ARITHMETIC.items():
+                if arith == "mbf" and importlib.util.find_spec("pcbasic") is None:
+                    continue  # legacy/mbf.py takes MBF arithmetic from pcbasic's own modules
                 out, _ = port.run(text, masks="appendix-h", arithmetic=arith)
                 key = f"port_{arith}_{Path(name).stem.lower().replace('-', '_')}"
                 runs.append((key, f"legacy.pontoon --masks appendix-h "

@@ -1,0 +1,54 @@
+"""``pontoon reproduce`` writes the whole report: counts in summary.json, readable PNG figures."""
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from pontoon.cli import main
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro") / "report"
+    assert main(["reproduce", "--out", str(out)]) == 0
+    return out
+
+
+def test_reproduce_writes_markdown_html_summary_tables_and_figures(report):
+    for name in ("report.md", "report.html", "summary.json"):
+        assert (report / name).stat().st_size > 0
+    assert list((report / "tables").glob("*.csv"))
+    assert list((report / "figures").glob("*.png"))
+
+
+def test_summary_counts_appendix_h_fields_matched_by_the_legacy_port(report):
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["appendix_h"]["golden_fields"] == 300
+    assert summary["appendix_h"]["legacy_port_matched"] == 300
+
+
+def test_every_figure_is_a_readable_png_linked_from_the_report(report):
+    from PIL import Image
+
+    md = (report / "report.md").read_text()
+    linked = set(re.findall(r"\(figures/([^)]+\.png)\)", md))
+    files = {p.name for p in (report / "figures").glob("*.png")}
+    assert linked == files
+    for name in files:
+        with Image.open(report / "figures" / name) as im:
+            im.verify()
+            assert im.format == "PNG"
+        with Image.open(report / "figures" / name) as im:
+            assert im.size[0] > 300 and im.size[1] > 200
+
+
+def test_html_page_embeds_every_figure(report):
+    html = (report / "report.html").read_text()
+    assert html.count("data:image/png;base64,") == len(list((report / "figures").glob("*.png")))
+
+
+def test_unknown_section_is_refused_with_the_choices(capsys):
+    assert main(["reproduce", "--only", "nope"]) == 2
+    assert "'nope' is not a section" in capsys.readouterr().err
