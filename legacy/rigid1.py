@@ -299,7 +299,7 @@ def _mat() -> np.ndarray:
 
 
 def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
-    # L5-12: the declarations.  QUIRK 5: the arrays are static and start as zeros; the program
+    # L5-12: the declarations.  QUIRK 5: the arrays start as zeros (fresh stack pages in the original); the program
     # reads F, U, U1, DF, F2, F3 at indices it never set and relies on that.
     a, rig, e, e1, k, k1 = _mat(), _mat(), _mat(), _mat(), _mat(), _mat()
     f, x, f1, u2, v, u, f2, u1, f3, df, ft = (_vec() for _ in range(11))
