@@ -28,6 +28,8 @@ def correction_for(key: str) -> E.Correction:
         return E.Correction({key: WRONG_LITERALS[key]}, label=f"{key} -> {WRONG_LITERALS[key]}")
     if key in ROUNDED_LITERALS:
         return E.Correction({key: ROUNDED_LITERALS[key]}, label=f"{key} -> {ROUNDED_LITERALS[key]}")
+    if key == "wrong":
+        return E.Correction(dict(WRONG_LITERALS), label="the three wrong decimals corrected")
     if key == "exact_solve":
         return E.Correction(exact_solve=True, label="exact solve, y'_N = 0 at the axis")
     if key == "beam_end_fef":
@@ -102,7 +104,7 @@ def _attach(e: Entry, measure: bool) -> Entry:
         return e
     eff = measured_effect(keys[0])
     e.effect = eff
-    e.evidence = e.evidence + _golden_statement(eff)
+    e.evidence = e.evidence.rstrip(".") + "." + _golden_statement(eff)
     if keys[0] in WRONG_LITERALS:
         e.evidence += (" Not an OCR artefact: the same wrong value stands in both lines of the "
                        "add/subtract pair, and the port with it reproduces Appendix H.")
@@ -165,6 +167,7 @@ def to_markdown(measure_effects: bool = True) -> str:
              "the thesis text only (the programs are right); **ocr** an OCR artefact; "
              "**undecidable** the text does not decide.", ""]
     if measure_effects and E.available():
+        lines += _findings()
         w = measured_effect("all")
         lines += ["## All corrections together", "", summary(w) + ".", ""]
         for key, title in (("beam_M0_3", "continuous beam"), ("section_4_1_10_1_EI2", "4.1.10.1")):
@@ -195,6 +198,60 @@ def to_markdown(measure_effects: bool = True) -> str:
         if e.status == "agrees":
             lines.append(f"| {_md_cell(e.id)} | {_md_cell(e.location)} | {_md_cell(e.item)} |")
     return "\n".join(lines) + "\n"
+
+
+def _findings() -> list[str]:
+    """The main findings in prose, with the measured numbers."""
+    w = {k: measured_effect(k)["appendix_h"] for k in (".01524", ".081", ".03333", "wrong")}
+    allc = measured_effect("all")
+    h = allc["appendix_h"]
+    fef = measured_effect("beam_end_fef")["beam_M0_3"]
+    beam_y = E.run(E.beam_dat(), correction_for("all")).y
+    settle = float(max(abs(beam_y - 1.0)))          # p/K = 12000/12000 = 1
+    eq = h["equilibrium"]
+    return [
+        "## Findings", "",
+        "- PONTOON's element matrices (subroutines 6-9), fixed-end terms (10-13), first assembly (5) "
+        "and continuous-beam assembly (22, lines 458-471) are exact: every fraction equals the "
+        "derivation.",
+        "- The lock/unlock differences (subroutines 14-21) carry 4-digit decimals for the "
+        "foundation terms. 26 of them are the derived fractions rounded correctly; three are wrong, "
+        "each in both lines of its add/subtract pair: `.01524` for 16/105 = 0.15238 (lines 329, "
+        "435), `.081` for -1/120 = -0.00833 (lines 377, 416) and `.03333` for -1/30 (lines 382, "
+        "421, sign). The unlock subroutines subtract exactly what the lock subroutines add, so the "
+        "errors persist while a member stays in the state, and a built-in-built-in member holds "
+        "different matrices depending on which end locked first.",
+        f"- Appendix H contains all three: the port with the printed coefficients reproduces it "
+        f"(300/300 fields with the x87 model), and correcting `.01524` alone leaves "
+        f"{w['.01524']['appendix_h_fields']['corrected']['matched']}, `.081` "
+        f"{w['.081']['appendix_h_fields']['corrected']['matched']}, `.03333` "
+        f"{w['.03333']['appendix_h_fields']['corrected']['matched']} of the 300 printed fields "
+        f"(IEEE double model: {w['.01524']['appendix_h_fields']['printed_coefficients']['matched']}"
+        f" as printed).",
+        f"- They explain Appendix H's odd features: the shear at the symmetry axis (member 8 at "
+        f"joint 9, -3272.5105 in the last cycle, where symmetry requires 0) is the `.01524` error "
+        f"(corrected: {w['.01524']['equilibrium']['corrected']['shear_at_last_joint']:.3g}); the "
+        f"moment jumps at locked joints with no applied moment (joint 8: 371991.3633 against "
+        f"314784.0261) come from `.081` and `.03333`; the remaining shear jumps (up to "
+        f"{w['wrong']['equilibrium']['corrected']['max_shear_jump']:.0f} after the three "
+        f"corrections) from the rounding of the other decimals. With every coefficient exact the "
+        f"joints balance to {max(eq['corrected']['max_shear_jump'], eq['corrected']['max_moment_jump']):.1g} "
+        f"and the axis shear is {eq['corrected']['shear_at_last_joint']:.1g}; the events keep their "
+        f"order and R(1) moves from {h['load_factors']['printed'][0]:.4f} to "
+        f"{h['load_factors']['corrected'][0]:.4f}.",
+        f"- The continuous-beam mode (M0 = 3) adds `.081`/`.03333` through subroutine 19 and gives "
+        f"its end members the fixed-end terms of a built-in-built-in member (line 486): a free beam "
+        f"under a uniform load p, which must settle uniformly by p/K, does not (end shear "
+        f"{fef['equilibrium']['printed']['shear_at_last_joint']:.0f} at a free end, deflections "
+        f"1.017 ... 0.986 for p/K = 1); with every coefficient exact and subroutines 11/12 for the "
+        f"end members it settles by p/K everywhere (largest |y - p/K| = {settle:.1g}).",
+        "- The thesis text has 29 typos the programs do not share (eqs 3.22, 3.24, 3.26, 3.33, "
+        "3.36, 3.39, 3.41, 3.43, 4.19, 4.20, 4.35, 4.37, 4.50, 4.54 ...), one OCR artefact in "
+        "line 176, and the chapter 3 constraint insertion is exactly plain elimination of the "
+        "constrained dof (computed); COND of the Fortran programs is that procedure for the "
+        "alpha = 0 they use, and the RIGID1/RIGID2 variant is exact for a joint locked at +-EP.",
+        "",
+    ]
 
 
 def table(measure_effects: bool = True, show_all: bool = False) -> str:

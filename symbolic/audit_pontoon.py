@@ -175,6 +175,60 @@ MANUAL: list[dict] = [
          derived="superposition of the cycles' increments (linear within a cycle)", status="agrees",
          evidence="4.1.1: 'the sum of stored internal stress in different loading steps'"),
 ]
+MANUAL += [
+    dict(line=14, item="positive locking rotation", printed="T1 = ABS(VAL(D$))", derived="the "
+         "positive stop +eps (hinged-rigid, eq 3.36-3.37 / 4.1.8)", status="agrees",
+         evidence="sign forced positive whatever is typed"),
+    dict(line=15, item="negative locking rotation", printed="T2 = -ABS(VAL(D$))", derived="the "
+         "negative stop -eps", status="agrees", evidence="sign forced negative"),
+    dict(line=16, item="member length", printed="L = ABS(VAL(D$))", derived="L > 0",
+         status="agrees", evidence="input"),
+    dict(line=57, item="joint loads of joint 1", printed="F(1) = AF(1): F(2) = M(1)",
+         derived="the load vector of eq 4.70 starts with [F_1, M_1]", status="agrees",
+         evidence="eq 4.70; the other joints' loads are added in subroutine 5 (lines 227-228)"),
+    dict(line=456, item="continuous beam: joint loads of joint 1", printed="F(1) = AF(1): F(2) = M(1)",
+         derived="as line 57", status="agrees", evidence="eq 4.70"),
+    dict(line=58, item="bending rigidity", printed="EI(I) = EE * AI(I)", derived="EI = E * I",
+         status="agrees", evidence="4.1.2"),
+    dict(line=457, item="continuous beam: bending rigidity", printed="EI(I) = EE * AI(I)",
+         derived="EI = E * I", status="agrees", evidence="4.1.2"),
+    dict(line=178, item="load factors below 1e-6 are not events", printed="IF P1 <= .000001 OR "
+         "P1 > XJ THEN 180", derived="the smallest positive load factor to reach a stop",
+         status="agrees", kind="tolerance", evidence="a numerical threshold, not a formula: a joint "
+         "already at its stop (P1 ~ 0) or moving away (P1 < 0) is skipped"),
+    dict(line=181, item="load factors below 1e-6 are not events (negative stop)",
+         printed="IF P2 > YJ OR P2 <= .000001 THEN 183", derived="as line 178", status="agrees",
+         kind="tolerance", evidence="as line 178"),
+    dict(line=198, item="joints within a relative 1e-6 (locked) or 1e-5 (hinged) of a stop "
+         "change state in the same cycle", printed="RR = .000001: IF J(I) = 0 THEN RR = .00001",
+         derived="simultaneous events (symmetric joints) at one load factor", status="agrees",
+         kind="tolerance", evidence="a numerical tie rule, not a formula; lines 199-206 apply it"),
+    dict(line=200, item="angle snapped to the negative stop", printed="T(I) = T2",
+         derived="theta = -eps at the event", status="agrees", kind="tolerance", evidence="line 198"),
+    dict(line=204, item="angle snapped to the positive stop", printed="T(I) = T1",
+         derived="theta = +eps at the event", status="agrees", kind="tolerance", evidence="line 198"),
+    dict(line=71, item="member end forces reset for the cycle", printed="T1(I) = 0: M1(I) = 0: "
+         "T2(I) = 0: M2(I) = 0", derived="per-cycle increments start at 0", status="agrees",
+         evidence="lines 73-76 accumulate"),
+    dict(line=479, item="continuous beam: member end forces reset", printed="T1(I) = 0: M1(I) = 0: "
+         "T2(I) = 0: M2(I) = 0", derived="as line 71", status="agrees", evidence="line 71"),
+]
+for _ln in (481, 482, 483, 484):
+    MANUAL.append(dict(line=_ln, item="continuous beam: member end force " +
+                       ("T1 M1 T2 M2".split()[_ln - 481]), printed=f"as line {_ln - 408}",
+                       derived=f"eq 4.81, as line {_ln - 408}", status="agrees",
+                       evidence=f"the same statement as line {_ln - 408}"))
+for _ln, _txt in ((64, "IF I = N - 1 THEN L = LL"), (84, "L = LP"), (225, "IF I = N - 1 THEN L = LL"),
+                  (232, "IF I = N - 1 THEN L = LP"), (369, "IF I = N - 1 THEN L = LL"),
+                  (384, "IF I = N - 1 THEN L = LP"), (408, "IF I = N - 1 THEN L = LL"),
+                  (423, "IF I = N - 1 THEN L = LP")):
+    MANUAL.append(dict(line=_ln, item="member length: LL for member N-1, L for the others",
+                       printed=_txt, derived="the element's own length (LL = L/2 for the last "
+                       "member of a symmetric half structure, line 56)", status="agrees",
+                       kind="length", evidence="subroutines 16 and 21 (element SS) do not switch "
+                       "to LL (legacy QUIRK 7), but they never act on member N-1 of a half "
+                       "structure: joint N is locked there (line 60), so a lock of joint N-1 goes "
+                       "to subroutine 17 and an unlock to 19, which switch"))
 for _ln, _name in ((87, "RT(I) rotations"), (88, "TL(I)"), (89, "ML(I)"), (90, "TR(I)"), (91, "MR(I)"),
                    (93, "Y(N)"), (94, "RT(N)")):
     MANUAL.append(dict(line=_ln, item=f"{_name} summed over the cycles", printed=TEXT.get(_ln, ""),

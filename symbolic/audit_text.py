@@ -366,6 +366,46 @@ def fortran_entries() -> tuple[Entry, ...]:
                              "-ALPHA*K_si in the rows it symmetrises and use -ALPHA*(BETA+GAMA+PSI)*"
                              f"K_ii for -ALPHA*K_ii (equal to exact with alpha != 0: {sym_ok})",
                              kind="algorithm"))
+    for prog in FORTRAN:
+        for name, val, why in (("ALPHA1=", None, "rigid constraint theta_i = alpha1 + theta_ip1"),
+                               ("BETA1=", sp.Integer(0), "rigid constraint: no z_ip1 term"),
+                               ("GAMA1=", sp.Integer(1), "rigid constraint: theta_ip1 coefficient"),
+                               ("PSI1=", sp.Integer(0), "rigid constraint: no fourth term")):
+            s = _statement(prog, name)
+            if s is None:
+                continue
+            rhs = s.split("=", 1)[1].strip()
+            if val is None:
+                ok = rhs in ("0", "EP")
+                d = ("0 (rigid, eq 3.35)" if rhs == "0" else "EP: theta_i - theta_ip1 = EP, the "
+                     "joint locked at its stop" + ("" if prog in ("RIGID1", "RIGID2") else
+                     " (never used: no COND call takes ALPHA1 here)"))
+            else:
+                ok, d = sp.sympify(rhs) == val, sp.sstr(val)
+            out.append(Entry(f"{prog}:MAIN:{name[:-1]}", f"{prog}:MAIN", why, s, d,
+                             "agrees" if ok else "differs", None if ok else "undecidable",
+                             "eq 3.35" if ok else "unexpected value", kind="formula"))
+    for prog in ("RIGID1", "RIGID2"):
+        for name in ("ALPHA1=-EP", "ALPHA1=EP"):
+            s = _statement(prog, name)
+            if s is not None and s.replace(" ", "") == name:
+                out.append(Entry(f"{prog}:MAIN:{name}", f"{prog}:MAIN", "locked joint: constraint "
+                                 "offset by the stop", s, "theta_ip1 - theta_i = +EP when C > 0 "
+                                 "(DTE > 0), -EP otherwise", "agrees",
+                                 evidence="C = EP/DTE has the sign of DTE", kind="formula"))
+        for name in ("C1=", "C2="):
+            s = _statement(prog, name)
+            if s is not None:
+                out.append(Entry(f"{prog}:MAIN:{name[:-1]}", f"{prog}:MAIN", "load multiplier to "
+                                 "reach the stop", s, "EP / (angle per unit load): linear", "agrees",
+                                 evidence="the system is linear in the load", kind="formula"))
+    for prog in FORTRAN:
+        for name, d in (("DIS2(I)=", "z + (L+L1)/2 theta"), ("DTE(I)=", "theta_ip1 - theta_i, the "
+                        "joint angle of eqs 3.36-3.37")):
+            s = _statement(prog, name)
+            if s is not None:
+                out.append(Entry(f"{prog}:DEF:{name[:-4]}", f"{prog}:DEF", "joint kinematics", s, d,
+                                 "agrees", evidence="eq 3.20", kind="formula"))
     s = _statement("ELASTIC", "AG(2*I,2*I)=")
     if s is not None:
         out.append(Entry("ELASTIC:MAIN:AG", "ELASTIC:MAIN", "rotational spring between pontoons",
