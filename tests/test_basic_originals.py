@@ -166,7 +166,7 @@ def test_pontoon_screen_messages_follow_appendix_h_joint_events(basic_runs):
     assert out.startswith(" **BEGINNING THE PROGRAM **")
     cycles = re.findall(r"BEGINNING THE CYCLE\( (\d+) \)", out)
     assert cycles == ["1", "2", "3", "4", "5"]
-    events = re.findall(r"JOINT (\d+) (IS [A-Z ]+)", out)
+    events = [(j, e.strip()) for j, e in re.findall(r"JOINT (\d+) +(IS [A-Z ]+)", out)]
     assert events == [("7", "IS LOCKED IN NEGATIVE ROTATION"), ("8", "IS LOCKED IN POSITIVE ROTATION"),
                       ("7", "IS NEGATIVE OPENED"), ("6", "IS LOCKED IN NEGATIVE ROTATION"),
                       ("5", "IS LOCKED IN NEGATIVE ROTATION")]
@@ -264,4 +264,4 @@ def test_without_double_sqr_r_is_wrong_in_the_fourth_digit(basic_runs):
     run = basic_runs["PONT-exact.DAT no-/D"]
     r = {k: f.text for k, f in _values(run).items() if k[1] == "R"}
     assert r[(1, "R", None, None)].startswith(".10738")
-    assert re.findall(r"JOINT (\d+) IS", run.stdout) == ["7", "8", "7", "6", "5"]
+    assert re.findall(r"JOINT (\d+) +IS", run.stdout) == ["7", "8", "7", "6", "5"]
