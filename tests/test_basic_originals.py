@@ -194,8 +194,8 @@ def _ulp_of_text(text: str) -> Decimal:
 
 
 def test_exact_input_mismatches_are_last_digits_of_mbf_arithmetic(basic_runs):
-    """With the Appendix H masks and exact doubles, all 300 COND./DEFL.Y/ROTN.Z/SHEAR.Y fields
-    match except: the five 16-digit R values, wrong from about their 12th digit (MBF double
+    """With the Appendix H masks and exact doubles, every COND., DEFL.Y, ROTN.Z and SHEAR.Y field
+    matches; the 6 mismatches are the five 16-digit R values, wrong from their 11th-13th digit (MBF double
     arithmetic on an ill-conditioned system; R(5) prints 1 where QuickBASIC's x87 left
     .9999999999999999), and one moment, one unit off in its last printed digit."""
     c = _comparison(basic_runs["PONT-exact.DAT masks-H"])
