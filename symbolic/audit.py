@@ -76,6 +76,13 @@ def summary(effect: dict) -> str:
         f = h.get("appendix_h_fields")
         if f:
             bits.append(f"fields {f['printed_coefficients']['matched']}->{f['corrected']['matched']}/300")
+        big = h.get("appendix_h_numbers_changed", {}).get("largest", {})
+        for kind in ("DEFL.Y", "SHEAR.Y", "MOMENT.Z"):
+            if kind in big:
+                b = big[kind]
+                where = f"j{b['joint']}" + (f" m{b['member']}" if b["member"] else "")
+                bits.append(f"largest {kind} change cycle {b['cycle']} {where}: {b['printed']} -> "
+                            f"{b['corrected']} (thesis line {b['thesis_line']})")
         parts.append(f"{SHORT[key]}: " + ", ".join(b for b in bits if b))
     return "; ".join(parts) if parts else "no change in any case measured"
 

@@ -181,6 +181,20 @@ def chapter3_entries() -> tuple[Entry, ...]:
                GM_t=H.metacentric_height_transverse())
     for pr in chapter3.HYDROSTATICS:
         eid = f"eq{pr.location.split()[1]}:{pr.item.split()[0]}"
+        if pr.item.startswith("one pontoon"):
+            n = 2 if pr.location == "eq 3.2" else 3
+            Kh = H.stiffness_matrix(n)
+            printed = sp.Matrix(sp.sympify(pr.text, locals={"A": H.heave_stiffness(),
+                                                             "B": H.pitch_stiffness(),
+                                                             "C": H.roll_stiffness()}))
+            ok = (Kh - printed).applyfunc(sp.simplify) == sp.zeros(n, n)
+            out.append(Entry(eid.replace(":one", ":hydrostatic_matrix"), pr.location, pr.item, pr.text,
+                             sp.sstr(Kh.tolist()), "agrees" if ok else "differs",
+                             None if ok else "undecidable", "waterplane integrals of a rectangle "
+                             "centred under the centre of gravity: the couplings int x dA, int y dA, "
+                             "int x y dA vanish (the 'symmetry in the y, z plane' of 3.3.1)",
+                             kind="matrix"))
+            continue
         printed = sp.sympify(pr.text, locals=loc)
         d = der[pr.item]
         ok = sp.simplify(printed - d) == 0 and pr.item != "GM (labelled GM_t)"

@@ -220,6 +220,40 @@ def golden_fields_changed(new: RunResult) -> dict:
     return {"matched": c.matched, "total": c.total}
 
 
+def printed_numbers_changed(new: RunResult) -> dict:
+    """Which of Appendix H's printed numbers the corrected run changes, and by how much: the
+    count per kind and, per kind, the field with the largest change (golden text against the
+    corrected run's text, both as printed)."""
+    try:
+        from golden import appendix_h as gh
+    except ImportError:
+        import sys
+        sys.path.insert(0, str(ROOT))
+        from golden import appendix_h as gh
+    gold = {(f.cycle, f.kind, f.joint, f.member): f for f in gh.load() if f.kind in gh.NUMERIC_KINDS}
+    mine = {(f.cycle, f.kind, f.joint, f.member): f for f in gh.parse_report(new.report)
+            if f.kind in gh.NUMERIC_KINDS}
+    count: dict[str, int] = {}
+    largest: dict[str, dict] = {}
+    for key, g in gold.items():
+        m = mine.get(key)
+        if m is None:
+            count[key[1]] = count.get(key[1], 0) + 1
+            continue
+        try:
+            dv = abs(float(m.text.lstrip("%")) - float(g.text.lstrip("%")))
+        except ValueError:
+            continue
+        if gh.field_matches(g, m):
+            continue
+        count[key[1]] = count.get(key[1], 0) + 1
+        if dv > largest.get(key[1], {}).get("abs_change", -1):
+            largest[key[1]] = {"cycle": key[0], "joint": key[2], "member": key[3],
+                               "printed": g.text, "corrected": m.text, "abs_change": dv,
+                               "thesis_line": g.line}
+    return {"changed": count, "largest": largest}
+
+
 CASES = {
     "appendix_h": ("Appendix H (section 4.1.10.2, load on unit 8)", lambda: APPENDIX_H_DAT),
     "section_4_1_10_1_EI2": ("section 4.1.10.1 example, EI = 2 kgf m^2 chosen (not printed)",
@@ -241,5 +275,6 @@ def measure(correction: Correction) -> dict:
         if key == "appendix_h":
             entry["appendix_h_fields"] = {"printed_coefficients": golden_fields_changed(base),
                                           "corrected": golden_fields_changed(new)}
+            entry["appendix_h_numbers_changed"] = printed_numbers_changed(new)
         result[key] = entry
     return result

@@ -46,6 +46,12 @@ class Ends(IntEnum):
         return 6 + 2 * int(self.left_builtin) + int(self.right_builtin)
 
     @property
+    def pontoon_code(self) -> int:
+        """PONTOON's order as a number, 2*left_builtin + right_builtin (PP 0, PB 1, BP 2, BB 3);
+        ``pontoon.elements.Ends`` numbers its members this way."""
+        return 2 * int(self.left_builtin) + int(self.right_builtin)
+
+    @property
     def thesis_section(self) -> str:
         """Section of chapter 4 that derives this element's matrices."""
         return f"4.1.5.{int(self) + 1}"

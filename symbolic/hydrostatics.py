@@ -47,3 +47,19 @@ def metacentric_height_longitudinal() -> sp.Expr:
 def metacentric_height_transverse() -> sp.Expr:
     """GM_t = KB + BM_t - KG."""
     return d / 2 + (L * b**3 / 12) / volume() - D / 2
+
+
+def stiffness_matrix(dofs: int = 2) -> sp.Matrix:
+    """Hydrostatic stiffness of (z, theta) or (z, theta, phi) from the waterplane integrals:
+    K_zz = rho g A_wp, K_z.theta = rho g int x dA, K_theta.theta = rho g (int x^2 dA + V(z_B - z_G)),
+    K_theta.phi = rho g int x y dA, with the waterplane the rectangle |x| <= L/2, |y| <= b/2
+    centred under the centre of gravity (eqs 3.2, 3.39 of section 3.4.1)."""
+    x, y = sp.symbols("x y", real=True)
+
+    def wp(f):
+        return sp.integrate(sp.integrate(f, (x, -L / 2, L / 2)), (y, -b / 2, b / 2))
+
+    arm = volume() * (d / 2 - D / 2)
+    full = sp.Matrix([[wp(1), wp(x), wp(y)], [wp(x), wp(x**2) + arm, wp(x * y)],
+                      [wp(y), wp(x * y), wp(y**2) + arm]]) * rho * g
+    return sp.expand(full[:dofs, :dofs])

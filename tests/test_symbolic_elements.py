@@ -169,3 +169,17 @@ def test_derived_increments_are_path_independent():
     assert sp.simplify(a - b) == sp.zeros(4, 4)
     c = assembly_increment(None, Ends.PINNED_PINNED).stiffness + a
     assert sp.simplify(c - stiffness_matrix(Ends.BUILTIN_BUILTIN)) == sp.zeros(4, 4)
+
+
+def test_single_precision_literals_are_what_gw_basic_stores():
+    """.0976 typed without '#' is a single: 0.0975999981164932..., not 0.0976."""
+    from symbolic.basic_expr import parse_basic
+    exact = parse_basic(".0976 * KK(I) * L")
+    single = parse_basic(".0976 * KK(I) * L", "single")
+    assert exact.coeff(K) == sp.Rational(976, 10000) * L
+    assert float(single.coeff(K) / L) == float(np.float32(0.0976))
+    assert single.coeff(K) != exact.coeff(K)
+    k_exact, _ = assembly_increment(Ends.PINNED_PINNED, Ends.PINNED_BUILTIN, "printed")(1.0, 0.0, 1.0)
+    k_single, _ = assembly_increment(Ends.PINNED_PINNED, Ends.PINNED_BUILTIN, "printed",
+                                     "single")(1.0, 0.0, 1.0)
+    assert k_exact[0, 0] == -0.0976 and k_single[0, 0] == -float(np.float32(0.0976))

@@ -12,6 +12,9 @@ from symbolic.printed import Printed
 _E = Printed
 
 HYDROSTATICS = [
+    _E("eq 3.2", "one pontoon: heave-pitch stiffness matrix", "[[A, 0], [0, B]]"),
+    _E("eq 3.39 (sec 3.4.1)", "one pontoon: heave-pitch-roll stiffness matrix",
+       "[[A, 0, 0], [0, B, 0], [0, 0, C]]"),
     _E("eq 3.3", "A (heave)", "rho*g*L*b"),
     _E("eq 3.4", "B (pitch)", "rho*g*L*b*d*GM_l"),
     _E("eq 3.5", "GM_l", "d/2 + L**2/(12*d) - D/2"),
