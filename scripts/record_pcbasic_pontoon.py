@@ -4,6 +4,7 @@
     python scripts/record_pcbasic_pontoon.py              # all cases (about an hour)
     python scripts/record_pcbasic_pontoon.py --resume     # keep recordings that are still current
     python scripts/record_pcbasic_pontoon.py --only case003,case017
+    python scripts/record_pcbasic_pontoon.py --measure    # the port against the recordings
 
 For every case of ``tests/pontdat_cases.py:fixed_cases()`` it writes
 ``tests/recordings/pcbasic_pontoon/<name>.txt``: a header (source, pcbasic version, PONTOON.BAS
@@ -208,6 +209,29 @@ def run_variant(text: str, variant: str) -> tuple[str, str, float]:
     return out, run.stdout, time.time() - t0
 
 
+def run_info(out: str, screen: str) -> dict:
+    """The manifest's summary of one recorded run."""
+    events = pc.screen_events(screen)
+    return {"outcome": pc.screen_outcome(screen) if "did not finish" not in screen else "timeout",
+            "cycles": out.count("CYCLE LOADS;"), "events": len(events),
+            "unlocks": sum(1 for e in events if "OPENED" in e[2]),
+            "warnings": sorted(set(pc.screen_warnings(screen))),
+            "pont_out_sha256": _sha(out), "screen_sha256": _sha(screen)}
+
+
+def reindex(entries: dict, named: list) -> None:
+    """Recompute every entry's summary from its recording file (no pcbasic run)."""
+    for name, case in named:
+        if name not in entries or not (OUT / f"{name}.txt").exists():
+            continue
+        _, sections = pc.decode_recording((OUT / f"{name}.txt").read_bytes().decode("latin-1"))
+        for variant in pc.variants_for(case):
+            secs = entries[name][variant].get("seconds")
+            entries[name][variant] = run_info(sections[f"{variant}.pont.out"],
+                                              sections[f"{variant}.screen"])
+            entries[name][variant]["seconds"] = secs
+
+
 def record_case(name: str, case: pc.PontDat, blob: str, version: str) -> dict:
     """Run both variants on one case, write its recording file, return its manifest entry."""
     text = case.text()
@@ -222,13 +246,8 @@ def record_case(name: str, case: pc.PontDat, blob: str, version: str) -> dict:
     for variant in pc.variants_for(case):
         what = pc.VARIANTS[variant]
         out, screen, secs = run_variant(text, variant)
-        events = pc.screen_events(screen)
-        info = {"outcome": pc.screen_outcome(screen) if "did not finish" not in screen
-                else "timeout", "cycles": out.count("CYCLE LOADS;"), "events": len(events),
-                "unlocks": sum(1 for e in events if "OPENED" in e[2]),
-                "warnings": sorted(set(pc.screen_warnings(screen))),
-                "pont_out_sha256": _sha(out), "screen_sha256": _sha(screen),
-                "seconds": round(secs, 1)}
+        info = run_info(out, screen)
+        info["seconds"] = round(secs, 1)
         entry[variant] = info
         parts.append(f"# {variant}: {what}; outcome {info['outcome']}, {info['cycles']} cycles, "
                      f"{info['events']} joint events")
@@ -238,6 +257,52 @@ def record_case(name: str, case: pc.PontDat, blob: str, version: str) -> dict:
     return entry
 
 
+def measure() -> int:
+    """Run the port on every recording and print what the test checks, with figures: byte
+    identity of mbf / mbf-double, the x87 deviation from pcbasic /D (as a fraction of EPS_X87),
+    how often x87 differs from pcbasic *without* /D in events or cycles, and run times."""
+    import test_pontoon_port_vs_pcbasic as t
+    from legacy import pontoon
+    manifest = json.loads((OUT / "MANIFEST.json").read_text())
+    named = dict(pc.fixed_cases())
+    tally = {"mbf identical": 0, "mbf-double identical": 0, "x87 agrees with /D": 0,
+             "x87 vs /D compared": 0, "x87 events/cycles differ from pcbasic without /D": 0}
+    worst, times = 0.0, {a: 0.0 for a in ("x87", "mbf", "mbf-double")}
+    for entry in manifest["cases"]:
+        name = entry["name"]
+        case, sections = named[name], t._load(name)
+        runs = {}
+        for arith in ("x87", "mbf", "mbf-double"):
+            if arith == "mbf-double" and "pcbasic-double" not in entry:
+                continue
+            t0 = time.time()
+            runs[arith] = t._port(sections["PONT.DAT"], arith)
+            times[arith] += time.time() - t0
+        tally["mbf identical"] += runs["mbf"][1:] == (sections["pcbasic.pont.out"],
+                                                       sections["pcbasic.screen"]) or (
+            runs["mbf"][0] != "ok" and runs["mbf"][2] == sections["pcbasic.screen"])
+        ev0 = pc.screen_events(sections["pcbasic.screen"])
+        if pc.screen_events(runs["x87"][2]) != ev0 or runs["x87"][1].count("CYCLE LOADS;") \
+                != sections["pcbasic.pont.out"].count("CYCLE LOADS;"):
+            tally["x87 events/cycles differ from pcbasic without /D"] += 1
+        if "mbf-double" in runs:
+            tally["mbf-double identical"] += runs["mbf-double"][2] == sections[
+                "pcbasic-double.screen"] and (runs["mbf-double"][0] != "ok" or runs[
+                    "mbf-double"][1] == sections["pcbasic-double.pont.out"])
+            tally["x87 vs /D compared"] += 1
+            problems = t.x87_problems(sections, entry)
+            tally["x87 agrees with /D"] += not problems
+            for p in problems[:3]:
+                print(f"  {name}: {p}")
+            worst = max(worst, t.x87_deviation(sections["pcbasic-double.pont.out"],
+                                               runs["x87"][1]))
+    print(json.dumps(tally, indent=1))
+    print(f"largest x87 deviation from pcbasic /D beyond the printed digits: {worst:.3g} of "
+          f"the column scale (EPS_X87 = {t.EPS_X87:g})")
+    print("port run time over all cases: " + ", ".join(f"{a} {v:.1f} s" for a, v in times.items()))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--jobs", type=int, default=2, help="pcbasic runs at once (default 2)")
@@ -245,7 +310,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--resume", action="store_true",
                     help="keep recordings whose PONT.DAT and PONTOON.BAS blob are unchanged")
     ap.add_argument("--skip-check", action="store_true", help="skip the fairness check")
+    ap.add_argument("--manifest-only", action="store_true",
+                    help="recompute MANIFEST.json from the recording files, run nothing")
+    ap.add_argument("--measure", action="store_true",
+                    help="run the port against the recordings and print the figures")
     args = ap.parse_args(argv)
+    if args.measure:
+        return measure()
     OUT.mkdir(parents=True, exist_ok=True)
     blob = pc.git_blob_hash(SOURCE.read_bytes())
     version = pcbasic_version()
@@ -253,8 +324,8 @@ def main(argv: list[str] | None = None) -> int:
     manifest_path = OUT / "MANIFEST.json"
     old = json.loads(manifest_path.read_text()) if manifest_path.exists() else {}
     old_cases = {c["name"]: c for c in old.get("cases", [])}
-    fairness = old.get("fairness") if args.skip_check else None
-    if not args.skip_check:
+    fairness = old.get("fairness") if args.skip_check or args.manifest_only else None
+    if not (args.skip_check or args.manifest_only):
         print("fairness check (PONTINPUT1 lines 93-107 write, PONTOON lines 6-22 read) ...",
               flush=True)
         fairness = check_fairness(named)
@@ -272,6 +343,9 @@ def main(argv: list[str] | None = None) -> int:
             entries[name] = prev
         else:
             todo.append((name, case))
+    if args.manifest_only:
+        entries = dict(old_cases)
+        todo = []
     todo.sort(key=lambda nc: -nc[1].n)      # the long runs first: the two workers end together
     print(f"recording {len(todo)} cases with {args.jobs} pcbasic runs at once", flush=True)
     t0 = time.time()
@@ -303,6 +377,7 @@ def main(argv: list[str] | None = None) -> int:
                   f"({d['seconds']} s)", flush=True)
             if k % 10 == 0:
                 write_manifest()
+    reindex(entries, named)
     write_manifest()
     print(f"wrote {len(entries)} recordings and {manifest_path.relative_to(ROOT)}")
     return 0

@@ -436,12 +436,13 @@ def _member_values(ch, n_members: int, base: float, spread: float, symmetric: bo
     return vals
 
 
-def draw_case(ch, size: str | None = None, note: str = "", n_max: int = N_MAX) -> PontDat:
+def draw_case(ch, size: str | None = None, note: str = "", n_max: int = N_MAX,
+              first: tuple[float, float] | None = None) -> PontDat:
     """One PONT.DAT drawn through the chooser ``ch``.
 
     ``size`` "small" (N 3-9), "medium" (10-20), "large" (31-75), "bound" (75) or None (drawn);
     N is at most
-    ``n_max``. The lock
+    ``n_max``; ``first`` overrides the range of the first lock's load factor. The lock
     angles are scaled to the hinged first cycle (:func:`hinged_rotation_rates`) so that the first
     joint locks at a load factor drawn in [0.004, 0.8] (smaller for smaller N): several joints then
     lock, and some unlock, before the load factor reaches 1.
@@ -496,7 +497,7 @@ def draw_case(ch, size: str | None = None, note: str = "", n_max: int = N_MAX) -
         vals[n // 2] = fair(w * L)
         case = _replace(case, af=tuple(vals))
     if m0 != 3:
-        case = _scale_locks(ch, case, size)
+        case = _scale_locks(ch, case, size, first)
     return case
 
 
@@ -511,7 +512,8 @@ def _replace(case: PontDat, **kw) -> PontDat:
     return PontDat(**d)
 
 
-def _scale_locks(ch, case: PontDat, size: str) -> PontDat:
+def _scale_locks(ch, case: PontDat, size: str,
+                 first: tuple[float, float] | None = None) -> PontDat:
     """Lock angles from the hinged rotation rates: the first positive (negative) lock at a drawn
     load factor; a load pattern that turns no joint (all rates ~0) gets an extra joint load."""
     for attempt in range(4):
@@ -530,8 +532,8 @@ def _scale_locks(ch, case: PontDat, size: str) -> PontDat:
         raise ValueError(f"no load pattern turns a joint of {describe(case)}")
     pos = float(np.max(tt)) if tt.size and np.max(tt) > 0 else scale
     neg = float(-np.min(tt)) if tt.size and np.min(tt) < 0 else scale
-    first = {"small": (0.004, 0.6), "medium": (0.03, 0.8), "large": (0.6, 0.95),
-             "bound": (0.6, 0.95)}[size]
+    first = first or {"small": (0.004, 0.6), "medium": (0.03, 0.8), "large": (0.6, 0.95),
+                      "bound": (0.6, 0.95)}[size]
     r1 = _log_uniform(ch, *first)
     r2 = r1 * _log_uniform(ch, 0.5, 2) if ch.boolean(0.6) else r1
     t1 = fair(r1 * pos, 8)
@@ -560,14 +562,16 @@ def fixed_cases(count: int = N_FIXED, seed: int = SEED) -> list[tuple[str, PontD
     return out
 
 
-def pontdat(max_n: int = 10):
+def pontdat(max_n: int = 9, first: tuple[float, float] | None = None):
     """Hypothesis strategy: a :class:`PontDat` with N at most ``max_n`` (small and quick under
-    pcbasic), drawn over the same space as :func:`fixed_cases`."""
+    pcbasic), drawn over the same space as :func:`fixed_cases`; ``first`` as in
+    :func:`draw_case` (a later first lock means fewer cycles, a quicker pcbasic run)."""
     from hypothesis import strategies as st
 
     @st.composite
     def _strategy(draw):
-        return draw_case(_HypothesisChooser(draw), "small", note="hypothesis", n_max=max_n)
+        return draw_case(_HypothesisChooser(draw), "small", note="hypothesis", n_max=max_n,
+                         first=first)
     return _strategy()
 
 
@@ -715,7 +719,7 @@ def screen_outcome(screen: str) -> str:
     definite" (line 146-147), or "error: <message>" for a BASIC run-time error that stopped it
     (its last line, e.g. "Subscript out of range in 213")."""
     lines = [ln.strip() for ln in screen.replace("\r\n", "\n").split("\n") if ln.strip()]
-    last = lines[-1] if lines else ""
+    last = lines[-1].rstrip("\xff").strip() if lines else ""   # pcbasic ends a message with \xff
     if "MATRIX OF COFFICIENTS IS NOT POSITIVE DEFINITE" in lines:
         return "not positive definite"
     if __import__("re").match(r"^[A-Za-z][A-Za-z ]+ in \d+$", last):
@@ -727,4 +731,4 @@ def screen_warnings(screen: str) -> list[str]:
     """GW-BASIC's non-fatal messages on the screen ("Division by zero", "Overflow"): pcbasic
     prints them and goes on with the largest number; QuickBASIC would stop there."""
     return [ln.strip() for ln in screen.replace("\r\n", "\n").split("\n")
-            if ln.strip() in ("Division by zero", "Overflow")]
+            if ln.strip().rstrip("\xff") in ("Division by zero", "Overflow")]
