@@ -1589,7 +1589,9 @@ def run(pont_dat_text: str, masks: str = "printed", arithmetic: str = "x87",
         if exc.line is None:
             exc = BasicError(exc.message, prog.line)
         prog.scr.print(str(exc))
-        raise PontoonError(exc, prog.out.getvalue(), prog.scr.getvalue()) from None
+        # the interpreter closes the files when it stops (pcbasic adds its Ctrl-Z then too)
+        raise PontoonError(exc, prog.out.getvalue() + _eof_mark(arithmetic),
+                           prog.scr.getvalue()) from None
     except _Return56:   # pragma: no cover - only raised inside gosub_171's caller
         raise
     return prog.out.getvalue() + _eof_mark(arithmetic), prog.scr.getvalue()
