@@ -9,8 +9,8 @@ render the result; ``pontoon audit`` (``pontoon/commands/audit.py``) prints and 
 """
 from __future__ import annotations
 
+import copy
 import json
-from fractions import Fraction
 from functools import lru_cache
 
 from symbolic import effect as E
@@ -122,7 +122,6 @@ def _attach(e: Entry, measure: bool) -> Entry:
 def build(measure_effects: bool = True) -> tuple[Entry, ...]:
     """Every audited item, effects attached to the code errata when ``measure_effects``."""
     items = [*pontoon_entries(), *fortran_entries(), *chapter4_entries(), *chapter3_entries()]
-    import copy
     return tuple(_attach(copy.copy(e), measure_effects) for e in items)
 
 
@@ -277,5 +276,4 @@ def table(measure_effects: bool = True, show_all: bool = False) -> str:
     return "\n".join(out)
 
 
-__all__ = ["build", "errata", "to_json", "to_markdown", "table", "measured_effect", "correction_for",
-           "Fraction"]
+__all__ = ["build", "errata", "to_json", "to_markdown", "table", "measured_effect", "correction_for"]

@@ -19,7 +19,7 @@ from symbolic.ends import Ends
 from symbolic.pontoon_code import (BEAM_ASSEMBLY_LINES, FEF_SUBROUTINE, KB_SUBROUTINE, TRANSITIONS,
                                    kb_matrix, statements)
 from symbolic.printed.pontoon import LINES, TEXT, subroutine_of
-from symbolic.symbols import EI, K, L, p
+from symbolic.symbols import p
 
 KB_ENDS = {v: k for k, v in KB_SUBROUTINE.items()}
 FEF_ENDS = {v: k for k, v in FEF_SUBROUTINE.items()}
@@ -42,7 +42,7 @@ def _derived(line: int, idx) -> tuple[sp.Expr, str] | None:
         why = f"{ends.name} element, thesis {ends.thesis_section}"
         if isinstance(idx, tuple):
             return S[idx], why
-        joint = {2: AF_j, 3: M_j}.get(idx, 0) if True else 0
+        joint = {2: AF_j, 3: M_j}.get(idx, 0)
         return P[idx] + joint, why + " (+ the joint load of the element's right joint)"
     if sub in KB_ENDS:
         e = KB_ENDS[sub]

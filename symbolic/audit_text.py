@@ -256,12 +256,15 @@ def chapter3_entries() -> tuple[Entry, ...]:
         }
         st, cls, d, ev = verdicts[pr.location]
         out.append(Entry(eid, pr.location, pr.item, pr.text, d, st, cls, ev, kind="formula"))
-    proof = all(_solution_equals_elimination(s) for s in (1, 2))
+    proof = C.equivalence_identity(6, 1) and all(_solution_equals_elimination(s) for s in (1, 2))
     out.append(Entry("eq3.8-3.19:procedure", "eq 3.8-3.19", "constraint insertion = elimination",
                      "eqs 3.10-3.19", "x of the augmented system = T x_c + alpha e_i of plain "
                      "elimination", "agrees" if proof else "differs", None if proof else "undecidable",
-                     "computed exactly for random symmetric positive definite K, random beta, "
-                     "gamma, psi and symbolic alpha: same solution, symmetric matrix"
+                     "symbolic identity for a generic symmetric 6x6 K, generic p, alpha, beta, "
+                     "gamma, psi (symbolic.constraints.equivalence_identity): on the constraint "
+                     "the inserted rows are the rows of T^T K T x_c = T^T (p - alpha K e_i) and "
+                     "row i is K_ii times the constraint; the matrix is symmetric. Also solved "
+                     "exactly for random positive definite K: the same x"
                      if proof else "the procedure did not reproduce elimination", kind="proof"))
     subs39 = {C.BETA1: 0, C.GAMMA1: 1}
     locs = {"A": sp.Symbol("A"), "B": sp.Symbol("B"), "alpha": C.ALPHA, "beta": C.BETA,

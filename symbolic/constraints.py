@@ -174,3 +174,29 @@ def modified_matrix(eq: str) -> tuple[sp.Matrix, sp.Matrix]:
         A, b = modified_matrix("3.27")
         return thesis_insert(A, b, 1, ALPHA1, BETA1, GAMMA1, 0)
     raise ValueError(f"eq must be one of 3.27, 3.28, 3.33, 3.39, got {eq!r}")
+
+
+def equivalence_identity(n: int = 6, i: int = 1) -> bool:
+    """Symbolic proof that the thesis procedure is plain elimination, for a generic symmetric K
+    (n x n symbols), generic p, alpha, beta, gamma, psi.
+
+    With x = T x_c + alpha e_i (every x that satisfies the constraint), the thesis system gives
+    A x - b = S (K_c x_c - p_c), where S keeps the reduced rows in place and has a zero row i:
+    on the constraint the thesis rows are the reduced rows, and row i (K_ii times the constraint)
+    enforces the constraint itself. So both have the same solutions whenever K_ii != 0.
+    """
+    Kx = sp.Matrix(n, n, lambda r, c: sp.Symbol(f"k{min(r, c)}_{max(r, c)}"))
+    pv = sp.Matrix(n, 1, lambda r, c: sp.Symbol(f"p{r}"))
+    a, be, ga, ps = sp.symbols("alpha beta gamma psi")
+    A, b = thesis_insert(Kx, pv, i, a, be, ga, ps)
+    Kc, pc, T, t0 = eliminate(Kx, pv, i, a, be, ga, ps)
+    S = sp.zeros(n, n - 1)
+    keep = [r for r in range(n) if r != i]
+    for col, r in enumerate(keep):
+        S[r, col] = 1
+    lhs_matrix = (A * T - S * Kc).applyfunc(sp.expand)
+    lhs_const = (A * t0 - b + S * pc).applyfunc(sp.expand)
+    row_i = (A[i, :] * T).applyfunc(sp.expand) == sp.zeros(1, n - 1) and \
+        sp.expand((A[i, :] * t0)[0] - b[i]) == 0
+    return lhs_matrix == sp.zeros(n, n - 1) and lhs_const == sp.zeros(n, 1) and row_i \
+        and A == A.T

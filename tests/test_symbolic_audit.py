@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import random
 
-import numpy as np
 import pytest
 import sympy as sp
 
@@ -80,6 +79,11 @@ def test_constraint_insertion_gives_the_solution_of_plain_elimination(seed):
     grad_c = sp.zeros(n, 1)
     grad_c[i], grad_c[i + 1], grad_c[i + 2], grad_c[i + 3] = 1, -b, -g, -s
     assert r + lam * grad_c == sp.zeros(n, 1)
+
+
+@pytest.mark.parametrize("n,i", [(5, 0), (6, 1), (7, 3)])
+def test_constraint_insertion_is_elimination_symbolically(n, i):
+    assert C.equivalence_identity(n, i)
 
 
 def test_fortran_cond_is_the_thesis_procedure_for_alpha_zero():

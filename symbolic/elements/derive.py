@@ -93,14 +93,14 @@ def fixed_end_forces(ends: Ends) -> sp.Matrix:
     eqs = [y.subs(mu, 0), y.subs(mu, L)]
     eqs.append(d[1].subs(mu, 0) if ends.left_builtin else d[2].subs(mu, 0))
     eqs.append(d[1].subs(mu, L) if ends.right_builtin else d[2].subs(mu, L))
-    sol = sp.solve(eqs, c, dict=True)[0]
-    d = [sp.simplify(dk.subs(sol)) for dk in d]
+    (sol,) = sp.linsolve(eqs, c)
+    d = [sp.expand(dk.subs(dict(zip(c, sol)))) for dk in d]
     R = [EI * d[3].subs(mu, 0), -EI * d[2].subs(mu, 0), -EI * d[3].subs(mu, L), EI * d[2].subs(mu, L)]
     if not ends.left_builtin:
         R[1] = sp.Integer(0)
     if not ends.right_builtin:
         R[3] = sp.Integer(0)
-    return sp.Matrix([sp.factor(sp.simplify(r)) for r in R])
+    return sp.Matrix([sp.factor(sp.expand(r)) for r in R])
 
 
 @lru_cache(maxsize=None)
