@@ -107,17 +107,47 @@ def run_fortran(exe: Path, inputs: dict[str, str | bytes], stdin: str, timeout: 
     return _run_in_folder(Path(exe).stem.upper(), [str(exe)], inputs, stdin, timeout, env)
 
 
-def run_basic(program: str, inputs: dict[str, str | bytes], stdin: str = "", timeout: float = 120.0) -> OracleRun:
+#: PRINT USING mask of PONTOON.BAS lines 101, 105 and 106 as printed in appendix G, and the masks
+#: that Appendix H's layout implies (6 decimals for joints, 4 for forces): see
+#: legacy/sources/repairs/PONTOON-mismatches.md. PONTOON.BAS keeps the printed ones.
+PRINTED_MASK = '"#####.#####"'
+APPENDIX_H_MASKS = {"101": '"#####.######"', "105": '"#####.####"', "106": '"#####.####"'}
+
+
+def pontoon_source(masks: str = "printed") -> str:
+    """The text of PONTOON.BAS, or with ``masks="appendix-h"`` the copy in which only the PRINT
+    USING masks of lines 101, 105 and 106 are Appendix H's (nothing else changes)."""
+    source = (SOURCES / "PONTOON.BAS").read_bytes().decode("ascii")
+    if masks == "printed":
+        return source
+    if masks != "appendix-h":
+        raise ValueError(f"masks: {masks!r} must be 'printed' or 'appendix-h'")
+    out = []
+    for line in source.split("\r\n"):
+        number = line.split(" ", 1)[0]
+        if number in APPENDIX_H_MASKS:
+            if PRINTED_MASK not in line:
+                raise RuntimeError(f"PONTOON.BAS line {number} has no mask {PRINTED_MASK}")
+            line = line.replace(PRINTED_MASK, APPENDIX_H_MASKS[number])
+        out.append(line)
+    return "\r\n".join(out)
+
+
+def run_basic(program: str, inputs: dict[str, str | bytes], stdin: str = "", timeout: float = 120.0,
+              source: str | None = None) -> OracleRun:
     """Run ``legacy/sources/<program>.BAS`` under pcbasic, headless, in a fresh folder.
 
-    pcbasic upper-cases the names of the files a program creates (PONT.OUT, PONT.DAT).
+    ``source`` replaces the program's text (e.g. :func:`pontoon_source` with other masks). Pass a
+    ``PCBASIC.INI`` among ``inputs`` for pcbasic options (``double=True`` is GW-BASIC's /D, which
+    Appendix H needs: legacy/cases/appendix_h/README.md). pcbasic upper-cases the names of the
+    files a program creates (PONT.OUT, PONT.DAT).
     """
     if program not in BASIC_PROGRAMS:
         raise ValueError(f"program: {program!r} is not one of {BASIC_PROGRAMS}")
-    source = SOURCES / f"{program}.BAS"
+    path = SOURCES / f"{program}.BAS"
     inputs = dict(inputs)
-    inputs[source.name] = source.read_bytes()
-    cmd = [tool_path("pcbasic"), source.name, "--interface=none", "--quit=True"]
+    inputs[path.name] = path.read_bytes() if source is None else source.encode("ascii")
+    cmd = [tool_path("pcbasic"), path.name, "--interface=none", "--quit=True"]
     run = _run_in_folder(program, cmd, inputs, stdin, timeout)
-    run.files.pop(source.name, None)
+    run.files.pop(path.name, None)
     return run

@@ -36,12 +36,6 @@ from tests.conftest import require_tool
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "legacy" / "cases" / "appendix_h"
 
-#: PRINT USING masks as printed in appendix G (lines 101, 105, 106) and as Appendix H's layout
-#: implies (6 decimals for joints, 4 for forces). The second is NOT applied to PONTOON.BAS; the
-#: test runs a copy with only these three masks changed, to count digits the printed masks hide.
-PRINTED_MASK = '"#####.#####"'
-APPENDIX_H_MASKS = {"101": '"#####.######"', "105": '"#####.####"', "106": '"#####.####"'}
-
 HEADER = (
     "# Produced by the transcribed legacy/sources/PONTOON.BAS (thesis appendix G) under pcbasic 2.0.8\n"
     "# (pcbasic PONTOON.BAS --interface=none --quit=True), in a folder holding {inputs}\n"
@@ -71,30 +65,12 @@ MEASURED = {
 DIALOGUES = {"PONTINP1.in": "PONT.DAT", "PONTINP1-double.in": "PONT-double.DAT"}
 
 
-def with_masks(source: str, masks: dict[str, str]) -> str:
-    """PONTOON.BAS text with the PRINT USING mask of lines 101/105/106 replaced (nothing else)."""
-    out = []
-    for line in source.split("\r\n"):
-        number = line.split(" ", 1)[0]
-        if number in masks:
-            assert PRINTED_MASK in line, f"line {number} has no printed mask"
-            line = line.replace(PRINTED_MASK, masks[number])
-        out.append(line)
-    return "\r\n".join(out)
-
-
 def _run_pontoon(dat: str, ini: bool, masks_h: bool) -> oracle.OracleRun:
     inputs: dict[str, bytes | str] = {"PONT.DAT": (CASE / dat).read_bytes()}
     if ini:
         inputs["PCBASIC.INI"] = (CASE / "PCBASIC.INI").read_bytes()
-    if not masks_h:
-        return oracle.run_basic("PONTOON", inputs, "")
-    source = (oracle.SOURCES / "PONTOON.BAS").read_bytes().decode("ascii")
-    inputs["PONTOONH.BAS"] = with_masks(source, APPENDIX_H_MASKS)
-    cmd = [oracle.tool_path("pcbasic"), "PONTOONH.BAS", "--interface=none", "--quit=True"]
-    run = oracle._run_in_folder("PONTOON", cmd, inputs, "", 120.0)
-    run.files.pop("PONTOONH.BAS", None)
-    return run
+    source = oracle.pontoon_source("appendix-h" if masks_h else "printed")
+    return oracle.run_basic("PONTOON", inputs, "", source=source)
 
 
 @pytest.fixture(scope="session")

@@ -22,7 +22,8 @@ SPELLINGS = {
     "PONT.DAT": "as PONTINPUT1 under pcbasic writes it (3.2 and .01 read as single precision)",
 }
 ARITHMETIC = {"x87": "x87 extended intermediates (QuickBASIC on an x87)",
-              "ieee": "plain IEEE double", "mbf": "Microsoft Binary Format double (GW-BASIC)"}
+              "ieee": "plain IEEE double",
+              "mbf-double": "Microsoft Binary Format double with double SQR (GW-BASIC /D, as pcbasic)"}
 
 
 def _runs() -> list[tuple[str, str, str]]:
@@ -33,19 +34,22 @@ def _runs() -> list[tuple[str, str, str]]:
         for name, spelling in SPELLINGS.items():
             text = (CASES / name).read_text(encoding="latin-1")
             for arith, what in ARITHMETIC.items():
-                if arith == "mbf" and importlib.util.find_spec("pcbasic") is None:
+                if arith.startswith("mbf") and importlib.util.find_spec("pcbasic") is None:
                     continue  # legacy/mbf.py takes MBF arithmetic from pcbasic's own modules
                 out, _ = port.run(text, masks="appendix-h", arithmetic=arith)
-                key = f"port_{arith}_{Path(name).stem.lower().replace('-', '_')}"
+                key = f"port_{arith.replace('-', '_')}_{Path(name).stem.lower().replace('-', '_')}"
                 runs.append((key, f"legacy.pontoon --masks appendix-h "
                              f"--arithmetic {arith} ({what}) on {name} ({spelling})", out))
     if have_tool("pcbasic"):
         from legacy import oracle
 
-        out = oracle.run_basic("PONTOON", {"PONT.DAT": CASE.read_text(encoding="latin-1")}
-                               ).text("PONT.OUT")
-        runs.append(("pcbasic", f"transcribed PONTOON.BAS under pcbasic 2.0.8 (GW-BASIC, MBF "
-                                f"double), output masks as printed, on {CASE.name}", out))
+        inputs = {"PONT.DAT": CASE.read_bytes(), "PCBASIC.INI": (CASES / "PCBASIC.INI").read_bytes()}
+        for masks in ("printed", "appendix-h"):
+            out = oracle.run_basic("PONTOON", inputs, source=oracle.pontoon_source(masks)
+                                   ).text("PONT.OUT")
+            runs.append((f"pcbasic_{masks.replace('-', '_')}_masks",
+                         f"transcribed PONTOON.BAS under pcbasic 2.0.8 with /D (GW-BASIC, MBF "
+                         f"double, double-precision SQR), {masks} output masks, on {CASE.name}", out))
     return runs
 
 
@@ -73,6 +77,13 @@ def build() -> Section:
     if not have_tool("pcbasic"):
         s.text.append("pcbasic is not installed here (pip install pcbasic==2.0.8): the original "
                       "was not run under the emulator.")
+    s.text.append("Why fields are missed: the printed masks of lines 101, 105 and 106 print 5 "
+                  "decimals where Appendix H has 6 (joints) and 4 (forces), so they cannot have "
+                  "produced its layout; MBF double arithmetic (pcbasic) and plain IEEE double miss "
+                  "the last digits of the 16-digit R values; PONT.DAT as PONTINPUT1 writes it under "
+                  "pcbasic spells .01 so that it is read in single precision, which moves every R "
+                  "in the 8th digit. Each mismatch is listed in "
+                  "legacy/sources/repairs/PONTOON-mismatches.md and in the tables below.")
     if optional("legacy.pontoon") is None:
         s.text.append("The legacy PONTOON port (legacy/pontoon.py) is not in this build.")
     s.tables.insert(0, Table("appendix_h_counts", ["run", "what", "matched", "of", "consistent"],
