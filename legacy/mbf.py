@@ -147,6 +147,8 @@ class MBF(Arith):
         self.values = pv.Values(None, double_math)
         self.values.set_handler(_SoftErrors(self))
         self.screen = None        # the Device soft error messages go to
+        self._ints: dict[int, Any] = {}
+        self._zero = M(pv.to_double(self.value(0)), self)
 
     def soft_message(self, text: str) -> None:
         if self.screen is not None:
@@ -162,9 +164,15 @@ class MBF(Arith):
         if isinstance(x, bool):
             x = int(x)
         if isinstance(x, int):
-            if -32768 <= x <= 32767:
-                return pn.Integer(None, self.values).from_int(x)
-            return pn.Double(None, self.values).from_int(x)
+            # pcbasic's operators clone before they modify, so constants can be shared
+            c = self._ints.get(x)
+            if c is None:
+                if -32768 <= x <= 32767:
+                    c = pn.Integer(None, self.values).from_int(x)
+                else:
+                    c = pn.Double(None, self.values).from_int(x)
+                self._ints[x] = c
+            return c
         if isinstance(x, float):
             s = pn.Single(None, self.values).from_value(x)
             if _fraction(s) == Fraction(x):
@@ -176,6 +184,10 @@ class MBF(Arith):
         return v if isinstance(v, M) else M(self.value(v), self)
 
     def store(self, v):
+        if isinstance(v, M) and isinstance(v.v, pn.Double):
+            return v
+        if type(v) is int and v == 0:
+            return self._zero
         return M(pv.to_double(self.value(v)), self)
 
     def lit(self, text):

@@ -783,7 +783,8 @@ class Pontoon:
             i = self.i
             if i == self.n - 1:
                 self.l2 = self.ll
-            # 176 TT(I)=(FA(2 *I - 1)- FA(2 * I + 1))/L2-(FA(2 * I - 3)-FA(2*I-1))/ L
+            # 176 TT(I) = (FA(2 * I - 1) - FA(2 * I + 1)) / L2 - (FA(2 * I - 3) - FA(2 * I - 1)) / L
+            # QUIRK 16: printed FA(2*I1); OCR repair as in legacy/sources/PONTOON.BAS
             self.line = 176
             tt[i] = (self.div(fa[2 * i - 1] - fa[2 * i + 1], self.l2)
                      - self.div(fa[2 * i - 3] - fa[2 * i - 1], self.l))
@@ -1198,6 +1199,7 @@ class Pontoon:
         # 328 K(J1 + 3, 1) = K(J1 + 3, 1) + 3 * EI(I) / L ^ 2 - 11 * KK(I) * L ^ 2 / 280
         k[j1 + 3, 1] = k[j1 + 3, 1] + self.div(3 * ei[i], l ** 2) - 11 * kk[i] * l ** 2 / 280
         # 329 K(J1 + 2, 4) = K(J1 + 2, 4) + 3 * EI(I) / L ^ 3 + .01524 * KK(I) * L
+        # QUIRK 15: .01524 where the derivation gives .15238 (Appendix H depends on it)
         k[j1 + 2, 4] = k[j1 + 2, 4] + self.div(3 * ei[i], l ** 3) + c(".01524") * kk[i] * l
         # 330 K(J1 + 3, 3) = K(J1 + 3, 3) - 3 * EI(I) / L ^ 2 - 3 * KK(I) * L^2/35
         k[j1 + 3, 3] = k[j1 + 3, 3] - self.div(3 * ei[i], l ** 2) - 3 * kk[i] * l ** 2 / 35
@@ -1429,6 +1431,7 @@ class Pontoon:
         # 434 K(J1 + 3, 1) = K(J1 + 3, 1) - 3 * EI(I) / L ^ 2 + 11*KK(I)*L^2/280
         k[j1 + 3, 1] = k[j1 + 3, 1] - self.div(3 * ei[i], l ** 2) + 11 * kk[i] * l ** 2 / 280
         # 435 K(J1 + 2, 4) = K(J1 + 2, 4) - 3 * EI(I) / L ^ 3 - .01524 *KK(I)*L
+        # QUIRK 15: .01524, as in line 329
         k[j1 + 2, 4] = k[j1 + 2, 4] - self.div(3 * ei[i], l ** 3) - c(".01524") * kk[i] * l
         # 436 K(J1 + 3, 3) = K(J1 + 3, 3) + 3 * EI(I) / L ^ 2 + 3 *KK(I)*L^2/35
         k[j1 + 3, 3] = k[j1 + 3, 3] + self.div(3 * ei[i], l ** 2) + 3 * kk[i] * l ** 2 / 35
