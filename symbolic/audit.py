@@ -49,7 +49,7 @@ def measured_effect(key: str) -> dict:
     return out
 
 
-SHORT = {"appendix_h": "Appendix H", "section_4_1_10_1_EI2": "4.1.10.1 (EI=2)",
+SHORT = {"appendix_h": "Appendix H", "section_4_1_10_1": "4.1.10.1 (EI=17000)",
          "beam_M0_3": "beam M0=3"}
 
 
@@ -76,6 +76,10 @@ def summary(effect: dict) -> str:
         f = h.get("appendix_h_fields")
         if f:
             bits.append(f"fields {f['printed_coefficients']['matched']}->{f['corrected']['matched']}/300")
+        tl = h.get("thesis_load_factors")
+        if tl:
+            bits.append(f"printed load factors reproduced {tl['printed_coefficients']['matched']}"
+                        f"->{tl['corrected']['matched']} of 6")
         big = h.get("appendix_h_numbers_changed", {}).get("largest", {})
         for kind in ("DEFL.Y", "SHEAR.Y", "MOMENT.Z"):
             if kind in big:
@@ -176,7 +180,7 @@ def to_markdown(measure_effects: bool = True) -> str:
         lines += _findings()
         w = measured_effect("all")
         lines += ["## All corrections together", "", summary(w) + ".", ""]
-        for key, title in (("beam_M0_3", "continuous beam"), ("section_4_1_10_1_EI2", "4.1.10.1")):
+        for key, title in (("beam_M0_3", "continuous beam"), ("section_4_1_10_1", "4.1.10.1")):
             if key in w:
                 eq = w[key]["equilibrium"]
                 lines.append(f"- {w[key]['case']}: load factors {w[key]['load_factors']['printed']}"
@@ -204,6 +208,22 @@ def to_markdown(measure_effects: bool = True) -> str:
         if e.status == "agrees":
             lines.append(f"| {_md_cell(e.id)} | {_md_cell(e.location)} | {_md_cell(e.item)} |")
     return "\n".join(lines) + "\n"
+
+
+def _finding_4_1_10_1(allc: dict) -> str:
+    s = allc.get("section_4_1_10_1")
+    if not s:
+        return "- Section 4.1.10.1: not measured."
+    t = s["thesis_load_factors"]
+    r0, r1 = s["load_factors"]["printed"], s["load_factors"]["corrected"]
+    return (f"- Section 4.1.10.1 ({s['case']}): as printed the port gives {len(r0)} cycles and "
+            f"{t['printed_coefficients']['matched']} of the 6 printed load factors "
+            f"({', '.join(t['printed_coefficients']['which'])}); with every coefficient exact it "
+            f"gives {len(r1)} cycles (mirror pairs together, as the thesis describes the steps), "
+            f"R = {', '.join(f'{x:.4f}' for x in r1)}, and {t['corrected']['matched']} of the 6 "
+            f"({', '.join(t['corrected']['which'])}): the printed 0.3296 and 0.6915 come from the "
+            f"program with the printed coefficients. (`symbolic.effect.ei_scan`: no EI between "
+            f"5000 and 60000 makes the exact-coefficient program give more than 3 of the 6.)")
 
 
 def _findings() -> list[str]:
@@ -251,6 +271,7 @@ def _findings() -> list[str]:
         f"{fef['equilibrium']['printed']['shear_at_last_joint']:.0f} at a free end, deflections "
         f"1.017 ... 0.986 for p/K = 1); with every coefficient exact and subroutines 11/12 for the "
         f"end members it settles by p/K everywhere (largest |y - p/K| = {settle:.1g}).",
+        _finding_4_1_10_1(allc),
         "- The thesis text has 29 typos the programs do not share (eqs 3.22, 3.24, 3.26, 3.33, "
         "3.36, 3.39, 3.41, 3.43, 4.19, 4.20, 4.35, 4.37, 4.50, 4.54 ...), one OCR artefact in "
         "line 176, and the chapter 3 constraint insertion is exactly plain elimination of the "

@@ -23,7 +23,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: Appendix H's input (thesis lines 4969-5001) as PONTINPUT1 (appendix F) writes PONT.DAT.
+#: Appendix H's input (thesis lines 4969-5001) as PONTINPUT1 (appendix F) writes PONT.DAT under
+#: QuickBASIC (legacy/cases/appendix_h/PONT-double.DAT, used instead when it is there).
 APPENDIX_H_DAT = "\r\n".join([
     " 1            ; Structure type", " 9            ; Number of Nodes",
     " 21000000000  ; Modulus of Elasticity", " 1            ; IF=1 Constant I ELSE variable I",
@@ -35,7 +36,7 @@ APPENDIX_H_DAT = "\r\n".join([
 ]) + "\r\n"
 
 
-def section_4_1_10_1_dat(ei: float = 2.0, k: float = 280.0) -> str:
+def section_4_1_10_1_dat(ei: float = 17000.0, k: float = 280.0) -> str:
     """Section 4.1.10.1's example as a PONT.DAT: 9 pontoons of Table 2 (L = 0.6 m, b = 0.28 m,
     so K = 1000 kg/m^3 * 0.28 m = 280 kgf/m per m), whole structure (M0 = 2, 10 joints),
     15 kg at the centre of pontoon 5 spread over it (P(5) = 15/0.6 = 25 kgf/m: PONTOON takes
@@ -158,7 +159,7 @@ def run(pont_dat: str, correction: Correction | None = None, max_cycles: int = 2
     for block in out.split("CYCLE LOADS;")[1:]:
         head = block.split("\n", 2)
         try:
-            r.append(float(head[1].split("=")[1]))
+            r.append(float(head[1].split("=")[1].replace("D", "E")))
         except (IndexError, ValueError):
             continue
         st = tuple(ln.split()[-1] if ln.split()[-1] in ("pin", "(-)", "(+)") else "?"
@@ -254,10 +255,29 @@ def printed_numbers_changed(new: RunResult) -> dict:
     return {"changed": count, "largest": largest}
 
 
+def _case_file(name: str, fallback, filename: str = "PONT.DAT"):
+    """The committed case ``legacy/cases/<name>/<filename>`` if present, else the text here."""
+    path = ROOT / "legacy" / "cases" / name / filename
+    return path.read_bytes().decode("latin-1") if path.exists() else fallback()
+
+
+def thesis_load_factors_reproduced(res: RunResult) -> dict:
+    """Section 4.1.10.1 prints six load factors (0.0775 ... 1): how many of them the run's
+    cumulative R values give to the 4 printed decimals."""
+    from decimal import ROUND_HALF_UP, Decimal
+    printed = ["0.0775", "0.1298", "0.1512", "0.3296", "0.6915", "1"]
+    got = {Decimal(repr(r)).quantize(Decimal("0.0001"), rounding=ROUND_HALF_UP) for r in res.r}
+    hits = [p for p in printed if Decimal(p).quantize(Decimal("0.0001")) in got]
+    return {"matched": len(hits), "of": len(printed), "which": hits}
+
+
 CASES = {
-    "appendix_h": ("Appendix H (section 4.1.10.2, load on unit 8)", lambda: APPENDIX_H_DAT),
-    "section_4_1_10_1_EI2": ("section 4.1.10.1 example, EI = 2 kgf m^2 chosen (not printed)",
-                             lambda: section_4_1_10_1_dat(2.0)),
+    "appendix_h": ("Appendix H (section 4.1.10.2, load on unit 8)",
+                   lambda: _case_file("appendix_h", lambda: APPENDIX_H_DAT, "PONT-double.DAT")),
+    "section_4_1_10_1": ("section 4.1.10.1 example as reconstructed in legacy/cases/"
+                         "section_4_1_10_1 (EI = 17000 kgf m^2 fitted: the thesis prints none)",
+                         lambda: _case_file("section_4_1_10_1",
+                                            lambda: section_4_1_10_1_dat(17000.0))),
     "beam_M0_3": ("continuous beam (M0 = 3), Appendix H's module, uniform P on all 8 members",
                   beam_dat),
 }
@@ -276,5 +296,21 @@ def measure(correction: Correction) -> dict:
             entry["appendix_h_fields"] = {"printed_coefficients": golden_fields_changed(base),
                                           "corrected": golden_fields_changed(new)}
             entry["appendix_h_numbers_changed"] = printed_numbers_changed(new)
+        if key == "section_4_1_10_1":
+            entry["thesis_load_factors"] = {"printed_coefficients": thesis_load_factors_reproduced(base),
+                                            "corrected": thesis_load_factors_reproduced(new)}
         result[key] = entry
     return result
+
+
+def ei_scan(eis, correction: Correction | None = None) -> list[tuple[float, int, list[float]]]:
+    """Section 4.1.10.1 with each EI of ``eis``: (EI, printed load factors reproduced, R values).
+
+    Measured (``ei_scan(numpy.geomspace(5000, 60000, 40), audit.correction_for('all'))``): with
+    every coefficient exact no EI in that range reproduces more than 3 of the 6 printed values.
+    """
+    out = []
+    for ei in eis:
+        res = run(section_4_1_10_1_dat(float(ei)), correction)
+        out.append((float(ei), thesis_load_factors_reproduced(res)["matched"], res.r))
+    return out
