@@ -228,3 +228,22 @@ def test_options_are_validated():
     with pytest.raises(ValueError, match="arithmetic"):
         run(APPENDIX_H_DAT, arithmetic="nope")
     assert set(pontoon.MASKS) == {"printed", "appendix-h"}
+
+
+def test_single_precision_literals_are_needed_for_appendix_h():
+    """Measured: with the unsuffixed literals (.0976, .000001, ...) taken as doubles instead of
+    singles, the x87 model reproduces 273 fields, IEEE 274: both ingredients of the x87 model
+    (64-bit intermediates with double rounding, single literals) are needed for 300."""
+    from legacy.xfloat import X
+
+    def count(arithmetic, lit):
+        prog = pontoon.Pontoon(APPENDIX_H_DAT, masks="appendix-h", arithmetic=arithmetic)
+        prog.arith.lit = lit
+        try:
+            prog.program()
+        except pontoon._End:
+            pass
+        return _count(prog.out.getvalue()).matched
+
+    assert count("x87", lambda t: X.of(float(t))) == 273
+    assert count("ieee", lambda t: float(t)) == 274
