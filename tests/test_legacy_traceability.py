@@ -204,8 +204,7 @@ def _function_spans(tree: ast.Module, src: list[str]) -> list[tuple[str, int, in
     """(name, first, last, is_def) of each def and class, and of each module-level constant with
     the comment lines just above it (``FMT6 = "(X,E12.5)"`` under ``#: 6 FORMAT(X,E12.5) ...``);
     a comment is inside a span when first < its line <= last."""
-    spans = [(n.name, n.lineno, n.end_lineno, True) for n in ast.walk(tree)
-             if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef))]
+    spans = [(n.name, n.lineno, n.end_lineno, True) for n in _definitions(tree)]
     for n in tree.body:
         if isinstance(n, ast.Assign) and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name):
             first = n.lineno
@@ -215,6 +214,16 @@ def _function_spans(tree: ast.Module, src: list[str]) -> list[tuple[str, int, in
                 first -= 1
             spans.append((n.targets[0].id, first - 1, n.end_lineno, False))
     return spans
+
+
+def _definitions(node: ast.AST):
+    """Every def and class, nested ones included (statements only: faster than ast.walk)."""
+    for child in getattr(node, "body", []) + getattr(node, "orelse", []) + [
+            h for h in getattr(node, "handlers", [])] + getattr(node, "finalbody", []):
+        if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            yield child
+        if isinstance(child, ast.stmt) or isinstance(child, ast.excepthandler):
+            yield from _definitions(child)
 
 
 @lru_cache(maxsize=None)
@@ -231,11 +240,10 @@ def _python(path: str) -> tuple[tuple[Comment, ...], tuple[Docstring, ...], tupl
             inside = any(a < line <= b for a, b in defs)
             comments.append(Comment(path, line, text, not inside))
     docstrings = []
-    for node in ast.walk(tree):
-        if isinstance(node, (ast.Module, ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
-            doc = ast.get_docstring(node, clean=False)
-            if doc is not None:
-                docstrings.append(Docstring(path, node.body[0].lineno, doc))
+    for node in [tree, *_definitions(tree)]:
+        doc = ast.get_docstring(node, clean=False)
+        if doc is not None:
+            docstrings.append(Docstring(path, node.body[0].lineno, doc))
     return tuple(comments), tuple(docstrings), tuple(spans)
 
 
@@ -320,6 +328,10 @@ class _Resolver:
         self.bare = [norm(s.text) for s in self.stmts]
         self.full = [norm(s.label + s.text) for s in self.stmts]
         self.cursor = 0     # index after the last statement resolved
+        self.by_head: dict[str, set[int]] = {}
+        for k in range(len(self.stmts)):
+            for text in (self.bare[k], self.full[k]):
+                self.by_head.setdefault(text[:3], set()).add(k)
 
     def _pick(self, hits: list[tuple[int, int]]) -> tuple[int, int]:
         n = len(self.stmts)
@@ -338,7 +350,8 @@ class _Resolver:
             return []
         rx = re.compile(".*".join(re.escape(p) for p in parts), re.S)
         hits = []
-        for k in range(len(self.stmts)):
+        near = self.by_head.get(head[:3], set()) if len(head) >= 3 else range(len(self.stmts))
+        for k in sorted(near):
             if label and self.stmts[k].label != label:
                 continue
             firsts = [self.bare[k]] if label else [self.bare[k], self.full[k]]
