@@ -6,7 +6,7 @@ free (hinged) joint is a pinned end of both elements, a locked or rigid joint a 
 one shared rotation, an elastic joint a built-in end on each side with its own rotation and a
 spring k between them.  Free ends are pinned (no moment).
 
-Unknowns per joint j, in this order (banded, 5 sub- and super-diagonals):
+Unknowns per joint j, in this order (banded, 7 sub- and super-diagonals):
 
     y_j,  r_j^L (slope of element j-1 at j),  r_j^R (slope of element j at j),  mu_j
 
@@ -19,9 +19,14 @@ element shapes (PONTOON used the chords, appendix G line 176).
 Member end forces follow eq 4.81: (T_L, M_L, -T_R, -M_R) = (A + B) delta - P; M_L and M_R are
 then the sagging-positive bending moments at the element ends, as in Appendix H.
 
-A symmetric half ends at the axis in the middle of its last module: that element has length
-L/2, its right end is built in with zero slope (mu_n is the moment on the axis) and half of the
-module's centre force acts at the axis joint.
+A symmetric half: with the printed coefficients as PONTOON does it (appendix G lines 56-60): the
+last member is half the centre module, length L/2, pinned-built-in with zero slope on the axis
+(joint n is the axis), half of the module's centre force acting there.  With the derived
+coefficients the centre module is the same element as in the whole structure (both ends in the
+state of joint n-1: pinned-pinned or built-in) reduced by symmetry, y_n = y_{n-1} and
+y_n' = -y_{n-1}', with half its energy; joint n is then the mirror image of joint n-1 and the
+half structure gives exactly the whole structure's answer.  (PONTOON's L/2 element is a finer
+mesh than its own whole-structure element, so its half and whole disagree slightly.)
 """
 from __future__ import annotations
 
@@ -36,7 +41,7 @@ from .model import Structure
 from .printed import PrintedHistory
 from .rigid import FREE, LOCKED, SPRING
 
-BW = 5
+BW = 7
 
 
 @dataclass
@@ -75,7 +80,8 @@ class BeamModules:
         self.Mc = ld.centre_moments.astype(float).copy()
         self.P = ld.joint_forces.astype(float).copy()
         self.Mj = ld.joint_moments.astype(float).copy()
-        if self.half:
+        self.sym = self.half and not self.printed
+        if self.half and self.printed:   # PONTOON: a half-length member ending on the axis
             self.L[-1] /= 2
             self.P[-1] += self.Fc[-1] / 2   # half of the axis module's centre force, at the axis
             self.Fc[-1] = 0.0
@@ -124,6 +130,9 @@ class BeamModules:
         if not self.half:
             mode[n] = FREE
         ends = self.element_ends(mode)
+        printed_ends = ends.copy()
+        if self.sym:   # the centre module, both ends in the state of joint n-1 (symmetry)
+            ends[-1] = Ends.PINNED_PINNED if mode[n - 1] == FREE else Ends.FIXED_FIXED
         k, p = self.element_arrays(ends)
         jm = self.Mj * load_factor
         rl, rr = self.end_slope_rows(ends)
@@ -140,16 +149,29 @@ class BeamModules:
         kg = k
         if self.printed:  # PONTOON's global matrix: pinned-pinned plus its differences
             kg = element_stiffness(self.coef, Ends.PINNED_PINNED, self.EI, self.K, self.L)
-            kg = kg + self.history.changes(ends)[0]
-        np.add.at(ab, (BW + ii - jj, jj), kg.reshape(n, 16).ravel())
+            kg = kg + self.history.changes(printed_ends)[0]
         rhs = np.zeros(size)
-        np.add.at(rhs, dof.ravel(), p.ravel())
+        last = n - 1 if self.sym else n          # elements assembled as they are
+        sel = slice(0, 16 * last)
+        np.add.at(ab, (BW + ii[sel] - jj[sel], jj[sel]), kg[:last].reshape(-1))
+        np.add.at(rhs, dof[:last].ravel(), p[:last].ravel())
+        if self.sym:   # half of the centre module with y_j = y_i and y_j' = -y_i' (symmetry)
+            T = np.array([[1.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, -1.0]])
+            kr, pr = 0.5 * T.T @ kg[-1] @ T, 0.5 * T.T @ p[-1]
+            d2 = dof[-1, :2]
+            for a in range(2):
+                rhs[d2[a]] += pr[a]
+                for b in range(2):
+                    ab[BW + d2[a] - d2[b], d2[b]] += kr[a, b]
         rhs[4 * np.arange(n + 1)] += self.P * load_factor
         scale = float(np.max(np.abs(k[:, [0, 2], [0, 2]])))
         lscale = float(np.mean(self.L))
         # a rotation that is not a DOF: r = 0
         lfix = np.concatenate([[False], ends % 2 == 1])           # r^L_j exists
         rfix = np.concatenate([ends >= 2, [False]])                # r^R_j exists
+        if self.sym:   # joint n: y_n and r^L_n follow by symmetry (dummy rows)
+            lfix[n] = False
+            ab[BW, 4 * n] += scale
         for exists, off in ((lfix, 1), (rfix, 2)):
             idx = 4 * np.flatnonzero(~exists) + off
             ab[BW, idx] += scale * lscale**2
@@ -158,6 +180,8 @@ class BeamModules:
         imu = 4 * j + 3
         c = scale * lscale
         active = mode != FREE
+        if self.sym:
+            active[n] = False
         for exists, off, sign in ((lfix, 1, 1.0), (rfix, 2, -1.0)):
             sel = active & exists
             ab[BW + imu[sel] - (4 * j[sel] + off), 4 * j[sel] + off] += sign * c
@@ -171,8 +195,12 @@ class BeamModules:
             raise SingularSystemError(f"beam system is singular: {exc}") from None
         if not np.all(np.isfinite(x)):
             raise SingularSystemError("beam system is singular (non-finite solution)")
+        if self.sym:
+            x[4 * n], x[4 * n + 1] = x[4 * n - 4], -x[4 * n - 2]
         delta = x[dof]
         mu = x[imu] * c
+        if self.sym:
+            mu[n] = mu[n - 1]
         y = x[4 * j]
         sl = np.zeros((n + 1, 2))
         sl[1:, 0] = np.einsum("mi,mi->m", rr, delta)

@@ -140,6 +140,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
     budget = max_events if max_events is not None else 20 * (n + 1) + 100
     seen: set = set()
     zero_steps = 0
+    held = np.zeros(n + 1, bool)
 
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
@@ -166,10 +167,13 @@ def load_path(model: Formulation, keep_steps: bool = True,
             steps[grow] = (up[grow] - phi[grow]) / inc.phi[grow]
             fall = free & (inc.phi < -sp)
             steps[fall] = (-lo[fall] - phi[fall]) / inc.phi[fall]
-            pos = hr & (states == JointState.LOCKED_POSITIVE) & (inc.mu < -sm)
+            side = states * np.sign(mu)            # +1: the stop pushes, -1: it pulls (held)
+            pos = hr & (states == JointState.LOCKED_POSITIVE) & (inc.mu < -sm) & (~held | (side > 0))
             steps[pos] = -mu[pos] / inc.mu[pos]
-            neg = hr & (states == JointState.LOCKED_NEGATIVE) & (inc.mu > sm)
+            neg = hr & (states == JointState.LOCKED_NEGATIVE) & (inc.mu > sm) & (~held | (side > 0))
             steps[neg] = -mu[neg] / inc.mu[neg]
+            back = held & (side < 0) & (states * inc.mu > sm)   # a held moment returns to 0
+            steps[back] = -mu[back] / inc.mu[back]
         steps = np.maximum(steps, 0.0)
         dmin = steps.min(initial=np.inf)
         if lam + dmin >= 1.0 or not np.isfinite(dmin):
@@ -179,7 +183,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
             return path
         phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
         lam += dmin
-        crit = [int(j) for j in np.flatnonzero(steps <= dmin + TIE * lam + 1e-14)]
+        crit = [int(j) for j in np.flatnonzero((steps <= dmin + TIE * lam + 1e-14) | held)]
         if len(crit) > MAX_CRITICAL:
             raise CyclingError(f"{len(crit)} joints change state together at load factor {lam:.12g}"
                                f" (more than {MAX_CRITICAL}); the tie cannot be resolved")
@@ -190,14 +194,18 @@ def load_path(model: Formulation, keep_steps: bool = True,
                 phi[j] = target
                 at[j] = 1 if target > 0 else -1
             else:
-                mu[j] = 0.0
+                if steps[j] <= dmin + TIE * lam + 1e-14:
+                    mu[j] = 0.0
                 at[j] = int(states[j])
-        new_states, inc = _resolve(states, crit, at, solve, sp, sm)
+        new_states, inc, now_held = _resolve(states, crit, at, held, solve, sp, sm)
         for j in crit:
             if new_states[j] != states[j]:
                 sign = "+" if at[j] > 0 else "-"
                 change = "lock" if new_states[j] != JointState.FREE else "unlock"
-                path.events.append(Event(lam, j, f"{change} {sign}"))
+                path.events.append(Event(lam, j, f"{change} {sign}" + (" (held)" if j in now_held
+                                                                       else "")))
+        held = np.zeros(n + 1, bool)
+        held[list(now_held)] = True
         states = new_states
         accept(states)
         zero_steps = zero_steps + 1 if dmin <= 1e-14 else 0
@@ -210,19 +218,35 @@ def load_path(model: Formulation, keep_steps: bool = True,
             path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
 
 
-def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], solve: Callable,
-             sp: float, sm: float):
-    """Choose consistent new states for the critical joints (deterministic order)."""
+def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
+             solve: Callable, sp: float, sm: float):
+    """Choose consistent new states for the critical joints (deterministic order).
+
+    Returns (states, increment, held joints).  If no combination is consistent (possible only
+    when the element shapes change with the joint states, as in the beam formulation), every
+    critical joint is held at its stop and those whose stop would pull are 'held': they keep
+    their stop, do not unlock on their moment while it pulls, and are offered release (a free
+    state that turns inward) at every later event.
+    """
     k = len(crit)
+    tol_phi, tol_mu = 1e3 * sp, 1e3 * sm
     for flips in sorted(itertools.product((1, 0), repeat=k), key=lambda f: -sum(f)):
         new = states.copy()
         for j, flip in zip(crit, flips):
             if flip:
                 new[j] = at[j] if states[j] == JointState.FREE else JointState.FREE
-        if all(f == 0 for f in flips):
+        if all(f == 0 for f in flips) and not held.any():
             continue
         inc = solve(new)
-        if _consistent(new, crit, at, inc, 1e3 * sp, 1e3 * sm):
-            return new, inc
-    raise CyclingError(f"no consistent joint states for joints {[j + 1 for j in crit]} "
-                       "(1-based): the path cannot continue")
+        keep = {j for j in crit if held[j] and new[j] != JointState.FREE}
+        if _consistent(new, [j for j in crit if j not in keep], at, inc, tol_phi, tol_mu):
+            return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
+    new = states.copy()
+    for j in crit:
+        new[j] = at[j]
+    inc = solve(new)
+    pulls = {j for j in crit if new[j] * inc.mu[j] < -tol_mu}
+    if not pulls:
+        raise CyclingError(f"no consistent joint states for joints {[j + 1 for j in crit]} "
+                           "(1-based): the path cannot continue")
+    return new, inc, pulls | {j for j in crit if held[j]}

@@ -118,6 +118,9 @@ def solve_qp(model: RigidModules, solver: str = "auto") -> QPResult:
     mu[eq] = y[:ne]
     mu[ineq_f] = y[ne:ne + ni] - y[ne + ni:]
     phi = C @ w
+    for j, c in enumerate(model.structure.connections, start=1):
+        if c.kind == Kind.ELASTIC:
+            mu[j] = c.stiffness * phi[j]     # the spring's moment
     return QPResult(w, mu, phi, solver, kkt_residuals(P, q, A, b, ne, w, y))
 
 
@@ -138,10 +141,10 @@ def kkt_residuals(P, q, A, b, ne, w, y) -> dict[str, float]:
     stat = grad + A.T @ y
     scale_f = max(np.abs(q).max(initial=0.0), np.abs(P @ w).max(initial=0.0), 1e-300)
     slack = b - A @ w
-    scale_x = max(np.abs(A @ w).max(initial=0.0), np.abs(b).max(initial=0.0), 1e-300)
+    scale_x = max(np.abs(b).max(initial=0.0), (abs(A) @ np.abs(w)).max(initial=0.0), 1e-300)
     prim = max(np.abs(slack[:ne]).max(initial=0.0), (-slack[ne:]).max(initial=0.0))
     ymax = max(np.abs(y).max(initial=0.0), 1e-300)
     dual = max(0.0, (-y[ne:]).max(initial=0.0)) / ymax
-    comp = np.abs(y[ne:] * slack[ne:]).max(initial=0.0) / (ymax * scale_x)
+    comp = np.abs(y[ne:] * slack[ne:]).max(initial=0.0) / max(ymax * scale_x, 1e-300)
     return {"stationarity": float(np.abs(stat).max() / scale_f), "primal": float(prim / scale_x),
             "dual": float(dual), "complementarity": float(comp)}

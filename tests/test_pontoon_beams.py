@@ -43,12 +43,21 @@ def test_appendix_h_cycle_1_with_printed_coefficients():
 
 
 def test_appendix_h_axis_shear_is_the_01524_typo():
-    """The printed shear -737.1422 at the axis (where symmetry allows none) is PONTOON line 329's
-    .01524 for 17/35 - 1/3 = .1524: with derived coefficients the axis shear vanishes."""
+    """The printed shear -737.1422 on the axis (where symmetry allows none) is the residual of
+    PONTOON's global matrix (line 329: .01524 where 17/35 - 1/3 = .1524; line 327: .0274 for
+    39/280 - 1/6) against the member matrix of subroutine 7 (17/35, 39/280): by hand,
+    T_R = (global - member) row of y_9 times the displacements
+        = K LL [(.01524 - (17/35 - 1/3)) y_9 + (-.0274 - (39/280 - 1/6)) y_8]."""
+    K, LL = 12000.0, 6.0
+    y8, y9 = H_DEFL1[7], H_DEFL1[8]
+    f32 = lambda x: float(np.float32(x))  # noqa: E731 - GW-BASIC single-precision literal
+    by_hand = K * LL * ((f32(.01524) - (17 / 35 - 1 / 3)) * y9 + (-f32(.0274) - (39 / 280 - 1 / 6)) * y8)
+    assert by_hand == pytest.approx(H_SHEAR1[-1][1], abs=0.01)   # y printed to 6 decimals only
     model = BeamModules(appendix_h_structure(), "derived")
     step = load_path(model).steps[0]
     sol = model.unpack(step.vector, step.mu, step.phi)
-    assert abs(sol.forces[-1, 2]) < 1e-9 * np.abs(sol.forces).max()
+    # derived: the centre module's end shears are equal and opposite (no shear on the axis)
+    assert sol.forces[-1, 2] == pytest.approx(-sol.forces[-1, 0], rel=1e-12)
 
 
 def _integral(f, n=20):
