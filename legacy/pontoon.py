@@ -30,6 +30,8 @@ folder holding PONT.DAT writes pont.out and prints the original's screen message
 from __future__ import annotations
 
 import argparse
+import linecache
+import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -1563,6 +1565,28 @@ class Pontoon:
         # 488 RETURN
 
 
+_HELPERS = frozenset({"c", "div", "sqr", "int_", "__setattr__", "__getattr__"})
+_LINE_COMMENT = re.compile(r"^\s*#\s+(\d+)\s")
+
+
+def _basic_line(tb, default: int) -> int:
+    """The BASIC line of the statement that raised: the ``# NNN`` comment above the innermost
+    line of this module in the traceback (every translated statement carries one)."""
+    lineno = None
+    while tb is not None:
+        code = tb.tb_frame.f_code
+        if code.co_filename == __file__ and code.co_name not in _HELPERS:
+            lineno = tb.tb_lineno
+        tb = tb.tb_next
+    if lineno is None:
+        return default
+    for k in range(lineno, 0, -1):
+        m = _LINE_COMMENT.match(linecache.getline(__file__, k))
+        if m:
+            return int(m.group(1))
+    return default
+
+
 def _eof_mark(arith_name: str) -> str:
     """GW-BASIC (pcbasic) ends a sequential output file with Ctrl-Z at CLOSE; QuickBASIC not."""
     return "\x1a" if arith_name.startswith("mbf") else ""
@@ -1590,8 +1614,9 @@ def run(pont_dat_text: str, masks: str = "printed", arithmetic: str = "x87",
         pass
     except BasicError as exc:
         if exc.line is None:
-            exc = BasicError(exc.message, prog.line)
-        prog.scr.print(str(exc))
+            exc = BasicError(exc.message, _basic_line(exc.__traceback__, prog.line))
+        # the interpreter's message (pcbasic ends it with a byte 0xFF)
+        prog.scr.print(str(exc) + ("\xff" if arithmetic.startswith("mbf") else ""))
         # the interpreter closes the files when it stops (pcbasic adds its Ctrl-Z then too)
         raise PontoonError(exc, prog.out.getvalue() + _eof_mark(arithmetic),
                            prog.scr.getvalue()) from None

@@ -197,6 +197,7 @@ def test_too_few_joints_stop_with_subscript_error(n):
 
 
 def test_zero_length_is_division_by_zero():
+    """QuickBASIC stops at the division (GW-BASIC goes on: see the pcbasic test below)."""
     with pytest.raises(PontoonError, match="Division by zero"):
         run(_dat(m0=1, length="0"))
 
@@ -247,3 +248,31 @@ def test_single_precision_literals_are_needed_for_appendix_h():
 
     assert count("x87", lambda t: X.of(float(t))) == 273
     assert count("ieee", lambda t: float(t)) == 274
+
+
+WRONG_INPUTS = {
+    "zero length (soft division by zero, then not positive definite)": _dat(m0=1, n=3, length="0"),
+    "N = 0": _dat(m0=1, n=2).replace(" 2            ; Number", " 0            ; Number"),
+    "free chain under a uniform load": _dat(m0=2, n=3),
+}
+
+
+@pytest.mark.parametrize("name", sorted(WRONG_INPUTS))
+def test_wrong_input_behaves_as_the_original_under_pcbasic(run_basic, name):
+    """The transcribed PONTOON.BAS under pcbasic and the port's "mbf" model on wrong input: the
+    same screen (error message included) and the same pont.out."""
+    dat = WRONG_INPUTS[name]
+    r = run_basic("PONTOON", {"PONT.DAT": dat}, stdin="\n")
+    try:
+        out, screen = run(dat, arithmetic="mbf", dim=150)
+    except PontoonError as exc:
+        out, screen = exc.pont_out, exc.screen
+    assert r.stdout == screen
+    assert r.text("PONT.OUT") == out
+
+
+def test_error_line_is_the_statement_that_failed():
+    with pytest.raises(PontoonError, match="Division by zero in 326"):
+        run(_dat(m0=1, length="0"))               # subroutine 14, the first 3 * EI(I) / L ^ 3
+    with pytest.raises(PontoonError, match="Division by zero in 462"):
+        run(_dat(m0=3, length="0"))
