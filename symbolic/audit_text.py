@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import random
 from functools import lru_cache
-from pathlib import Path
 
 import sympy as sp
 
@@ -13,7 +12,7 @@ from symbolic.audit_entry import Entry
 from symbolic.elements.derive import (bending_matrix, foundation_matrix, load_vector,
                                       shape_functions)
 from symbolic.ends import Ends
-from symbolic.printed import Printed, chapter3, chapter4
+from symbolic.printed import Printed, chapter3, chapter4, fortran
 from symbolic.symbols import EI, K, L, mu, p
 
 PP, BB, PB, BP = (Ends.PINNED_PINNED, Ends.BUILTIN_BUILTIN, Ends.PINNED_BUILTIN,
@@ -291,19 +290,12 @@ def chapter3_entries() -> tuple[Entry, ...]:
 
 
 # ------------------------------------------------------------------------------ Fortran
-SOURCES = Path(__file__).resolve().parents[1] / "legacy" / "sources"
 FORTRAN = ("HINGE", "ELASTIC", "RIGID", "RIGID1", "RIGID2")
 
 
 def _statement(program: str, startswith: str) -> str | None:
-    path = SOURCES / f"{program}.f"
-    if not path.exists():
-        return None
-    for ln in path.read_text().splitlines():
-        s = ln[6:].strip() if len(ln) > 6 else ""
-        if ln[:1] not in "Cc*" and s.replace(" ", "").startswith(startswith):
-            return s
-    return None
+    """The printed statement (symbolic/printed/fortran.py) of ``program`` starting so."""
+    return fortran.statement(program, startswith)
 
 
 @lru_cache(maxsize=None)
@@ -363,7 +355,7 @@ def fortran_entries() -> tuple[Entry, ...]:
     nosym_ok = (run(C.fortran_cond, False) - exact).applyfunc(sp.simplify) == sp.zeros(6, 1)
     sym_ok0 = (run(C.fortran_cond, True, 0) - run(C.thesis_insert, None, 0)).applyfunc(sp.simplify) == sp.zeros(6, 1)
     for prog in FORTRAN:
-        if not (SOURCES / f"{prog}.f").exists():
+        if not any(p == prog and r == "COND" for p, r, _, _ in fortran.STATEMENTS):
             continue
         if prog in ("RIGID1", "RIGID2"):
             out.append(Entry(f"{prog}:COND", f"{prog}:COND", "constraint insertion, rows s keep x_i",

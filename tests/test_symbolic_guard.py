@@ -108,7 +108,7 @@ def test_every_pontoon_coefficient_line_of_subroutines_5_to_22_is_judged(items):
 
 
 FORTRAN_FORMULA = re.compile(r"^(AA|BB|EP|ALPHA1?|BETA1?|GAMA1?|PSI1?|C1|C2|DTE\(I\)|DIS1\(I\)|"
-                             r"DIS2\(I\)|AG\(2\*I,2\*I\))=")
+                             r"DIS2\(I\)|AG\(2\*I(\+2)?,2\*I(\+2)?\))=")
 
 
 @pytest.mark.parametrize("program", ["HINGE", "ELASTIC", "RIGID", "RIGID1", "RIGID2"])
@@ -128,3 +128,28 @@ def test_every_fortran_formula_has_an_audit_entry(items, program):
             assert any(stmt == t or stmt in t for t in texts), f"{program}: {stmt} not audited"
     if "SUBROUTINE COND" in path.read_text():
         assert any(e.location == f"{program}:COND" for e in mine)
+
+
+@pytest.mark.parametrize("program", ["HINGE", "ELASTIC", "RIGID", "RIGID1", "RIGID2"])
+def test_printed_fortran_table_is_the_transcribed_source(program):
+    """symbolic/printed/fortran.py holds exactly the formula statements and COND of each .f."""
+    from symbolic.printed.fortran import STATEMENTS
+    path = ROOT / "legacy" / "sources" / f"{program}.f"
+    if not path.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"{path} is missing")
+        pytest.skip(f"{path} not transcribed")
+    found, in_cond = [], False
+    for raw in path.read_text().splitlines():
+        if raw[:1] in "Cc*" or len(raw) < 7:
+            continue
+        st = raw[6:].strip()
+        n = st.replace(" ", "")
+        if n.startswith("SUBROUTINECOND"):
+            in_cond = True
+        if FORTRAN_FORMULA.match(n) or (in_cond):
+            found.append(st)
+        if in_cond and n == "END":
+            in_cond = False
+    table = [st for p, _, st, _ in STATEMENTS if p == program]
+    assert found == table
