@@ -62,3 +62,16 @@ def test_continuous_beam_settles_p_over_k_only_with_exact_coefficients():
     assert np.max(np.abs(before.y - 1.0)) > 1e-3              # printed: 1.017 ... 0.986
     np.testing.assert_allclose(after.y, 1.0, rtol=0, atol=1e-9)
     np.testing.assert_allclose(after.ml, 0.0, atol=1e-9 * 12000 * 12**2)
+
+
+def test_printed_factorisation_is_an_exact_solve_with_zero_axis_slope_once_coefficients_are_exact():
+    """PONTOON:60 / legacy QUIRK 2: the never-reduced row 2N acts as y'_N = 0 (the symmetry
+    condition) when the coefficients are exact; with the printed ones it does not."""
+    lits = audit.correction_for("all").literals
+    a = E.run(E.APPENDIX_H_DAT, E.Correction(dict(lits)))
+    b = E.run(E.APPENDIX_H_DAT, E.Correction(dict(lits), exact_solve=True))
+    np.testing.assert_allclose(a.y, b.y, rtol=0, atol=1e-9 * np.max(np.abs(a.y)))
+    np.testing.assert_allclose(a.r, b.r, rtol=1e-9)
+    p = E.run(E.APPENDIX_H_DAT)
+    q = E.run(E.APPENDIX_H_DAT, E.Correction(exact_solve=True))
+    assert abs(p.r[3] - q.r[3]) > 1e-3                    # 0.46070 against 0.46409
