@@ -156,6 +156,7 @@ class PontInput1:
                     self.tab(8)
                     scr.print(text)
                 # 9 IF INKEY$ = "" THEN 9
+                # QUIRK 4 (PONTINP1): waits for a key; the port raises DialogueEnded instead
                 self.kbd.inkey(9)
                 # 10 CLS : SEL$ = "CHOSE ONE OF THE NUMBERS"
                 self.sel_s = "CHOSE ONE OF THE NUMBERS"
@@ -175,6 +176,7 @@ class PontInput1:
             elif line in (16, 17):
                 # 16 '
                 # 17 CLS : IF NM < 8 THEN NM = NM + 1: M1 = NM: GOTO 30
+                # QUIRK 2 (PONTINP1): after the first pass every correction comes back here
                 if self.nm < 8:
                     self.nm = self.nm + 1
                     self.m1 = self.nm
@@ -236,6 +238,7 @@ class PontInput1:
                 scr.print("N=", SEMI)
                 self.n = self.input_number(32)
                 self.n = abs(ar.int_(self.n))
+                # QUIRK 5 (PONTINP1): any N but 0 is accepted (N = 1 too)
                 line = 16 if self.n != 0 else 32
             elif line == 33:
                 # 33 CLS : LOCATE 12, 20: PRINT "MODULUS OF ELASTICITY": PRINT :
@@ -347,6 +350,7 @@ class PontInput1:
                 self.m4 = self.input_number(69)
                 # 70 ON M4 GOTO 72, 83, 85
                 # 71 GOTO 16
+                # QUIRK 3 (PONTINP1): only a choice other than 1-3 leaves the loading menu
                 line = _on_goto(ar, self.m4, (72, 83, 85), 71)
                 if line == 71:
                     line = 16
@@ -442,6 +446,7 @@ class PontInput1:
         # 94 PRINT #1, N, "; Number of Nodes"
         o.print(self.n, COMMA, "; Number of Nodes")
         # 95 PRINT #1, EE, "; Modulus of Elasticity"
+        # QUIRK 7 (PONTINP1): numbers are written as the dialect's INPUT read them
         o.print(self.ee, COMMA, "; Modulus of Elasticity")
         # 96 PRINT #1, M2, "; IF=1 Constant I ELSE variable I"
         o.print(self.m2, COMMA, "; IF=1 Constant I ELSE variable I")
@@ -462,6 +467,7 @@ class PontInput1:
         # 100 PRINT #1, T1, "; Positive Rigid Rotation"
         o.print(self.t1, COMMA, "; Positive Rigid Rotation")
         # 101 PRINT #1, T2, "; Negative Rigid Rotation"
+        # QUIRK 6 (PONTINP1): T2 is written positive (line 60); PONTOON negates it
         o.print(self.t2, COMMA, "; Negative Rigid Rotation")
         # 102 PRINT #1, L, "; Member Lengths"
         o.print(self.l, COMMA, "; Member Lengths")

@@ -139,11 +139,11 @@ class Pontoon:
         ar = self.arith
         # 1 CLOSE
         # 2 DEFDBL A-Z: DEFINT I-J                      (see __setattr__)
-        # 3 DIM AI(200), K(200, 4), F(200), KK(200), P(200), AF(200), M(200), EI(200), T1(200),
-        #   T2(200), M1(200), M2(200), TL(200), TR(200), ML(200), MR(200), T(200), J(200), Y(200),
-        #   RT(200), kA(200, 4), KB(4, 4), R(100), FA(200), TT(200)
-        # QUIRK 9: the bound 200 limits N to 100 joints (legacy/sources/PONTOON.BAS has 150 for
-        # pcbasic's memory: run(..., dim=150) to match it)
+        # 3 DIM AI(150), K(150, 4), F(150), KK(150), P(150), AF(150), M(150), EI(150), T1(150),
+        #   T2(150), M1(150), M2(150), TL(150), TR(150), ML(150), MR(150), T(150), J(150), Y(150),
+        #   RT(150), KA(150, 4), KB(4, 4), R(100), FA(150), TT(150)
+        # QUIRK 9: the thesis prints 200 (N up to 100), the transcription has 150 for pcbasic's
+        # memory; the bound is self.dim: 200 by default, run(..., dim=150) to match PONTOON.BAS
         self.line = 3
         d = self.dim
         for name in ("ai", "f", "kk", "p", "af", "m", "ei", "t1", "t2", "m1", "m2", "tl", "tr",
@@ -168,16 +168,17 @@ class Pontoon:
         self.s_s_[3] = "BEAM ON ELASTIC FOUNDATION"
         # 5 PRINT " **BEGINNING THE PROGRAM **"
         self.scr.print(" **BEGINNING THE PROGRAM **")
-        # 6 OPEN "I", 1, "C:\BASIC\PONT.DAT": PRINT
+        # 6 OPEN "I", 1, "PONT.DAT": PRINT      (the thesis prints "C:\BASIC\PONT.DAT")
         dat = SeqFile(self.dat, ar)
         self.scr.print()
         self.read_input(dat)
-        # 23 CLOSE: OPEN "O", #1, " pont.out "
+        # 23 CLOSE: OPEN "O", #1, "pont.out"      (the caller writes the text it returns)
         self.write_header()
         self.run_cycles()
 
     def read_input(self, dat: SeqFile) -> None:
         """Lines 7-22: read PONT.DAT."""
+        # QUIRK 14: a non-number reads as 0; a missing line is "Input past end"
         # 7 LINE INPUT #1, D$: M0 = VAL(D$)
         self.line = 7
         self.d_s = dat.line_input()
@@ -527,6 +528,7 @@ class Pontoon:
         o = self.out
         mi, mj, mf = self.masks
         # 97 PRINT #1, "CYCLE LOADS;": R(S) = R(S) + R(S - 1)
+        # QUIRK 13: R(S) becomes the cumulative load factor (printed), after its use
         self.line = 97
         o.print("CYCLE LOADS;")
         self.r_[self.s] = self.r_[self.s] + self.r_[self.s - 1]
@@ -787,10 +789,12 @@ class Pontoon:
                 self.l2 = self.ll
             # 176 TT(I) = (FA(2 * I - 1) - FA(2 * I + 1)) / L2 - (FA(2 * I - 3) - FA(2 * I - 1)) / L
             # QUIRK 16: printed FA(2*I1); OCR repair as in legacy/sources/PONTOON.BAS
+            # QUIRK 12: the chord rotation (deflections only), locked joint or not
             self.line = 176
             tt[i] = (self.div(fa[2 * i - 1] - fa[2 * i + 1], self.l2)
                      - self.div(fa[2 * i - 3] - fa[2 * i - 1], self.l))
             # 177 P1 = (T1 - T(I)) / TT(I)
+            # QUIRK 10: TT(I) = 0 divides by zero (QuickBASIC stops, GW-BASIC goes on)
             self.line = 177
             self.p1 = self.div(self.t1 - t[i], tt[i])
             # 178 IF P1 <= .000001 OR P1 > XJ THEN 180
@@ -811,6 +815,7 @@ class Pontoon:
         # 184 IF YJ < XJ THEN 191
         if not self.yj < self.xj:
             # 185 R(S) = XJ: SS = S1
+            # QUIRK 10: with no joint found S1 is still 0, and line 213 reads J(-1)
             self.line = 185
             self.r_[self.s] = self.xj
             self.ss = self.s1
@@ -862,6 +867,7 @@ class Pontoon:
             if self.ssx == self.i:
                 continue
             # 198 RR = .000001: IF J(I) = 0 THEN RR = .00001
+            # QUIRK 11: other joints within RR of a limit change too (and snap to it)
             self.rr = self.c(".000001")
             if jj[self.i] == 0:
                 self.rr = self.c(".00001")
