@@ -183,3 +183,18 @@ def test_single_precision_literals_are_what_gw_basic_stores():
     k_single, _ = assembly_increment(Ends.PINNED_PINNED, Ends.PINNED_BUILTIN, "printed",
                                      "single")(1.0, 0.0, 1.0)
     assert k_exact[0, 0] == -0.0976 and k_single[0, 0] == -float(np.float32(0.0976))
+
+
+def test_the_solver_s_printed_table_is_the_printed_api():
+    """pontoon/printed.py (the clean solver's own table of subroutines 14-17) against
+    symbolic's reading of the printed lines, single-precision literals as GW-BASIC stores them."""
+    printed = pytest.importorskip("pontoon.printed")
+    if not hasattr(printed, "difference"):
+        pytest.skip("pontoon.printed has no difference(): the solver reads symbolic directly")
+    from symbolic.pontoon_code import TRANSITIONS
+    L_, EI_, K_ = np.array([1.3, 12.0]), np.array([2.0, 6.72e10]), np.array([5.0, 12000.0])
+    for sub in (14, 15, 16, 17):
+        dk, df = printed.difference(sub, EI_, K_, L_, np.ones(2))
+        k, f = assembly_increment(*TRANSITIONS[sub], "printed", "single")(L_, EI_, K_)
+        np.testing.assert_allclose(dk, k, rtol=1e-15, atol=1e-15 * np.abs(k).max())
+        np.testing.assert_allclose(df, f, rtol=1e-15, atol=0)
