@@ -10,18 +10,17 @@ event:
 * a LOCKED joint unlocks when the moment its stop carries (mu >= 0 at the positive stop,
   mu <= 0 at the negative one) returns to zero: it would otherwise have to pull.
 
-Unlike PONTOON (which tests a chord rotation against the stop) a joint unlocks at zero moment, so
-a hinge never keeps a moment.  At an event every joint whose step ends within 1e-8 (relative to the load
-factor) of the smallest one is critical (ties: symmetric joints).  The new states of the critical joints are chosen so
-that the next rates are consistent (a newly locked joint's moment grows into its stop, a newly
-opened joint turns away from it, a joint at a stop that stays free turns inward); the
-combinations are tried in a fixed order (all change first, then fewer changes, joints by index),
-so the result is deterministic.  A path that revisits (lambda, states), takes more zero-length
-steps than there are joints, or exceeds its event budget stops with CyclingError.
+Unlike PONTOON (which tests a chord rotation against the stop) a joint unlocks at zero moment,
+so a hinge never keeps a moment.  At an event every joint whose step ends within 1e-8 (relative
+to the load factor) of the smallest one is critical (ties: symmetric joints).  The new states of the
+critical joints are chosen so that the next rates are consistent (a newly locked joint's moment
+grows into its stop, a newly opened joint turns away from it, a joint at a stop that stays free
+turns inward) by deterministic pivoting (see ``_resolve``).  A path that revisits
+(lambda, states), takes more zero-length steps than there are joints, or exceeds its event
+budget stops with CyclingError.
 """
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
@@ -32,7 +31,6 @@ from .model import JointState, Kind, Structure
 from .rigid import FREE, LOCKED, SPRING
 
 TIE = 1e-8
-MAX_CRITICAL = 12
 
 
 @dataclass
@@ -84,20 +82,29 @@ class Path:
         return self.steps[-1]
 
 
-def joint_modes(structure: Structure, states: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Solver mode (FREE/SPRING/LOCKED) and compliance 1/k of each joint 0..n for ``states``."""
+def _base_modes(structure: Structure):
+    """(mode without hinged-rigid states, compliance, hinged-rigid mask) per joint 0..n."""
     n = structure.n
     mode = np.full(n + 1, FREE)
     compliance = np.zeros(n + 1)
+    hr = np.zeros(n + 1, bool)
     for j, c in enumerate(structure.connections, start=1):
         if c.kind == Kind.RIGID:
             mode[j] = LOCKED
         elif c.kind == Kind.ELASTIC and c.stiffness > 0:
             mode[j], compliance[j] = SPRING, 1.0 / c.stiffness
-        elif c.kind == Kind.HINGED_RIGID and states[j] != JointState.FREE:
-            mode[j] = LOCKED
+        elif c.kind == Kind.HINGED_RIGID:
+            hr[j] = True
     if structure.symmetric_half:
         mode[n] = LOCKED  # the axis of symmetry: zero slope
+    return mode, compliance, hr
+
+
+def joint_modes(structure: Structure, states: np.ndarray, base=None) -> tuple[np.ndarray, np.ndarray]:
+    """Solver mode (FREE/SPRING/LOCKED) and compliance 1/k of each joint 0..n for ``states``."""
+    mode, compliance, hr = base if base is not None else _base_modes(structure)
+    mode = mode.copy()
+    mode[hr & (np.asarray(states) != JointState.FREE)] = LOCKED
     return mode, compliance
 
 
@@ -142,16 +149,18 @@ def load_path(model: Formulation, keep_steps: bool = True,
     zero_steps = 0
     held = np.zeros(n + 1, bool)
 
+    base = _base_modes(st)
+
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
-        mode, comp = joint_modes(st, s)
+        mode, comp = joint_modes(st, s, base)
         return model.increment(mode, comp)
 
     commit = getattr(model, "commit", None)
 
     def accept(s: np.ndarray) -> None:
         if commit is not None:
-            commit(joint_modes(st, s)[0])
+            commit(joint_modes(st, s, base)[0])
 
     accept(states)
     inc = solve(states)
@@ -184,9 +193,6 @@ def load_path(model: Formulation, keep_steps: bool = True,
         phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
         lam += dmin
         crit = [int(j) for j in np.flatnonzero((steps <= dmin + TIE * lam + 1e-14) | held)]
-        if len(crit) > MAX_CRITICAL:
-            raise CyclingError(f"{len(crit)} joints change state together at load factor {lam:.12g}"
-                               f" (more than {MAX_CRITICAL}); the tie cannot be resolved")
         at: dict[int, int] = {}
         for j in crit:
             if states[j] == JointState.FREE:
@@ -218,29 +224,53 @@ def load_path(model: Formulation, keep_steps: bool = True,
             path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
 
 
+def _violations(new: np.ndarray, crit: list[int], at: dict[int, int], inc: Increment,
+                tol_phi: float, tol_mu: float, held: np.ndarray) -> list[int]:
+    """Critical joints whose new state the rates of ``inc`` contradict (held locks excepted)."""
+    return [j for j in crit if not (held[j] and new[j] != JointState.FREE)
+            and not _consistent(new, [j], at, inc, tol_phi, tol_mu)]
+
+
 def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
              solve: Callable, sp: float, sm: float):
-    """Choose consistent new states for the critical joints (deterministic order).
+    """Choose consistent new states for the critical joints (deterministic).
 
-    Returns (states, increment, held joints).  If no combination is consistent (possible only
-    when the element shapes change with the joint states, as in the beam formulation), every
-    critical joint is held at its stop and those whose stop would pull are 'held': they keep
-    their stop, do not unlock on their moment while it pulls, and are offered release (a free
-    state that turns inward) at every later event.
+    The rate problem at an event is a linear complementarity problem over the critical joints,
+    each either changing state or keeping it.  Start with every joint changing; while some joint
+    contradicts its rates, toggle all contradicting joints (block principal pivoting) and, once a
+    choice repeats, only the lowest-numbered one (Murty's least-index rule, finite for the convex
+    rigid-module model).  Returns (states, increment, held joints).  If no choice is consistent
+    (possible when the element shapes change with the joint states, as in the beam
+    formulation), every critical joint is held at its stop; those whose stop would pull are
+    'held': they keep their stop, do not unlock on their moment while it pulls, and are offered
+    release at every later event.
     """
-    k = len(crit)
     tol_phi, tol_mu = 1e3 * sp, 1e3 * sm
-    for flips in sorted(itertools.product((1, 0), repeat=k), key=lambda f: -sum(f)):
+    k = len(crit)
+    flip = np.ones(k, bool)
+    seen: set = set()
+    single = False
+    for _ in range(4 * k + 8):
         new = states.copy()
-        for j, flip in zip(crit, flips):
-            if flip:
+        for j, f in zip(crit, flip):
+            if f:
                 new[j] = at[j] if states[j] == JointState.FREE else JointState.FREE
-        if all(f == 0 for f in flips) and not held.any():
-            continue
-        inc = solve(new)
-        keep = {j for j in crit if held[j] and new[j] != JointState.FREE}
-        if _consistent(new, [j for j in crit if j not in keep], at, inc, tol_phi, tol_mu):
-            return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
+        key = flip.tobytes()
+        if key in seen:
+            if single:
+                break
+            single = True
+        seen.add(key)
+        if not flip.any() and not held.any():
+            bad = crit[:1]
+        else:
+            inc = solve(new)
+            bad = _violations(new, crit, at, inc, tol_phi, tol_mu, held)
+            if not bad:
+                keep = {j for j in crit if held[j] and new[j] != JointState.FREE}
+                return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
+        for j in (bad[:1] if single else bad):
+            flip[crit.index(j)] ^= True
     new = states.copy()
     for j in crit:
         new[j] = at[j]
