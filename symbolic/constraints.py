@@ -158,7 +158,8 @@ def modified_matrix(eq: str) -> tuple[sp.Matrix, sp.Matrix]:
 
     3.27: two pontoons, hinge (z_1 eliminated); 3.28: 3.27 with a third, unconnected pontoon;
     3.33: 3.28 with the second hinge (z_2); 3.39: 3.27 with the rigid constraint
-    theta_1 = alpha1 + beta1 z_2 + gamma1 theta_2 (psi = 0, eq 3.35).
+    theta_1 = alpha1 + beta1 z_2 + gamma1 theta_2 (psi = 0, eq 3.35); '3.39-3' (not printed):
+    3.33 with both joints rigid, in the order RIGID inserts them (theta_1, then theta_2).
     """
     if eq == "3.27":
         return thesis_insert(pontoon_matrix(2), loads(2), 0, ALPHA, BETA, GAMMA, PSI)
@@ -173,7 +174,11 @@ def modified_matrix(eq: str) -> tuple[sp.Matrix, sp.Matrix]:
     if eq == "3.39":
         A, b = modified_matrix("3.27")
         return thesis_insert(A, b, 1, ALPHA1, BETA1, GAMMA1, 0)
-    raise ValueError(f"eq must be one of 3.27, 3.28, 3.33, 3.39, got {eq!r}")
+    if eq == "3.39-3":      # not printed: three pontoons, both joints rigid (RIGID's order)
+        A, b = modified_matrix("3.33")
+        A, b = thesis_insert(A, b, 1, ALPHA1, BETA1, GAMMA1, 0)
+        return thesis_insert(A, b, 3, ALPHA1, BETA1, GAMMA1, 0)
+    raise ValueError(f"eq must be one of 3.27, 3.28, 3.33, 3.39, 3.39-3, got {eq!r}")
 
 
 def equivalence_identity(n: int = 6, i: int = 1) -> bool:

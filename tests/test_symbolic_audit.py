@@ -154,3 +154,26 @@ def test_checked_in_errata_list_every_erratum(items):
     for e in items:
         if e.status == "differs":
             assert f"| {e.id} |" in md, f"{e.id} missing from docs/errata.md: regenerate it"
+
+
+def test_three_rigidly_connected_pontoons_move_as_one_raft():
+    """'3.39-3' (hinges, then rigid joints, by the thesis procedure) against a rigid raft:
+    z(x) = z_c + theta x with x = -2a, 0, 2a; heave and pitch equilibrium of the whole raft."""
+    A, b = C.modified_matrix("3.39-3")
+    a = sp.Rational(61, 200)                                # (L + L1)/2 for Table 1
+    vals = {sp.Symbol("A"): 168, sp.Symbol("B"): sp.Rational(23058, 5000), C.ALPHA: 0,
+            C.BETA: -a, C.GAMMA: 1, C.PSI: -a, C.ALPHA1: 0, C.BETA1: 0, C.GAMMA1: 1}
+    loads = {sp.Symbol("F1"): 3, sp.Symbol("F2"): 0, sp.Symbol("F3"): 12, sp.Symbol("M1"): 1,
+             sp.Symbol("M2"): 0, sp.Symbol("M3"): -2}
+    x = A.subs(vals).LUsolve(b.subs(vals).subs(loads))
+    z, th = [x[0], x[2], x[4]], [x[1], x[3], x[5]]
+    assert th[0] == th[1] == th[2]
+    zc, t = sp.symbols("zc t")
+    xs = [-2 * a, 0, 2 * a]
+    Av, Bv = vals[sp.Symbol("A")], vals[sp.Symbol("B")]
+    F, M = [3, 0, 12], [1, 0, -2]
+    raft = sp.solve([sum(Av * (zc + xi * t) for xi in xs) - sum(F),
+                     sum(Av * xi * (zc + xi * t) + Bv * t for xi in xs)
+                     - sum(f * xi + m for f, xi, m in zip(F, xs, M))], [zc, t])
+    assert th[0] == raft[t]
+    assert z == [raft[zc] + xi * raft[t] for xi in xs]
