@@ -490,21 +490,58 @@ def sensitivity(encoding: str, eis, arithmetic: str = "ieee") -> list[dict]:
 
 
 def branch_windows(encoding: str = "whole-dist", first: int = 6, lo: float = 3e3,
-                   hi: float = 5e4, per_decade: int = 100,
-                   arithmetic: str = "ieee") -> dict[int, list[float]]:
-    """On the round-off branch ``first`` (joint locked first in cycle 2), the EIs of a log grid
-    over [lo, hi] at which each step's R rounds to the thesis's (step number -> EIs)."""
+                   hi: float = 5e4, per_decade: int = 100, arithmetic: str = "ieee",
+                   bisect_steps: int = 12) -> dict[int, list[tuple[float, float]]]:
+    """On the round-off branch ``first`` (joint locked first in cycle 2), the EI intervals in
+    [lo, hi] where each step's R rounds to the thesis's: step number -> [(from, to), ...].
+
+    A log grid of ``per_decade`` points per decade, then each change between neighbours is
+    bisected (``bisect_steps`` halvings in log EI, about 1e-5 relative for a 100-per-decade grid).
+    On one branch each step's R is a smooth function of EI, so the edges are those of the
+    printed rounding. Grid points where the branch is not found are skipped.
+    """
     n = int(round(math.log10(hi / lo) * per_decade))
-    out: dict[int, list[float]] = {k: [] for k in range(1, 7)}
+
+    def matches(ei: float):
+        br = branches(ei, encoding, arithmetic)
+        return br[first][1].r_match if first in br else None
+
+    pts = []
     for i in range(n + 1):
         ei = lo * (hi / lo) ** (i / n)
-        br = branches(ei, encoding, arithmetic)
-        if first not in br:
-            continue
-        _, sc, _ = br[first]
-        for k, ok in enumerate(sc.r_match, 1):
-            if ok:
-                out[k].append(ei)
+        m = matches(ei)
+        if m is not None:
+            pts.append((ei, m))
+    out: dict[int, list[tuple[float, float]]] = {}
+    for k in range(6):
+        ivs: list[tuple[float, float]] = []
+        start = None
+        for idx, (ei, m) in enumerate(pts):
+            if m[k] and start is None:
+                start = ei
+                if idx > 0:                      # bisect the lower edge
+                    x0, x1 = pts[idx - 1][0], ei
+                    for _ in range(bisect_steps):
+                        xm = math.sqrt(x0 * x1)
+                        mm = matches(xm)
+                        if mm is None:
+                            break
+                        x0, x1 = (x0, xm) if mm[k] else (xm, x1)
+                    start = x1
+            if start is not None and (not m[k] or idx == len(pts) - 1):
+                end = ei if m[k] else pts[idx - 1][0]
+                if not m[k]:                     # bisect the upper edge
+                    x0, x1 = end, ei
+                    for _ in range(bisect_steps):
+                        xm = math.sqrt(x0 * x1)
+                        mm = matches(xm)
+                        if mm is None:
+                            break
+                        x0, x1 = (xm, x1) if mm[k] else (x0, xm)
+                    end = x0
+                ivs.append((start, end))
+                start = None
+        out[k + 1] = ivs
     return out
 
 
@@ -548,10 +585,10 @@ def main(argv: list[str] | None = None) -> int:
         for e in encs:
             if not ENCODINGS[e].half:
                 w = branch_windows(e, arithmetic=args.arithmetic)
-                print(f"\n{e} ({args.arithmetic}), joint 6 first in cycle 2, EI grid 3e3..5e4 "
-                      f"(100 per decade):")
-                for k, xs in w.items():
-                    span = f"[{min(xs):.4g}, {max(xs):.4g}] ({len(xs)} points)" if xs else "none"
+                print(f"\n{e} ({args.arithmetic}), joint 6 first in cycle 2, EI 3e3..5e4 "
+                      f"(grid 100 per decade, edges bisected):")
+                for k, ivs in w.items():
+                    span = ", ".join(f"[{a:.5g}, {b:.5g}]" for a, b in ivs) or "none"
                     print(f"  step {k}: R matches at EI in {span}")
         return 0
     if args.sensitivity:

@@ -90,7 +90,8 @@ def test_whole_structure_first_load_factor_does_not_depend_on_ei():
 
 def test_half_structure_first_load_factor_misses_the_thesis():
     # type 1 (axis at the centre of pontoon 5, half member 0.3 m): R(1) = 0.0709 at EI = 142.8
-    # (in its best-fit range), not 0.0775: line 60 stiffens the half member with subroutine 14 at once
+    # (in its best-fit range), not 0.0775: line 60 stiffens the half member with subroutine 14
+    # at once
     cycles = fit.port_events((CASE / "PONT-half-joint.DAT").read_bytes().decode("latin-1"),
                              arithmetic="ieee")
     assert cycles[0].r4() == Decimal("0.0709")
