@@ -13,9 +13,11 @@ xi = mu/L with DOFs scaled as (y_i, L y_i', y_j, L y_j'), so that
     k = D (EI/L^3 A_hat + K L B_hat) D,   p = P L p_hat D,    D = diag(1, L, 1, L),
 
 and the shape functions themselves (``shape(ends, xi)``, ``slope(ends, xi)``) for point loads
-and end slopes.  ``DERIVED`` integrates the exact shape polynomials (numpy polynomials, exact up
-to round-off).  The printed coefficients of PONTOON (appendix G) are ``pontoon.printed``; the
-sympy derivations of ``symbolic/`` will plug in here (see docs/method.md).
+and end slopes.  ``DERIVED`` takes them from the exact sympy derivation of ``symbolic/``
+(symbolic.elements.api.element_matrices and symbolic.elements.derive.shape_functions);
+``Coefficients`` itself integrates the shape polynomials with numpy, an independent check of
+symbolic and the fallback when it cannot be imported.  PONTOON's printed global-matrix
+differences are ``pontoon.printed``.
 """
 from __future__ import annotations
 
@@ -87,7 +89,47 @@ class Coefficients:
         return np.array([p.deriv()(xi) for p in shape_polys(Ends(ends))])
 
 
-DERIVED = Coefficients()
+class SymbolicCoefficients(Coefficients):
+    """The same interface, evaluated from symbolic's exact derivation (sympy, lambdified)."""
+
+    name = "derived (symbolic)"
+
+    @staticmethod
+    def _theirs(ends: Ends):
+        from symbolic.ends import Ends as SEnds
+        return SEnds.from_joints(Ends(ends).left_fixed, Ends(ends).right_fixed)
+
+    @lru_cache(maxsize=None)
+    def matrices(self, ends: Ends) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        from symbolic.elements.api import element_matrices
+        fn = element_matrices(self._theirs(ends), "derived")
+        A, p = fn(1.0, 1.0, 0.0)
+        B, _ = fn(1.0, 0.0, 1.0)
+        return np.array(A), np.array(B), np.array(p)
+
+    @lru_cache(maxsize=None)
+    def _shape_fns(self, ends: Ends):
+        import sympy as sp
+        from symbolic.elements.derive import shape_functions
+        from symbolic.symbols import L
+        N = shape_functions(self._theirs(ends)).subs(L, 1)
+        mu = sorted(N.free_symbols, key=str)
+        x = mu[0] if mu else sp.Symbol("mu")
+        return sp.lambdify(x, list(N), "numpy"), sp.lambdify(x, list(N.diff(x)), "numpy")
+
+    def shape(self, ends: Ends, xi: float) -> np.ndarray:
+        return np.array(self._shape_fns(Ends(ends))[0](xi), dtype=float)
+
+    def slope(self, ends: Ends, xi: float) -> np.ndarray:
+        return np.array(self._shape_fns(Ends(ends))[1](xi), dtype=float)
+
+
+NUMERIC = Coefficients()
+try:  # the sympy derivation of symbolic/ when it is importable, else the numeric one
+    import symbolic.elements.api  # noqa: F401
+    DERIVED: Coefficients = SymbolicCoefficients()
+except ImportError:  # pragma: no cover - symbolic is part of this project
+    DERIVED = NUMERIC
 
 
 def element_stiffness(coef: Coefficients, ends: Ends, EI: np.ndarray, K: np.ndarray,

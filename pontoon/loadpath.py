@@ -250,6 +250,7 @@ def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.n
     flip = np.ones(k, bool)
     seen: set = set()
     single = False
+    where = {j: i for i, j in enumerate(crit)}
     for _ in range(4 * k + 8):
         new = states.copy()
         for j, f in zip(crit, flip):
@@ -270,7 +271,7 @@ def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.n
                 keep = {j for j in crit if held[j] and new[j] != JointState.FREE}
                 return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
         for j in (bad[:1] if single else bad):
-            flip[crit.index(j)] ^= True
+            flip[where[j]] ^= True
     new = states.copy()
     for j in crit:
         new[j] = at[j]

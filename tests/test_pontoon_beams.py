@@ -119,3 +119,16 @@ def test_stiff_beams_tend_to_rigid_modules(EI):
     err = np.abs(b.y - r.w).max() / np.abs(r.w).max()
     assert err < rel
     assert np.abs(b.mu - r.mu).max() < 10 * rel * np.abs(r.mu).max()
+
+
+@pytest.mark.parametrize("ends", list(Ends))
+def test_symbolic_derivation_equals_the_numeric_shape_integration(ends):
+    """pontoon.elements.DERIVED comes from symbolic/ (sympy); NUMERIC integrates the shape
+    polynomials with numpy: two derivations of the same matrices."""
+    from pontoon.elements import NUMERIC, SymbolicCoefficients
+    sym = SymbolicCoefficients()
+    for a, b in zip(sym.matrices(ends), NUMERIC.matrices(ends)):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-15)
+    for xi in (0.0, 0.3, 0.5, 1.0):
+        np.testing.assert_allclose(sym.shape(ends, xi), NUMERIC.shape(ends, xi), atol=1e-15)
+        np.testing.assert_allclose(sym.slope(ends, xi), NUMERIC.slope(ends, xi), atol=1e-14)
