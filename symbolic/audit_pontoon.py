@@ -235,6 +235,52 @@ for _ln, _name in ((87, "RT(I) rotations"), (88, "TL(I)"), (89, "ML(I)"), (90, "
                        derived="superposition, as line 86", status="agrees", evidence="line 86"))
 
 
+#: PONTOON's dispatch lines, as printed (legacy/sources/PONTOON.BAS = appendix G): line ->
+#: (condition, GOSUB target). What each should call follows from the element kinds.
+DISPATCH = {
+    66: ("J(I) = 0, J(I + 1) = 0", 234), 67: ("J(I) = 0, J(I + 1) <> 0", 248),
+    69: ("J(I) <> 0, J(I + 1) = 0", 265), 70: ("J(I) <> 0, J(I + 1) <> 0", 281),
+    79: ("J(I) = 0, J(I + 1) = 0", 295), 80: ("J(I) = 0, J(I + 1) <> 0", 300),
+    82: ("J(I) <> 0, J(I + 1) = 0", 306), 83: ("J(I) <> 0, J(I + 1) <> 0", 312),
+    213: ("lock SS, J(SS - 1) = 0", 319), 214: ("lock SS, J(SS - 1) <> 0", 333),
+    215: ("lock SS, J(SS + 1) = 0", 352), 216: ("lock SS, J(SS + 1) <> 0", 366),
+    218: ("unlock SS, J(SS - 1) = 0", 425), 219: ("unlock SS, J(SS - 1) <> 0", 386),
+    220: ("unlock SS, J(SS + 1) = 0", 439), 221: ("unlock SS, J(SS + 1) <> 0", 405),
+}
+
+
+def _dispatch_entries() -> list[Entry]:
+    """Which subroutine each dispatch line should call, from the element kinds: an element's
+    ends are built in where its joints are locked (4.1.8); a lock or unlock of joint SS changes
+    member SS-1 (SS is its right end) and member SS (SS is its left end)."""
+    from symbolic.pontoon_code import TRANSITION_SUBROUTINE
+    from symbolic.printed.pontoon import SUBROUTINE_STARTS
+    out = []
+    for line, (cond, target) in DISPATCH.items():
+        other_locked = "<>" in cond.split(",")[-1]
+        if line < 100:
+            left, right = "J(I) <>" in cond, other_locked
+            e = Ends.from_joints(left, right)
+            sub = KB_SUBROUTINE[e] if line < 75 else FEF_SUBROUTINE[e]
+            what = f"{'KB' if line < 75 else 'fixed-end terms'} of a {e.name} member"
+        else:
+            lock = cond.startswith("lock")
+            if "SS - 1" in cond:        # member SS-1: joint SS is its right end
+                before, after = Ends.from_joints(other_locked, not lock), Ends.from_joints(other_locked, lock)
+            else:                        # member SS: joint SS is its left end
+                before, after = Ends.from_joints(not lock, other_locked), Ends.from_joints(lock, other_locked)
+            sub = TRANSITION_SUBROUTINE[(before, after)]
+            what = f"member {'SS-1' if 'SS - 1' in cond else 'SS'}: {before.name} -> {after.name}"
+        want = SUBROUTINE_STARTS[sub]
+        ok = want == target
+        out.append(Entry(f"PONTOON:{line}", f"PONTOON:{line}", f"dispatch ({cond})",
+                         f"GOSUB {target}", f"GOSUB {want} (subroutine {sub}: {what})",
+                         "agrees" if ok else "differs", None if ok else "code",
+                         "element kind from the joint states (symbolic.ends.Ends.from_joints) and "
+                         "the transition table of subroutines 14-21", kind="dispatch"))
+    return out
+
+
 def _manual_entries() -> list[Entry]:
     out = []
     for m in MANUAL:
@@ -278,6 +324,7 @@ def entries() -> tuple[Entry, ...]:
                              f"{st.target} = {st.rhs}", f"{sp.sstr(derived)}  [{why}]", status, cls,
                              evidence, kind, literals=lits))
     out.extend(_manual_entries())
+    out.extend(_dispatch_entries())
     return tuple(out)
 
 

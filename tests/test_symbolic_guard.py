@@ -153,3 +153,15 @@ def test_printed_fortran_table_is_the_transcribed_source(program):
             in_cond = False
     table = [st for p, _, st, _ in STATEMENTS if p == program]
     assert found == table
+
+
+def test_audited_dispatch_lines_are_the_source_lines():
+    from symbolic.audit_pontoon import DISPATCH
+    src = _source_lines()
+    for line, (_, target) in DISPATCH.items():
+        assert re.search(rf"GOSUB\s+{target}\b", src[line]), (line, src[line])
+    # and every GOSUB into subroutines 6-21 from the main loop or subroutine 4 is audited
+    for n, body in src.items():
+        for t in re.findall(r"GOSUB\s+(\d+)", body):
+            if 234 <= int(t) <= 452 and (60 < n < 96 or 211 <= n <= 222):
+                assert n in DISPATCH, (n, body)
