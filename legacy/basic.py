@@ -177,7 +177,9 @@ def format_using(mask: str, value: Fraction | float) -> str:
     dm = _digits16(q)
     d = Decimal(0) if dm is None else Decimal(abs(dm[0])).scaleb(dm[1])
     places = max(after, 0)
-    r = d.quantize(Decimal(1).scaleb(-places), rounding=ROUND_HALF_UP)
+    with localcontext() as ctx:          # a huge number keeps all its digits (as pcbasic does)
+        ctx.prec = 2000
+        r = d.quantize(Decimal(1).scaleb(-places), rounding=ROUND_HALF_UP)
     text = f"{r:f}"
     int_part, _, frac_part = text.partition(".")
     if int_part == "0":
@@ -295,7 +297,10 @@ class X87(Arith):
 
     def store(self, v):
         if isinstance(v, X):
-            return X.of(v.to_double())
+            try:
+                return X.of(v.to_double())
+            except OverflowError:
+                raise BasicError("Overflow") from None
         if isinstance(v, int):
             return X.of(float(v)) if abs(v) < 2 ** 53 else X.of(Fraction(v)).stored()
         return X.of(float(v))
@@ -306,7 +311,10 @@ class X87(Arith):
         return Fraction(v)
 
     def store_fraction(self, q, ndigits, is_double):
-        return X.of(float(q))            # float(Fraction) rounds correctly (half even)
+        try:
+            return X.of(float(q))        # float(Fraction) rounds correctly (half even)
+        except OverflowError:
+            raise BasicError("Overflow") from None
 
     def sqr(self, v):
         v = self.num(v)
@@ -324,13 +332,19 @@ class IEEE(Arith):
         return float(v) if not isinstance(v, float) else v
 
     def store(self, v):
-        return float(v)
+        v = float(v)
+        if not math.isfinite(v):
+            raise BasicError("Overflow")
+        return v
 
     def exact(self, v):
         return Fraction(v)
 
     def store_fraction(self, q, ndigits, is_double):
-        return float(q)
+        try:
+            return float(q)
+        except OverflowError:
+            raise BasicError("Overflow") from None
 
     def sqr(self, v):
         if v < 0:

@@ -1615,12 +1615,18 @@ def run(pont_dat_text: str, masks: str = "printed", arithmetic: str = "x87",
     prog = Pontoon(pont_dat_text, masks=masks, arithmetic=arithmetic, max_cycles=max_cycles,
                    dim=dim)
     try:
-        prog.program()
+        try:
+            prog.program()
+        except OverflowError as exc:            # an x87 intermediate beyond its exponent range
+            raise BasicError("Overflow") from exc
+        except ZeroDivisionError as exc:
+            raise BasicError("Division by zero") from exc
     except _End:
         pass
     except BasicError as exc:
         if exc.line is None:
-            exc = BasicError(exc.message, _basic_line(exc.__traceback__, prog.line))
+            tb = (exc.__cause__ or exc).__traceback__
+            exc = BasicError(exc.message, _basic_line(tb, prog.line))
         # the interpreter's message (pcbasic ends it with a byte 0xFF)
         prog.scr.print(str(exc) + ("\xff" if arithmetic.startswith("mbf") else ""))
         # the interpreter closes the files when it stops (pcbasic adds its Ctrl-Z then too)

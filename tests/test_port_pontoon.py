@@ -276,3 +276,33 @@ def test_error_line_is_the_statement_that_failed():
         run(_dat(m0=1, length="0"))               # subroutine 14, the first 3 * EI(I) / L ^ 3
     with pytest.raises(PontoonError, match="Division by zero in 462"):
         run(_dat(m0=3, length="0"))
+
+
+# ---- fuzzed PONT.DAT: always an answer or a clear BASIC error, never a hang or a Python error --
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_NUMBERS = st.sampled_from(["0", "1", "2", "3", "-1", "12", ".01", "-.01", "1E300", "1D-300",
+                            "abc", "", "3.2#", "21000000000", "99999", "1E+38", "-12000", "7"])
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(edits=st.lists(st.tuples(st.integers(0, 19), _NUMBERS), max_size=4),
+       drop=st.integers(0, 25), arithmetic=st.sampled_from(["x87", "ieee"]))
+def test_fuzzed_pont_dat_ends_with_output_or_a_basic_error(edits, drop, arithmetic):
+    lines = _dat(m0=2, n=4, p=("0", "900", "0")).split("\r\n")
+    for k, text in edits:                  # replace the number at the start of a line
+        if k < len(lines):
+            rest = lines[k][14:] if lines[k].startswith(" ") and len(lines[k]) > 14 else ""
+            lines[k] = f" {text} " + rest
+    if drop < len(lines):
+        del lines[drop]
+    try:
+        out, screen = run("\r\n".join(lines), arithmetic=arithmetic, max_cycles=200)
+        assert out.startswith("IN THE NAME OF GOD") and screen
+    except PontoonError as exc:
+        assert exc.error.line is not None and str(exc).split(" in ")[0] in (
+            "Input past end", "Subscript out of range", "Division by zero", "Overflow",
+            "Illegal function call")
+    except NonTermination:
+        pass
