@@ -317,7 +317,7 @@ def entries() -> tuple[Entry, ...]:
                     printed = sp.diff(printed, p) * p
                     derived = sp.expand(derived)
             status, cls, kind, evidence = _judge(st, printed, sp.expand(derived))
-            where = f"subroutine {sub}" + (f" ({TRANSITIONS[sub][0].name if TRANSITIONS[sub][0] else 'start'} -> {TRANSITIONS[sub][1].name})" if sub in TRANSITIONS else "")
+            where = f"subroutine {sub}" + (f" ({'start' if TRANSITIONS[sub][0] is None else TRANSITIONS[sub][0].name} -> {TRANSITIONS[sub][1].name})" if sub in TRANSITIONS else "")
             eid = f"PONTOON:{line}" + (f".{n + 1}" if len(sts) > 1 else "")
             lits = tuple(x for x in decimal_literals(st.rhs))
             out.append(Entry(eid, f"PONTOON:{line}", f"{where}: {st.target}",
