@@ -5,7 +5,13 @@ Two dialects matter (see legacy/quirks/PONTOON.md):
 * **QuickBASIC on an x87** -- what produced Appendix H. Double variables are IEEE doubles;
   expressions are evaluated with 64-bit-significand intermediates (:mod:`legacy.xfloat`), rounded
   to double on assignment; ``VAL`` and ``INPUT #`` read a decimal straight into a double;
-  assigning a non-integer to an integer variable rounds half to even (the x87 ``FISTP``).
+  assigning a non-integer to an integer variable rounds half to even (the x87 ``FISTP``;
+  Microsoft KB Q28855: "CINT and Integer Assignments Round x.5 to Nearest Even Integer" in
+  QuickBASIC 4.x, where MBF BASICs round x.5 up). PRINT writes a double in fixed point whenever
+  16 digits suffice (QuickBASIC 4.5 help, "PRINT Statement Details": 1.1D-15 prints
+  .0000000000000011, 1.1D-16 prints 1.1D-16), the same rule as GW-BASIC's below. Not known for
+  QuickBASIC and taken from GW-BASIC: PRINT USING's rounding (to 16 digits first, then half up to
+  the mask), the text of INPUT # fields, and that a non-number reads as 0.
   ``arithmetic="x87"`` (the default) models it; ``arithmetic="ieee"`` is the same dialect with
   plain IEEE double intermediates (for measuring how much the x87 matters).
 * **GW-BASIC as pcbasic 2.0.8 emulates it** -- the oracle. Doubles are Microsoft Binary Format;
@@ -13,7 +19,8 @@ Two dialects matter (see legacy/quirks/PONTOON.md):
   as 3.200000047683716 into a double variable); ``SQR`` is single precision; an integer
   assignment rounds half away from zero; division by zero prints "Division by zero" and goes
   on with the largest MBF number. ``arithmetic="mbf"`` models it with pcbasic's own MBF
-  number classes (:mod:`legacy.mbf`).
+  number classes (:mod:`legacy.mbf`); ``arithmetic="mbf-double"`` is pcbasic with
+  ``--double`` (GW-BASIC's /D: SQR and ``^`` in double precision).
 
 Measured with pcbasic 2.0.8 (``pcbasic X.BAS --interface=none --quit=True`` with a piped stdin):
 ``I = 2.5`` gives 3, ``I = -2.5`` gives -3, ``CINT(2.5)`` 3; ``PRINT USING "#####.#####"``
@@ -32,9 +39,9 @@ from __future__ import annotations
 import math
 from decimal import ROUND_HALF_EVEN, ROUND_HALF_UP, Decimal, localcontext
 from fractions import Fraction
-from typing import Any, Iterable, Iterator
+from typing import Any, Iterator
 
-from legacy.xfloat import X, single_literal, to_single
+from legacy.xfloat import X, single_literal
 
 __all__ = ["BasicError", "Arith", "X87", "IEEE", "arith_for", "Array", "Device", "SeqFile",
            "COMMA", "SEMI", "format_number", "format_using", "parse_number_prefix",
@@ -62,7 +69,7 @@ def parse_number_prefix(text: str) -> tuple[Fraction, int, bool] | None:
     i, neg = 0, False
     if i < len(s) and s[i] in "+-":
         neg, i = s[i] == "-", i + 1
-    digits, point, exp10, mant, ndig, zeros = 0, False, 0, 0, 0, 0
+    point, exp10, mant, ndig, zeros = False, 0, 0, 0, 0
     seen = False
     while i < len(s):
         c = s[i]

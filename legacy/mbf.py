@@ -19,7 +19,6 @@ Binary Format: every operation is delegated to pcbasic's own number classes
 """
 from __future__ import annotations
 
-import math
 import struct
 from fractions import Fraction
 from typing import Any

@@ -6,7 +6,6 @@ elsewhere; the other tests use exact rationals and need no hardware.
 """
 from __future__ import annotations
 
-import math
 import struct
 from fractions import Fraction
 
