@@ -35,3 +35,17 @@ def mismatch_table(name: str, caption: str, comparison) -> Table:
     return Table(name, ["cycle", "field", "joint", "member", "thesis", "here", "thesis line"],
                  rows, caption)
 
+
+
+def script_module(name: str):
+    """Import ``scripts/<name>.py`` of this checkout (the analysis scripts are not a package)."""
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[3] / "scripts" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
