@@ -773,10 +773,6 @@ KNOWN_GAPS: dict[tuple[str, str], str] = {
         "the same 50 statements as RIGID1 (legacy/rigid1.py translates both): RIGID2.f lines "
         "16, 71, 116-120, 133, 136, 139, 142, 164-166, 204-207, 271-273, 279, 281, 296-298, "
         "305-307, 317-322, 329, 331-344"),
-    ("quotes", "PONTOON"): (
-        "lines 3 and 6 are quoted as the thesis prints them (DIM ...(200); "
-        "OPEN \"I\", 1, \"C:\\BASIC\\PONT.DAT\"), not as legacy/sources/PONTOON.BAS has "
-        "them (150; \"PONT.DAT\")"),
     ("quirk entries", "HINGE"): "entries 5, 8, 12 are named in docstrings only (gauss, cond, def_)",
     ("quirk entries", "ELASTIC"): (
         "entries 5, 8 are named in legacy/hinge.py docstrings only; 9 and 16 nowhere"),
@@ -786,8 +782,6 @@ KNOWN_GAPS: dict[tuple[str, str], str] = {
     ("quirk entries", "RIGID2"): (
         "entry 1 is named in legacy/rigid2.py's docstring only; 14 (RIGID1's) in "
         "legacy/rigid1.py's docstring only"),
-    ("quirk entries", "PONTINP1"): "entries 2-7 are marked nowhere (only '# QUIRK 1 (PONTINP1)')",
-    ("quirk entries", "PONTOON"): "entries 10-14 are marked nowhere",
 }
 
 CLAIMS = ("statements", "annotations", "quotes", "quirk markers", "quirk entries")
