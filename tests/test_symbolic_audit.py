@@ -143,6 +143,9 @@ def test_pontoon_audit_writes_json_and_markdown_whole(tmp_path, capsys):
     bad = tmp_path / "missing" / "e.json"
     assert main(["audit", "--no-effect", "--json", str(bad)]) == 2
     assert not bad.exists() and not bad.parent.exists()
+    good = tmp_path / "only.json"          # a bad --md target: nothing is written at all
+    assert main(["audit", "--no-effect", "--json", str(good), "--md", str(bad)]) == 2
+    assert not good.exists()
     assert [p.name for p in tmp_path.iterdir()] and not any(p.name.endswith(".tmp")
                                                             for p in tmp_path.iterdir())
 

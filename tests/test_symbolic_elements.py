@@ -198,3 +198,12 @@ def test_the_solver_s_printed_table_is_the_printed_api():
         k, f = assembly_increment(*TRANSITIONS[sub], "printed", "single")(L_, EI_, K_)
         np.testing.assert_allclose(dk, k, rtol=1e-15, atol=1e-15 * np.abs(k).max())
         np.testing.assert_allclose(df, f, rtol=1e-15, atol=0)
+
+
+def test_side_by_side_lists_every_nonzero_transition_entry():
+    from symbolic.elements import side_by_side
+    rows = side_by_side()
+    assert {r["subroutine"] for r in rows} == set(range(14, 22))
+    wrong = {(r["subroutine"], r["entry"]) for r in rows if not r["equal"]}
+    assert (14, (2, 2)) in wrong and (17, (3, 0)) in wrong and (17, (3, 2)) in wrong
+    assert all(r["equal"] for r in rows if "K" not in r["exact"])     # every EI term is exact

@@ -21,13 +21,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "measure the effect of the code errata")
 
 
-def _write_whole(path: str, text: str) -> None:
+def _check_target(path: str) -> Path:
     target = Path(path)
     if target.is_dir():
         raise IsADirectoryError(f"{path}: is a folder, not a file")
     folder = target.parent if str(target.parent) else Path(".")
     if not folder.is_dir():
         raise FileNotFoundError(f"{path}: folder {folder} does not exist")
+    return folder
+
+
+def _write_whole(path: str, text: str) -> None:
+    target = Path(path)
+    folder = _check_target(path)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
@@ -45,6 +51,9 @@ def run(args: argparse.Namespace) -> int:
     measure = not args.no_effect
     texts = {}
     try:
+        for path in (args.json, args.md):       # every target checked before anything is written
+            if path:
+                _check_target(path)
         if args.json:
             texts[args.json] = audit.to_json(measure)
         if args.md:

@@ -30,6 +30,18 @@ Two kinds of matrix, because PONTOON uses two:
 
 Each returns an :class:`ElementFunction`: call it with ``(L, EI, K)`` (scalars or broadcastable
 arrays) to get ``(k, f)`` as numpy arrays of shape ``(..., 4, 4)`` and ``(..., 4)``.
+
+:func:`side_by_side` lists, entry by entry, the exact fraction of each transition and the decimal
+PONTOON prints for it (the foundation terms of subroutines 14-21, in units of K L^n), e.g.
+
+    subroutines  entry        exact                      printed   verdict
+    14 / 20      (y_i, y_i)   33/140 - 1/3  = -41/420    -.0976    rounded
+    14 / 20      (y_j, y_j)   17/35 - 1/3   =  16/105    +.01524   wrong
+    15 / 18      (y_j, y_j)   13/35 - 33/140 = 19/140    +.1357    rounded
+    17 / 19      (y_j', y_i)  -13/420 + 11/280 = 1/120   -.081     wrong
+    17 / 19      (y_j', y_j)  -11/210 + 3/35  = 1/30     -.03333   wrong (sign)
+
+(the whole list: ``side_by_side()`` or docs/errata.md).
 """
 from __future__ import annotations
 
@@ -139,3 +151,25 @@ def assembly_increment(before: Ends | None, after: Ends, coefficients: Coefficie
                          f"element into {after.name}; it changes one joint at a time") from None
     dk, df, _ = increment(sub, literals)
     return _compile(dk, df, f"PONTOON subroutine {sub}")
+
+
+def side_by_side(coefficients_of: tuple[int, ...] = (14, 15, 16, 17, 18, 19, 20, 21)) -> list[dict]:
+    """Every entry of the lock/unlock subroutines: exact difference beside PONTOON's printed one.
+
+    Rows: ``{"subroutine", "entry", "exact", "printed", "equal"}`` with sympy strings; ``entry``
+    is the local (row, col) in the dof order [y_i, y_i', y_j, y_j'].
+    """
+    from symbolic.pontoon_code import TRANSITIONS, increment
+    rows = []
+    for sub in coefficients_of:
+        before, after = TRANSITIONS[sub]
+        exact = (stiffness_matrix(after) - stiffness_matrix(before)).applyfunc(sp.expand)
+        printed = increment(sub)[0]
+        for r in range(4):
+            for c in range(r + 1):
+                if exact[r, c] == 0 and printed[r, c] == 0:
+                    continue
+                rows.append({"subroutine": sub, "entry": (r, c), "exact": sp.sstr(exact[r, c]),
+                             "printed": sp.sstr(printed[r, c]),
+                             "equal": sp.expand(exact[r, c] - printed[r, c]) == 0})
+    return rows
