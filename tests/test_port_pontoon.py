@@ -306,3 +306,23 @@ def test_fuzzed_pont_dat_ends_with_output_or_a_basic_error(edits, drop, arithmet
             "Illegal function call")
     except NonTermination:
         pass
+
+
+def test_return_56_restarts_the_load_path_when_r_is_exactly_1():
+    """Line 209 ``IF R = 1 THEN RETURN 56``: make the first load factor exactly 1 by giving T1
+    the (double) relative rotation TT(I) of the joint that governs it, so that P1 = T1 / TT = 1.
+    The program goes back to line 56, assembles the stiffness again on top of the old one and
+    starts over at cycle 1 (here the doubled matrix then fails at the Cholesky step)."""
+    dat, _ = run_pontinput1(answers_for(2, 5, "21000000000", "3.2", "12000", ".01", ".5", "12",
+                                        p=["0", "9000", "0", "0"]))
+    prog = pontoon.Pontoon(dat, max_cycles=1)
+    with pytest.raises(NonTermination):
+        prog.program()                             # stop after cycle 1: TT(I) are computed
+    tt = max(prog.tt_[i].to_double() for i in range(2, 5))
+    exact = dat.replace(" .01          ; Positive", f" {tt!r}#  ; Positive")
+    assert exact != dat
+    _, screen = run(exact)
+    lines = screen.split("\r\n")
+    assert "R( 1 )= 1 " in lines
+    assert lines.count("BEGINNING THE CYCLE( 1 )") == 2 and "BEGINNING THE CYCLE( 2 )" not in lines
+    assert lines[-3:] == ["MATRIX OF COFFICIENTS IS NOT POSITIVE DEFINITE", "END", ""]
