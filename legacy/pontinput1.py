@@ -547,7 +547,8 @@ def main(argv: list[str] | None = None) -> int:
     """``python -m legacy.pontinput1 < answers``: write ./PONT.DAT."""
     ap = argparse.ArgumentParser(prog="python -m legacy.pontinput1",
                                  description="PONTINPUT1 (appendix F): write PONT.DAT from a dialogue")
-    ap.add_argument("--arithmetic", choices=("x87", "ieee", "mbf"), default="x87")
+    ap.add_argument("--arithmetic", choices=("x87", "ieee", "mbf", "mbf-double"), default="x87",
+                    help="x87: QuickBASIC (default); mbf / mbf-double: GW-BASIC as pcbasic runs it")
     ap.add_argument("--dir", default=".", help="folder to write PONT.DAT in")
     args = ap.parse_args(argv)
     try:
