@@ -326,3 +326,16 @@ def test_return_56_restarts_the_load_path_when_r_is_exactly_1():
     assert "R( 1 )= 1 " in lines
     assert lines.count("BEGINNING THE CYCLE( 1 )") == 2 and "BEGINNING THE CYCLE( 2 )" not in lines
     assert lines[-3:] == ["MATRIX OF COFFICIENTS IS NOT POSITIVE DEFINITE", "END", ""]
+
+
+@pytest.mark.parametrize("case, recording", [("PONT.DAT", "appendix_h_PONT_DAT.out"),
+                                             ("PONT-exact.DAT", "appendix_h_PONT_exact_DAT.out")])
+def test_mbf_double_port_equals_recorded_pcbasic_on_appendix_h(case, recording):
+    """tests/test_basic_originals/*.out: pont.out of the transcribed PONTOON.BAS under pcbasic
+    with PCBASIC.INI double=True (recorded by tests/test_basic_originals.py). The port's
+    "mbf-double" model writes the same text."""
+    text = (CASES / case).read_bytes().decode("latin-1")
+    rec = (ROOT / "tests" / "test_basic_originals" / recording).read_text(encoding="latin-1")
+    want = rec.split("# ---- PONT.OUT ----\n", 1)[1]
+    out, _ = run(text, arithmetic="mbf-double", dim=150)
+    assert out.replace("\r\n", "\n").rstrip("\x1a") == want
