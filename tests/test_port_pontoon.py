@@ -336,6 +336,6 @@ def test_mbf_double_port_equals_recorded_pcbasic_on_appendix_h(case, recording):
     "mbf-double" model writes the same text."""
     text = (CASES / case).read_bytes().decode("latin-1")
     rec = (ROOT / "tests" / "test_basic_originals" / recording).read_text(encoding="latin-1")
-    want = rec.split("# ---- PONT.OUT ----\n", 1)[1]
+    want = rec.split("# ---- PONT.OUT ----\n", 1)[1].split("\n# ---- ", 1)[0]
     out, _ = run(text, arithmetic="mbf-double", dim=150)
     assert out.replace("\r\n", "\n").rstrip("\x1a") == want
