@@ -23,9 +23,14 @@ forces, TL ML TR MR / Y RT their sums over the cycles (forces, deflections, rota
 accumulated relative rotation of joint I, TT(I) its rate per unit load factor, R(S) the load
 factor of cycle S, R their sum.
 
-Use: ``python -m legacy.pontoon [--masks printed|appendix-h] [--arithmetic x87|ieee|mbf]`` in a
-folder holding PONT.DAT writes pont.out and prints the original's screen messages; or
-:func:`run` from Python.
+Use: ``python -m legacy.pontoon [--masks printed|appendix-h] [--arithmetic x87|ieee|mbf|mbf-double]
+[--dim 200|150] [--max-cycles N]`` in a folder holding PONT.DAT writes pont.out and prints the
+original's screen messages; or :func:`run` from Python.
+
+Number models (legacy/quirks/PONTOON.md has the measured table): ``x87`` (default) is QuickBASIC
+on an x87 and reproduces all 300 printed fields of Appendix H with ``--masks appendix-h``;
+``ieee`` gives 294; ``mbf`` and ``mbf-double`` are GW-BASIC as pcbasic runs
+legacy/sources/PONTOON.BAS (without / with --double) and write the same bytes as pcbasic.
 """
 from __future__ import annotations
 
