@@ -207,3 +207,32 @@ def test_side_by_side_lists_every_nonzero_transition_entry():
     wrong = {(r["subroutine"], r["entry"]) for r in rows if not r["equal"]}
     assert (14, (2, 2)) in wrong and (17, (3, 0)) in wrong and (17, (3, 2)) in wrong
     assert all(r["equal"] for r in rows if "K" not in r["exact"])     # every EI term is exact
+
+
+def test_generated_numpy_module_is_current_and_equals_the_lambdified_api():
+    """symbolic/element_code.py (sympy-free) is what `python -m symbolic.codegen` writes
+    and evaluates the same matrices as the API."""
+    from symbolic import codegen
+    from symbolic import element_code as G
+    assert codegen.TARGET.read_text() == codegen.generate(), "run: python -m symbolic.codegen"
+    rng = np.random.default_rng(5)
+    L_, EI_, K_ = rng.uniform(0.5, 12, 3), rng.uniform(1, 1e9, 3), rng.uniform(10, 1e4, 3)
+    for (e, c, lit) in G.ELEMENT:
+        a = element_matrices(Ends(e), c, lit)(L_, EI_, K_)
+        b = G.element_matrices(e, c, lit)(L_, EI_, K_)
+        for x, y in zip(a, b):
+            np.testing.assert_allclose(y, x, rtol=1e-14, atol=1e-14 * np.abs(x).max())
+    for (bf, af, c, lit) in G.INCREMENT:
+        a = assembly_increment(None if bf is None else Ends(bf), Ends(af), c, lit)(L_, EI_, K_)
+        b = G.assembly_increment(bf, af, c, lit)(L_, EI_, K_)
+        for x, y in zip(a, b):
+            np.testing.assert_allclose(y, x, rtol=1e-14, atol=1e-14 * np.abs(x).max())
+
+
+def test_generated_module_imports_without_sympy():
+    import subprocess
+    import sys
+    code = ("import sys; import symbolic.element_code as G; "
+            "G.element_matrices(1)(12.0, 1.0, 1.0); print('sympy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
