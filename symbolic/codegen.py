@@ -14,7 +14,6 @@ from pathlib import Path
 import sympy as sp
 
 from symbolic.ends import Ends
-from symbolic.symbols import EI, K, L
 
 TARGET = Path(__file__).resolve().parent / "element_code.py"
 
