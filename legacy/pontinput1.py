@@ -30,11 +30,13 @@ Use: ``python -m legacy.pontinput1 < answers.txt`` writes ./PONT.DAT; or :func:`
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 from typing import Any
 
-from legacy.basic import COMMA, SEMI, Array, BasicError, Device, arith_for, basic_for
+from legacy.basic import (COMMA, SEMI, Array, BasicError, Device, arith_for, basic_for,
+                          parse_number_prefix)
 
 __all__ = ["run", "main", "DialogueEnded", "answers_for"]
 
@@ -114,9 +116,7 @@ class PontInput1:
             word = s.strip()
             if word == "":
                 return self.arith.zero()
-            from legacy.basic import parse_number_prefix
-            p = parse_number_prefix(word)
-            if p is not None and _whole_number(word):
+            if parse_number_prefix(word) is not None and _whole_number(word):
                 return self.arith.read_number(word)
             self.scr.print("?Redo from start")
 
@@ -498,7 +498,6 @@ class PontInput1:
 
 def _whole_number(word: str) -> bool:
     """True when the whole answer is one number (console INPUT rejects trailing text)."""
-    import re
     return re.fullmatch(r"[+-]?(\d+\.?\d*|\.\d+)([EeDd][+-]?\d*)?[!#]?", word.replace(" ", "")) is not None
 
 
