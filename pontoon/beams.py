@@ -24,8 +24,9 @@ last member is half the centre module, length L/2, pinned-built-in with zero slo
 (joint n is the axis), half of the module's centre force acting there.  With the derived
 coefficients the centre module is the same element as in the whole structure (both ends in the
 state of joint n-1: pinned-pinned or built-in) reduced by symmetry, y_n = y_{n-1} and
-y_n' = -y_{n-1}', with half its energy; joint n is then the mirror image of joint n-1 and the
-half structure gives exactly the whole structure's answer.  (PONTOON's L/2 element is a finer
+y_n' = -y_{n-1}', with half its energy, so that the half structure gives exactly the whole
+structure's answer; joint n is reported on the axis (the centre of the centre module: its
+deflection from the shape, zero slope and shear, the moment by statics).  (PONTOON's L/2 element is a finer
 mesh than its own whole-structure element, so its half and whole disagree slightly.)
 """
 from __future__ import annotations
@@ -35,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import LinAlgError, solve_banded
 
-from .elements import DERIVED, Coefficients, Ends, element_load, element_stiffness
+from .elements import DERIVED, X, Coefficients, Ends, element_load, element_stiffness, shape_polys
 from .errors import SingularSystemError, ValidationError
 from .model import Structure
 from .printed import PrintedHistory
@@ -209,7 +210,22 @@ class BeamModules:
         phi[1:n] = sl[1:n, 0] - sl[1:n, 1]
         f = np.einsum("mij,mj->mi", k, delta) - p
         forces = np.stack([f[:, 0], f[:, 1], -f[:, 2], -f[:, 3]], 1)
+        if self.sym:   # joint n reported on the axis: the centre of the centre module
+            y[n], sl[n, 0], mu[n] = self._axis(ends[-1], delta[-1], f[-1], load_factor)
+            forces[-1, 2:] = 0.0, mu[n]
         return BeamSolution(y, sl, phi, mu, forces)
+
+    def _axis(self, ends: Ends, delta: np.ndarray, f: np.ndarray, load_factor: float):
+        """Deflection, slope (0) and sagging moment at the centre of the centre module, the
+        moment by statics of its left half: M_L - T_L L/2 - q L^2/8 + K int_0^{L/2} y (L/2 - x)."""
+        L = self.L[-1]
+        dd = delta * np.array([1.0, L, 1.0, L])
+        yc = float(self.coef.shape(ends, 0.5) @ dd)
+        arm = np.array([(q * (0.5 - X)).integ()(0.5) - (q * (0.5 - X)).integ()(0.0)
+                        for q in shape_polys(ends)])
+        moment = (f[1] - f[0] * L / 2 - self.q[-1] * load_factor * L**2 / 8
+                  + self.K[-1] * L**2 * float(arm @ dd))
+        return yc, 0.0, moment
 
     # -- the load-path interface (pontoon.loadpath.Formulation) ---------------------------------
     def commit(self, mode: np.ndarray) -> None:

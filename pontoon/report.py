@@ -4,8 +4,10 @@ One block per load step ("cycle"): the cumulative load factor R(s) at the end of
 displacement, rotation and state of every joint, and the shear and moment at both ends of every
 member, all accumulated up to R(s).  Numbers are printed as the thesis prints them in Appendix H:
 6 decimals for displacements and rotations, 4 for forces (the program's PRINT USING images
-"#####.#####" are OCR-damaged in the listing).  The rotation column is the mean of the slopes on
-the two sides of the joint (PONTOON accumulates the rotation DOF, which a pinned joint lacks).
+"#####.#####" are OCR-damaged in the listing).  The rotation column is, as PONTOON prints it,
+the joint rotation accumulated while the joint was locked (a pinned joint has no rotation DOF).
+The events are listed after the header, before the cycles; the joint on the axis of a symmetric
+half is labelled "fixed (+)" as PONTOON labels it.
 """
 from __future__ import annotations
 
@@ -19,7 +21,9 @@ STRUCTURE = {True: "SYMMETRIC STRUCTURE", False: "ANTISYMMETRIC STRUCTURE"}
 
 def _num(x: float) -> str:
     """GW-BASIC PRINT of a number: a leading space for non-negative values, up to 16 digits."""
-    text = repr(float(x))
+    text = f"{float(x):.16g}"
+    if "e" in text or "E" in text:
+        text = repr(float(x))
     if text.endswith(".0"):
         text = text[:-2]
     if text.startswith("0."):
@@ -73,10 +77,16 @@ def report(structure: Structure, result: Result) -> str:
     """The whole report text for ``result`` of ``structure``."""
     lines = header(structure)
     lines.append(f"FORMULATION: {result.formulation}  COEFFICIENTS: {result.coefficients}")
+    lines.append("EVENTS:")
+    for e in result.events:
+        lines.append(f"R={_num(e.load_factor)} JOINT {e.joint + 1} {e.change}")
     for s, step in enumerate(result.steps, start=1):
         lines += ["CYCLE LOADS;", f"R({_num(s)} )={_num(step.load_factor)}", " ",
                   "  DISPLACEMENTS OF ALL JOINTS:", "  JNT  DEFL.Y    ROTN.Z    COND."]
-        rot, labels = step.rotation, step.labels()
+        rot = step.dof_rotation if step.dof_rotation is not None else step.rotation
+        labels = step.labels()
+        if labels[-1] == "axis":
+            labels[-1] = "fixed (+)"      # as PONTOON prints the axis joint (J(N) = 1, line 60)
         for j in range(len(step.displacement)):
             lines.append(f"{j + 1:5d}{step.displacement[j]:12.6f}{rot[j]:12.6f}    {labels[j]}")
         lines += [" ", " FORCES AT END OF MEMBERS", " MBR JNT  SHEAR.Y    MOMENT.Z"]
@@ -84,7 +94,4 @@ def report(structure: Structure, result: Result) -> str:
             lines.append(f"{m + 1:5d}{m + 1:5d}{step.end_shear[m, 0]:12.4f}{step.end_moment[m, 0]:12.4f}")
             lines.append(f"{'':5s}{m + 2:5d}{step.end_shear[m, 1]:12.4f}{step.end_moment[m, 1]:12.4f}")
         lines.append("*****")
-    lines.append("EVENTS:")
-    for e in result.events:
-        lines.append(f"R={_num(e.load_factor)} JOINT {e.joint + 1} {e.change}")
     return "\n".join(lines) + "\n"

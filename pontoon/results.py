@@ -21,7 +21,8 @@ class State:
     """Everything at one load factor: ``states`` (JointState value per joint), joint
     ``displacement``, ``slope`` (n+1, 2: left and right of each joint), ``relative_rotation``,
     ``moment`` (joint moments), member ``end_shear`` (n, 2: T_L, T_R) and ``end_moment``
-    (n, 2: M_L, M_R)."""
+    (n, 2: M_L, M_R); ``dof_rotation``: the joint rotation accumulated only while the joint is
+    locked or rigid (PONTOON's ROTN.Z: a pinned joint has no rotation DOF)."""
 
     load_factor: float
     states: np.ndarray
@@ -32,6 +33,7 @@ class State:
     end_shear: np.ndarray
     end_moment: np.ndarray
     axis: bool = False
+    dof_rotation: np.ndarray | None = None
 
     @property
     def rotation(self) -> np.ndarray:

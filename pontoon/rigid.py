@@ -22,7 +22,8 @@ order (w_0, mu_0, w_1, mu_1, ..., w_n, mu_n) the system is banded with 3 sub- an
 diagonals, solved by scipy.linalg.solve_banded in O(n).
 
 In a symmetric half structure the last module is the axis module: half of its length (heave
-stiffness A/2, half of its loads) with theta = 0; mu_n is then the bending moment on the axis.
+stiffness A/2, half of its loads) with theta = 0; mu_n, reported, is the bending moment on the
+axis by statics of the half module.
 """
 from __future__ import annotations
 
@@ -158,6 +159,8 @@ class RigidModules:
         vl = -(R - mext / a) / 2
         if self.half:
             vl[-1], vr[-1] = -R[-1], 0.0
+            mu = mu.copy()
+            mu[n] = self.axis_moment(vl[-1], z[-1], load_factor, mu[n - 1])
         return RigidSolution(w, mu, z, theta, phi, np.stack([vl, vr], 1),
                              np.stack([mu[:-1], mu[1:]], 1))
 
@@ -167,6 +170,15 @@ class RigidModules:
         from .loadpath import Increment
         sol = self.solve(mode, compliance, np.zeros(self.n + 1))
         return Increment(sol.phi, sol.mu, np.concatenate([sol.w, sol.shear.ravel()]))
+
+    def axis_moment(self, vl: float, z: float, load_factor: float, m_left: float) -> float:
+        """Sagging moment on the axis of a symmetric half, by statics of the half module from its
+        hinge (moment ``m_left``, force ``vl`` at the arm a) to the axis:
+        m_left - (vl a + (q - K z) (L/2) (L/4))."""
+        L = self.structure.modules[-1].length
+        q = self.structure.loads.uniform[-1] * load_factor
+        K = 2 * self.A[-1] / L
+        return m_left - (vl * self.a[-1] + (q - K * z) * L * L / 8)
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray) -> RigidSolution:
         """The accumulated solution from an accumulated ``vector`` and ``mu``."""
@@ -179,4 +191,7 @@ class RigidModules:
             theta[-1] = 0.0
         phi = np.zeros(n + 1)
         phi[1:n] = theta[:-1] - theta[1:]
+        if self.half:
+            mu = mu.copy()
+            mu[n] = self.axis_moment(shear[-1, 0], z[-1], 1.0, mu[n - 1])
         return RigidSolution(w, mu, z, theta, phi, shear, np.stack([mu[:-1], mu[1:]], 1))

@@ -9,10 +9,10 @@ import numpy as np
 
 from .beams import BeamModules
 from .errors import ValidationError
-from .loadpath import Path, load_path
+from .loadpath import Path, joint_modes, load_path
 from .model import Structure
 from .results import Result, State
-from .rigid import RigidModules
+from .rigid import FREE, RigidModules
 
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
@@ -40,6 +40,14 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
 
 def to_result(model, path: Path, formulation: str, coefficients: str) -> Result:
     states = [state_of(model, s) for s in path.steps]
+    held = joint_modes(model.structure, np.zeros(model.n + 1, int))[0] != FREE
+    rot = np.zeros(model.n + 1)
+    prev_rot, prev_states = np.zeros(model.n + 1), np.zeros(model.n + 1, int)
+    for s in states:       # ROTN.Z: increments of the rotation while the joint was locked
+        locked = held | (prev_states != 0)
+        rot = rot + np.where(locked, s.rotation - prev_rot, 0.0)
+        s.dof_rotation = rot
+        prev_rot, prev_states = s.rotation, s.states
     heave = pitch = None
     notes = []
     if isinstance(model, RigidModules):

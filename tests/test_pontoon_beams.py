@@ -56,8 +56,10 @@ def test_appendix_h_axis_shear_is_the_01524_typo():
     model = BeamModules(appendix_h_structure(), "derived")
     step = load_path(model).steps[0]
     sol = model.unpack(step.vector, step.mu, step.phi)
-    # derived: the centre module's end shears are equal and opposite (no shear on the axis)
-    assert sol.forces[-1, 2] == pytest.approx(-sol.forces[-1, 0], rel=1e-12)
+    # derived: no residual; the vertical forces on the half balance (the axis carries no shear)
+    buoyancy = 12000.0 * (sum(12.0 * (a + b) / 2 for a, b in zip(sol.y[:-2], sol.y[1:-1]))
+                          + 6.0 * sol.y[-1])   # rigid pinned-pinned modules in cycle 1
+    assert buoyancy == pytest.approx(12000.0 * 6.0 * step.load_factor, rel=1e-9)
 
 
 def _integral(f, n=20):
@@ -132,3 +134,22 @@ def test_symbolic_derivation_equals_the_numeric_shape_integration(ends):
     for xi in (0.0, 0.3, 0.5, 1.0):
         np.testing.assert_allclose(sym.shape(ends, xi), NUMERIC.shape(ends, xi), atol=1e-15)
         np.testing.assert_allclose(sym.slope(ends, xi), NUMERIC.slope(ends, xi), atol=1e-14)
+
+
+@pytest.mark.parametrize("connection", [Connection.hinged(), Connection.hinged_rigid(0.002),
+                                        Connection.rigid()])
+def test_axis_moment_of_a_half_by_both_formulations(connection):
+    """The sagging moment on the axis of a symmetric half: by rigid-module statics of the half
+    module, and by beam statics of the centre element (stiff beams, height = draft, no gap)."""
+    u = np.zeros(5); u[-1] = 100.0
+    st = Structure.uniform(Module(2.0, 1.0, 0.5, 0.5, EI=1e12), 5, connection,
+                           Loads(5, uniform=u, centre_forces=[0, 10, 0, 0, 40.0]), Water(1000, 1),
+                           symmetric_half=True)
+    from pontoon.solver import solve
+    a, b = solve(st, "rigid-modules").final, solve(st, "beams").final
+    assert b.moment[-1] == pytest.approx(a.moment[-1], rel=1e-6)
+    assert b.end_moment[-1, 1] == pytest.approx(a.moment[-1], rel=1e-6)
+    if connection.kind.name == "HINGED":   # by hand: free body from the hinge to the axis
+        V = a.end_shear[-1, 0]
+        by_hand = -(V * 1.0 + (100.0 - 1000 * a.displacement[-1]) * 1.0 * 0.5)
+        assert a.moment[-1] == pytest.approx(by_hand, rel=1e-12)

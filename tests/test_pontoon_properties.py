@@ -195,8 +195,8 @@ def test_half_structure_equals_whole_under_symmetric_load(h, form):
     half, whole = _solve(h, form), _solve(h.mirrored(), form)
     n = h.n
     fh, fw = half.final, whole.final
-    # joint n of a half is the mirror image of joint n-1 (the far end of the centre module)
-    np.testing.assert_allclose(fh.displacement, fw.displacement[:n + 1], rtol=0,
+    # joint n of a half is the axis (the centre of the centre module), not a joint of the whole
+    np.testing.assert_allclose(fh.displacement[:n], fw.displacement[:n], rtol=0,
                                atol=1e-8 * _scale(fw.displacement))
     np.testing.assert_allclose(fh.moment[:n], fw.moment[:n], rtol=0,
                                atol=1e-8 * _scale(fw.moment) + 1e-12)
