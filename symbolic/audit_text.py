@@ -406,8 +406,11 @@ def fortran_entries() -> tuple[Entry, ...]:
             s = _statement(prog, name)
             if s is not None:
                 out.append(Entry(f"{prog}:MAIN:{name[:-1]}", f"{prog}:MAIN", "load multiplier to "
-                                 "reach the stop", s, "EP / (angle per unit load): linear", "agrees",
-                                 evidence="the system is linear in the load", kind="formula"))
+                                 "reach the stop at a joint next to the loaded module", s,
+                                 "EP / (joint angle per unit load): linear in the load", "agrees",
+                                 evidence="the system is linear in the load; only the sign of the "
+                                 "C with the larger |C| is used (IF (C.GT.0): the direction in "
+                                 "which joints lock), not its value", kind="formula"))
     for prog in FORTRAN:
         for name, d in (("DIS2(I)=", "z + (L+L1)/2 theta"), ("DTE(I)=", "theta_ip1 - theta_i, the "
                         "joint angle of eqs 3.36-3.37")):
