@@ -339,3 +339,17 @@ def test_mbf_double_port_equals_recorded_pcbasic_on_appendix_h(case, recording):
     want = rec.split("# ---- PONT.OUT ----\n", 1)[1].split("\n# ---- ", 1)[0]
     out, _ = run(text, arithmetic="mbf-double", dim=150)
     assert out.replace("\r\n", "\n").rstrip("\x1a") == want
+
+
+def test_array_bound_limits_the_joints():
+    """QUIRK 9: DIM 200 (as printed) takes N = 100 joints and no more; the transcription's 150
+    stops at N = 76 (F(2N) at line 227, in subroutine 5)."""
+    def dat(n):
+        loads = ["0"] * (n // 2) + ["50000"] + ["0"] * (n - n // 2 - 1)
+        return run_pontinput1(answers_for(2, n, "21000000000", "3.2", "12000", ".01", ".01", "12",
+                                          f=loads))[0]
+    assert "CYCLE LOADS;" in run(dat(100))[0]
+    for n, dim in ((101, 200), (76, 150)):
+        with pytest.raises(PontoonError, match="Subscript out of range in 227"):
+            run(dat(n), dim=dim)
+    assert "CYCLE LOADS;" in run(dat(75), dim=150)[0]
