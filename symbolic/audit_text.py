@@ -110,6 +110,17 @@ def chapter4_entries() -> tuple[Entry, ...]:
             out.append(Entry(eid, pr.location, pr.item, pr.text, "[yi, dyi, yj, dyj]", "differs",
                              *TEXT4[(pr.location, pr.item)], kind="typo"))
             continue
+        if pr.location.startswith(("eq 4.60", "eq 4.69", "eq 4.72")):
+            ev = {"eq 4.60-4.61": ("element I occupies global dofs J1 .. J1+3 with J1 = 2*I - 1 "
+                                   "(PONTOON lines 58, 322, 336, 355, 369, 457)"),
+                  "eq 4.69-4.70": ("subroutine 5 adds each element and the joint loads AF(I+1), "
+                                   "M(I+1) (lines 226-231), line 57 the loads of joint 1"),
+                  "eq 4.72-4.74": ("a standard penalty for prescribed zero dofs; PONTOON has no "
+                                   "supports and does not use it (it drops the rotation rows of "
+                                   "hinged joints instead, lines 111-112)")}[pr.location]
+            out.append(Entry(eid, pr.location, pr.item, pr.text, "the standard assembly "
+                             "sum_l C_l^T (A_l + B_l) C_l", "agrees", evidence=ev, kind="formula"))
+            continue
         if pr.item == "member end actions":
             out.append(Entry(eid, pr.location, pr.item, pr.text, "dW/d delta = 0 for the element "
                              "with its end actions as loads", "agrees", evidence="PONTOON lines "

@@ -94,7 +94,14 @@ END_FORCES = [
     _E("eq 4.81", "member end actions", "[TL, ML, -TR, -MR] = (A + B)*delta - P"),
 ]
 
+ASSEMBLY = [
+    _E("eq 4.60-4.61", "connection matrix", "delta_i = C_i u: [y_i, y_i', y_j, y_j'] are u's rows "
+       "2i-1, 2i, 2i+1, 2i+2"),
+    _E("eq 4.69-4.70", "global matrix and load vector", "R = sum R_l; T = sum S_l + [F1 M1 F2 M2 ... Mn]"),
+    _E("eq 4.72-4.74", "supports by a large number on the diagonal", "R* = R + A_(2i-1) + A_(2j)"),
+]
+
 
 def printed_forms() -> list[Printed]:
     """Every chapter 4 printed form transcribed here."""
-    return SHAPE + MATRICES + END_FORCES
+    return SHAPE + MATRICES + END_FORCES + ASSEMBLY
