@@ -10,7 +10,7 @@ For every case of ``tests/pontdat_cases.py:fixed_cases()`` it writes
 ``tests/recordings/pcbasic_pontoon/<name>.txt``: a header (source, pcbasic version, PONTOON.BAS
 git blob, the case), then the sections ``PONT.DAT``, ``pcbasic.pont.out``, ``pcbasic.screen``
 (legacy.oracle.run_basic('PONTOON', {'PONT.DAT': text}): GW-BASIC as pcbasic runs it by default)
-and, for the cases with N <= 20 (``pontdat_cases.DOUBLE_MAX_N``; the others would double a
+and, for the cases with N <= 12 (``pontdat_cases.DOUBLE_MAX_N``; the others would double a
 long recording), ``pcbasic-double.pont.out``, ``pcbasic-double.screen`` (the same run folder
 with a PCBASIC.INI saying ``double=True``: GW-BASIC's /D, SQR and ^ in double precision). Then
 ``MANIFEST.json``: PONTOON.BAS's git blob hash, pcbasic's version, the generator's seed, and per
@@ -232,6 +232,25 @@ def reindex(entries: dict, named: list) -> None:
             entries[name][variant]["seconds"] = secs
 
 
+def entry_from_file(name: str, case: pc.PontDat, blob: str) -> dict | None:
+    """A manifest entry rebuilt from a recording file that the manifest does not list yet (a
+    run stopped between two manifest writes); None unless it is of this case and this blob."""
+    path = OUT / f"{name}.txt"
+    if not path.exists():
+        return None
+    header, sections = pc.decode_recording(path.read_bytes().decode("latin-1"))
+    if sections.get("PONT.DAT") != case.text() or not any(blob in h for h in header):
+        return None
+    entry = {"name": name, "file": f"{name}.txt", "describe": pc.describe(case), "n": case.n,
+             "m0": case.m0, "pont_dat_sha256": _sha(case.text())}
+    for variant in pc.VARIANTS:
+        if f"{variant}.screen" in sections:
+            entry[variant] = run_info(sections[f"{variant}.pont.out"],
+                                      sections[f"{variant}.screen"])
+            entry[variant]["seconds"] = None
+    return entry
+
+
 def record_case(name: str, case: pc.PontDat, blob: str, version: str) -> dict:
     """Run both variants on one case, write its recording file, return its manifest entry."""
     text = case.text()
@@ -262,15 +281,13 @@ def measure() -> int:
     identity of mbf / mbf-double, the x87 deviation from pcbasic /D (as a fraction of EPS_X87),
     how often x87 differs from pcbasic *without* /D in events or cycles, and run times."""
     import test_pontoon_port_vs_pcbasic as t
-    from legacy import pontoon
     manifest = json.loads((OUT / "MANIFEST.json").read_text())
-    named = dict(pc.fixed_cases())
     tally = {"mbf identical": 0, "mbf-double identical": 0, "x87 agrees with /D": 0,
              "x87 vs /D compared": 0, "x87 events/cycles differ from pcbasic without /D": 0}
     worst, times = 0.0, {a: 0.0 for a in ("x87", "mbf", "mbf-double")}
     for entry in manifest["cases"]:
         name = entry["name"]
-        case, sections = named[name], t._load(name)
+        sections = t._load(name)
         runs = {}
         for arith in ("x87", "mbf", "mbf-double"):
             if arith == "mbf-double" and "pcbasic-double" not in entry:
@@ -290,8 +307,9 @@ def measure() -> int:
                 "pcbasic-double.screen"] and (runs["mbf-double"][0] != "ok" or runs[
                     "mbf-double"][1] == sections["pcbasic-double.pont.out"])
             tally["x87 vs /D compared"] += 1
-            problems = t.x87_problems(sections, entry)
+            problems, scope = t.x87_problems(sections, entry)
             tally["x87 agrees with /D"] += not problems
+            tally[f"x87 compared {scope}"] = tally.get(f"x87 compared {scope}", 0) + 1
             for p in problems[:3]:
                 print(f"  {name}: {p}")
             worst = max(worst, t.x87_deviation(sections["pcbasic-double.pont.out"],
@@ -333,9 +351,10 @@ def main(argv: list[str] | None = None) -> int:
     only = set(filter(None, args.only.split(",")))
     todo, entries = [], {}
     for name, case in named:
-        prev = old_cases.get(name)
+        prev = old_cases.get(name) or entry_from_file(name, case, blob)
         current = (prev is not None and prev.get("pont_dat_sha256") == _sha(case.text())
-                   and old.get("pontoon_bas_git_blob") == blob and (OUT / prev["file"]).exists())
+                   and old.get("pontoon_bas_git_blob") == blob and (OUT / prev["file"]).exists()
+                   and [v for v in pc.VARIANTS if v in prev] == pc.variants_for(case))
         if only and name not in only:
             if prev is not None:
                 entries[name] = prev

@@ -612,7 +612,7 @@ VARIANTS = {"pcbasic": "pcbasic 2.0.8 as legacy.oracle.run_basic runs it (GW-BAS
 
 
 #: pcbasic /D is recorded for the cases with at most this many joints
-DOUBLE_MAX_N = 20
+DOUBLE_MAX_N = 12
 
 
 def variants_for(case: PontDat) -> list[str]:
