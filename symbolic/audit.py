@@ -221,8 +221,8 @@ def _finding_4_1_10_1(allc: dict) -> str:
             f"({', '.join(t['printed_coefficients']['which'])}); with every coefficient exact it "
             f"gives {len(r1)} cycles (mirror pairs together, as the thesis describes the steps), "
             f"R = {', '.join(f'{x:.4f}' for x in r1)}, and {t['corrected']['matched']} of the 6 "
-            f"({', '.join(t['corrected']['which'])}): the printed 0.3296 and 0.6915 come from the "
-            f"program with the printed coefficients. (`symbolic.effect.ei_scan`: no EI between "
+            f"({', '.join(t['corrected']['which'])}): the printed 0.3296 and 0.6915 are reproduced "
+            f"only by the program with the printed coefficients. (`symbolic.effect.ei_scan`: no EI between "
             f"5000 and 60000 makes the exact-coefficient program give more than 3 of the 6.)")
 
 
