@@ -88,10 +88,10 @@ def report(structure: Structure, result: Result) -> str:
         if labels[-1] == "axis":
             labels[-1] = "fixed (+)"      # as PONTOON prints the axis joint (J(N) = 1, line 60)
         for j in range(len(step.displacement)):
-            lines.append(f"{j + 1:5d}{step.displacement[j]:12.6f}{rot[j]:12.6f}    {labels[j]}")
+            lines.append(f"{j + 1:5d} {step.displacement[j]:12.6f} {rot[j]:12.6f}    {labels[j]}")
         lines += [" ", " FORCES AT END OF MEMBERS", " MBR JNT  SHEAR.Y    MOMENT.Z"]
         for m in range(len(step.end_shear)):
-            lines.append(f"{m + 1:5d}{m + 1:5d}{step.end_shear[m, 0]:12.4f}{step.end_moment[m, 0]:12.4f}")
-            lines.append(f"{'':5s}{m + 2:5d}{step.end_shear[m, 1]:12.4f}{step.end_moment[m, 1]:12.4f}")
+            lines.append(f"{m + 1:5d}{m + 1:5d} {step.end_shear[m, 0]:14.4f} {step.end_moment[m, 0]:14.4f}")
+            lines.append(f"{'':5s}{m + 2:5d} {step.end_shear[m, 1]:14.4f} {step.end_moment[m, 1]:14.4f}")
         lines.append("*****")
     return "\n".join(lines) + "\n"

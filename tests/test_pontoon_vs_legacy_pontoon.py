@@ -1,0 +1,77 @@
+"""The beam formulation with printed coefficients against the legacy PONTOON port (appendix G,
+``legacy.pontoon``, IEEE double arithmetic) on Appendix H and on generated PONT.DAT cases.
+
+What agrees and why the rest does not (legacy/QUIRKS.md, PONTOON entries):
+
+* cycle 1 (every joint still pinned) of every whole-structure case (M0 = 2) without joint
+  moments: R(1), every deflection, shear and moment, to 1e-6 of the largest value of its kind
+  (plus half a unit of the last printed digit);
+* later cycles differ: PONTOON locks on the chord rotation beside locked joints and unlocks on it
+  (entry 12), snaps near-simultaneous events (11) and keeps the change beyond R = 1 (4); the
+  clean solver uses element end slopes and unlocks at zero moment;
+* symmetric halves (M0 = 1): the axis rotation comes from the row PONTOON leaves unreduced
+  (entry 2), exactly zero only for exact coefficients, so cycle 1 differs when EI is small;
+* continuous beams (M0 = 3): subroutine 22 enters subroutines 19 and 18 mid-way (entry 8);
+* joint moments: PONTOON zeroes the rotation row of a pinned joint (entry 3), so a moment on a
+  hinged joint (or a free end) is lost; the clean solver shares it between the two modules.
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+legacy_pontoon = pytest.importorskip("legacy.pontoon")
+from golden import appendix_h as gh  # noqa: E402
+from pontoon.inputs import read_pont_dat  # noqa: E402
+from pontoon.report import report  # noqa: E402
+from pontoon.solver import solve  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import pontdat_cases as pc  # noqa: E402
+from test_pontoon_cli import APPENDIX_H_DAT  # noqa: E402
+
+KINDS = ("DEFL.Y", "SHEAR.Y", "MOMENT.Z")
+
+
+def _both(text: str, tmp_path):
+    out, screen = legacy_pontoon.run(text, masks="appendix-h", arithmetic="ieee")
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text(text, encoding="latin-1")
+    st = read_pont_dat(dat)
+    res = solve(st, "beams", "printed")
+    return ({f.key: f for f in gh.parse_report(out)}, {f.key: f for f in gh.parse_report(report(st, res))},
+            screen, res)
+
+
+def _cycle1_agrees(A, B):
+    r_a, r_b = float(A[(1, "R", None, None)].value), float(B[(1, "R", None, None)].value)
+    assert r_b == pytest.approx(r_a, rel=1e-6)
+    for kind in KINDS:
+        keys = [k for k in A if k[0] == 1 and k[1] == kind]
+        a = np.array([float(A[k].value) for k in keys])
+        b = np.array([float(B[k].value) for k in keys])
+        tol = 1e-6 * np.abs(a).max() + 0.6 * 10.0 ** -A[keys[0]].places
+        assert np.abs(a - b).max() <= tol, (kind, np.abs(a - b).max(), tol)
+
+
+def test_appendix_h_events_in_pontoon_s_order(tmp_path):
+    A, B, screen, res = _both(APPENDIX_H_DAT, tmp_path)
+    _cycle1_agrees(A, B)
+    theirs = [(j, "unlock" if "OPENED" in t else "lock") for _, j, t in pc.screen_events(screen)]
+    ours = [(e.joint + 1, e.change.split()[0]) for e in res.events]
+    # PONTOON's last change (joint 5 in cycle 5) lies beyond R = 1 (QUIRK 4)
+    assert ours == theirs[:-1] == [(7, "lock"), (8, "lock"), (7, "unlock"), (6, "lock")]
+
+
+WHOLE = [(name, case) for name, case in pc.fixed_cases()
+         if "M0=2" in pc.describe(case) and "joint moments" not in pc.describe(case)][:25]
+
+
+@pytest.mark.parametrize("name,case", WHOLE, ids=[n for n, _ in WHOLE])
+def test_generated_whole_structures_cycle_1(name, case, tmp_path):
+    try:
+        A, B, _, _ = _both(case.text(), tmp_path)
+    except legacy_pontoon.PontoonError as exc:      # the original stops on this input
+        pytest.skip(f"PONTOON stops: {exc}")
+    _cycle1_agrees(A, B)
