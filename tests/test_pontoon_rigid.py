@@ -107,3 +107,28 @@ def test_load_path_end_state_is_the_qp_minimiser(solver):
     tol = 1e-9 if solver == "clarabel" else 1e-5
     np.testing.assert_allclose(qp.w, w, rtol=0, atol=tol * np.abs(w).max())
     np.testing.assert_allclose(qp.mu, end.mu, rtol=0, atol=tol * np.abs(end.mu).max())
+
+
+def test_event_budget_stops_with_a_clear_error():
+    from pontoon.errors import CyclingError
+    from pontoon.solver import solve
+    cf = np.zeros(9); cf[4] = 15 * G
+    st = table1(connection=Connection.hinged_rigid(0.011765), centre_forces=cf)
+    with pytest.raises(CyclingError, match="cycles at load factor"):
+        solve(st, "rigid-modules", max_events=3)
+
+
+def test_soft_beams_hold_joints_deterministically():
+    """Soft beams (EI << K L^4): at some stops neither state is consistent in the thesis's beam
+    model; those joints are held (marked '(held)') and the path is the same on every run."""
+    from pontoon.solver import solve
+    cf = np.zeros(9); cf[4] = 15 * G
+    st = Structure.uniform(Module(3.0, 0.2, 0.4, 0.375, EI=1000.0), 5,
+                           Connection.hinged_rigid(0.0078125, 0.015625),
+                           Loads(5, joint_forces=[0, 0, 0, 0, 15.0, -1.0], centre_forces=[50.0] * 5,
+                                 uniform=[0, 0, -18.0, 0, 0]), Water(1000, 9.81))
+    a, b = solve(st, "beams"), solve(st, "beams")
+    assert [(e.load_factor, e.joint, e.change) for e in a.events] == \
+        [(e.load_factor, e.joint, e.change) for e in b.events]
+    assert any("held" in e.change for e in a.events)
+    assert a.final.load_factor == 1.0
