@@ -17,7 +17,8 @@ from symbolic import effect as E
 from symbolic.audit_entry import Entry
 from symbolic.audit_pontoon import ROUNDED_LITERALS, WRONG_LITERALS, entries as pontoon_entries
 from symbolic.audit_pontoon import side_by_side
-from symbolic.audit_text import chapter3_entries, chapter4_entries, fortran_entries
+from symbolic.audit_fortran import fortran_entries
+from symbolic.audit_text import chapter3_entries, chapter4_entries
 
 EXACT_ALL = {**{k: v for k, v in ROUNDED_LITERALS.items()}, **WRONG_LITERALS}
 
