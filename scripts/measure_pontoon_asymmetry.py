@@ -240,6 +240,24 @@ def asymmetry(u: int, v: int, variant: Variant | str = "printed", arithmetic: st
     return compare(a, b)
 
 
+def signed_shares(u: int = 1, v: int = 15, arithmetic: str = "x87") -> str:
+    """Each cause alone (the others removed): its signed asymmetry R_u(S) - R_v(S) per cycle and
+    max DEFL.Y_u - max DEFL.Y_v, beside the printed program's and the sum of the three. Only
+    meaningful where every run has the same events (units 1/15)."""
+    rows = ["| case | " + " | ".join(f"dR({k})" for k in range(1, 5)) + " | d max DEFL.Y |",
+            "|---|---|---|---|---|---|"]
+    total = np.zeros(5)
+    for name in ("printed", "only 1", "only 2", "only 3"):
+        c = asymmetry(u, v, name, arithmetic)
+        d = np.array([a - b for a, b in zip(c["R"][0][:4], c["R"][1][:4])]
+                     + [c["ymax"][0] - c["ymax"][1]])
+        if name != "printed":
+            total += d
+        rows.append(f"| {name} | " + " | ".join(f"{x:+.6f}" for x in d) + " |")
+    rows.append("| sum of the three | " + " | ".join(f"{x:+.6f}" for x in total) + " |")
+    return "\n".join(rows)
+
+
 # -- stiffness snapshots: the mirror defect of K itself -----------------------------------------
 
 def stiffness_snapshots(unit: int, variant: Variant | str = "printed",
@@ -370,6 +388,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     print("## The port, x87 arithmetic (QuickBASIC: Appendix H's run)\n")
     print(table(list(VARIANTS)))
+    print("\n## Signed shares, units 1 / 15 (x87)\n")
+    print(signed_shares())
     print("\n## The port, pcbasic's arithmetic (mbf: SQR single; mbf-double: /D)\n")
     for ar in ("mbf", "mbf-double"):
         print(f"\n### {ar}\n")

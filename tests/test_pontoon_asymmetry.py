@@ -98,6 +98,7 @@ def test_printed_program_is_not_mirror_symmetric():
     assert c["ymax"] == pytest.approx((0.931701, 0.934969), abs=1e-6)
     assert c["ymax_joint"] == (1, 16)
     assert c["states_mirrored"]                       # same events, mirrored ...
+    assert abs(c["R"][0][1] - c["R"][1][1]) < ROUND_OFF   # R(2) still equal (entry 1)
     assert c["max_dR"] > 8e-3                         # ... at other load factors (R(3))
     assert abs(c["ymax"][0] - c["ymax"][1]) > 3e-3    # 0.931701 against 0.934969
     assert c["mirror_residual"] > 3e-3
@@ -150,9 +151,9 @@ def test_cause_4_residual_sits_below_the_diagonal_in_one_direction_only():
     and 9 open again: K keeps (11/280 - 13/420 - .0083) K L^2 = 57.6 between the rotation of an
     opened joint and the deflection of the neighbour it locked to. Unit 7 has it at (y7, theta6)
     = row 13, column 12, below the diagonal, which line 111 does not zero, and at (theta9, y8) =
-    row 18, column 15, in the zeroed row; unit 9 has the mirror images, so the factorisation uses
-    the residual of joint 6 in one run and that of joint 11 (the mirror of 9... of 6's partner)
-    in the other."""
+    row 18, column 15, in the zeroed row; unit 9 has the mirror images, (y9, theta8) = row 17,
+    column 16 below the diagonal and (theta11, y10) in the zeroed row: each run uses the residual
+    of one opened joint and drops that of the other, and which one depends on the direction."""
     expected = (11 / 280 - 13 / 420 - float(np.float32(.0083))) * 12000 * 144
     a7, s7 = snapshots(7, "-1-2-3")[3]          # cycle 4: joints 6 and 9 open again
     a9, s9 = snapshots(9, "-1-2-3")[3]
@@ -188,3 +189,15 @@ def test_single_precision_sqr_of_gw_basic_is_a_further_cause():
     assert c["mirror_residual"] > 1e-4
     c = asym(1, 15, "-1-2-3-4", "mbf-double")
     assert c["mirror_residual"] < ROUND_OFF
+
+
+def test_gw_basic_reopens_a_joint_at_the_limit_it_has_just_locked_at():
+    """Entry 7: under pcbasic's default arithmetic joint 8 (unit 7) locks, joint 7 locks at a
+    load increment of 4e-5 and lines 203-205 open joint 8 again at +0.01; unit 9 does the mirror
+    image (10 locks, 9 locks, 10 opens), so the final states are not mirror images."""
+    a, b = run(7, "-1-2-3-4", "mbf"), run(9, "-1-2-3-4", "mbf")
+    assert "JOINT 8  IS POSITIVE OPENED" in a.screen
+    assert "JOINT 10  IS POSITIVE OPENED" in b.screen
+    assert (a.states[-1][6], a.states[-1][7]) == ("fixed (+)", "pin")      # joints 7, 8
+    assert (b.states[-1][8], b.states[-1][9]) == ("fixed (+)", "pin")      # joints 9, 10
+    assert M.compare(a, b)["mirror_residual"] > 0.1
