@@ -13,8 +13,10 @@ from hypothesis import HealthCheck, settings
 
 from legacy import oracle
 
-settings.register_profile("ci", max_examples=200, deadline=None,
-                          suppress_health_check=[HealthCheck.too_slow])
+# CI draws the same examples every run (derandomize), so that a red CI is reproducible and a
+# green one is not luck; local runs draw fresh examples each time and find new cases.
+settings.register_profile("ci", max_examples=200, deadline=None, derandomize=True,
+                          print_blob=True, suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("dev", max_examples=25, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "dev"))
