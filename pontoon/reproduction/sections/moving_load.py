@@ -107,6 +107,14 @@ def build() -> Section:
         shapes, [f"cycle {c} (Appendix H)" for c in sorted(golden)],
         "Deflection of the symmetric half after each load cycle of Appendix H (golden values; "
         "joint 9 is the axis of symmetry; cf. thesis figure 4.18)"))
-    s.summary.update(units=UNITS, runs=len(finals),
+    mirror = max(float(np.max(np.abs(finals[u] - finals[UNITS - 1 - u][::-1]))) for u in range(UNITS))
+    s.text.append(f"The original is not mirror-symmetric: the load on unit u and on unit {UNITS + 1}-u "
+                  f"give deflected shapes that differ by up to {mirror:.4f} m (mirrored). The cause "
+                  "is in the printed program, not the port (pcbasic gives the same digits): the "
+                  "stiffness differences that subroutines 14-21 add when a joint locks are not "
+                  "mirror images of each other (.01524 against .1524, -.081, -.03333), and line "
+                  "111 zeroes a hinged joint's row but not its column; see "
+                  "legacy/quirks/PONTOON-asymmetry.md.")
+    s.summary.update(units=UNITS, runs=len(finals), mirror_residual_m=round(mirror, 6),
                      max_deflection_m=round(float(max(y.max() for y in finals)), 6))
     return s
