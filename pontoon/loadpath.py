@@ -118,20 +118,6 @@ def _stops(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return hr, up, lo
 
 
-def _consistent(new: np.ndarray, crit: list[int], at: dict[int, int], inc: Increment,
-                tol_phi: float, tol_mu: float) -> bool:
-    """Do the rates of ``inc`` keep every critical joint in its new state?"""
-    for j in crit:
-        s = new[j]
-        if s == JointState.LOCKED_POSITIVE and inc.mu[j] < -tol_mu:
-            return False
-        if s == JointState.LOCKED_NEGATIVE and inc.mu[j] > tol_mu:
-            return False
-        if s == JointState.FREE and at[j] * inc.phi[j] > tol_phi:
-            return False
-    return True
-
-
 def load_path(model: Formulation, keep_steps: bool = True,
               max_events: int | None = None) -> Path:
     """Follow the load from 0 to 1 through every lock and unlock; see the module docstring."""
@@ -195,7 +181,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
         crit = [int(j) for j in np.flatnonzero((steps <= dmin + TIE * lam + 1e-14) | held)]
         at: dict[int, int] = {}
         for j in crit:
-            if states[j] == JointState.FREE:
+            if states[j] == 0:          # FREE
                 target = up[j] if inc.phi[j] > 0 else -lo[j]
                 phi[j] = target
                 at[j] = 1 if target > 0 else -1
@@ -207,7 +193,7 @@ def load_path(model: Formulation, keep_steps: bool = True,
         for j in crit:
             if new_states[j] != states[j]:
                 sign = "+" if at[j] > 0 else "-"
-                change = "lock" if new_states[j] != JointState.FREE else "unlock"
+                change = "lock" if new_states[j] != 0 else "unlock"
                 path.events.append(Event(lam, j, f"{change} {sign}" + (" (held)" if j in now_held
                                                                        else "")))
         held = np.zeros(n + 1, bool)
@@ -226,9 +212,16 @@ def load_path(model: Formulation, keep_steps: bool = True,
 
 def _violations(new: np.ndarray, crit: list[int], at: dict[int, int], inc: Increment,
                 tol_phi: float, tol_mu: float, held: np.ndarray) -> list[int]:
-    """Critical joints whose new state the rates of ``inc`` contradict (held locks excepted)."""
-    return [j for j in crit if not (held[j] and new[j] != JointState.FREE)
-            and not _consistent(new, [j], at, inc, tol_phi, tol_mu)]
+    """Critical joints whose new state the rates of ``inc`` contradict (held locks excepted);
+    a newly locked joint's moment must grow into its stop, a free joint at a stop
+    must turn inward."""
+    c = np.asarray(crit, dtype=int)
+    st = new[c]
+    side = np.fromiter((at[j] for j in crit), dtype=float, count=len(crit))
+    bad = (((st == 1) & (inc.mu[c] < -tol_mu)) | ((st == -1) & (inc.mu[c] > tol_mu))
+           | ((st == 0) & (side * inc.phi[c] > tol_phi)))
+    bad &= ~(held[c] & (st != 0))
+    return [int(j) for j in c[bad]]
 
 
 def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
@@ -255,7 +248,7 @@ def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.n
         new = states.copy()
         for j, f in zip(crit, flip):
             if f:
-                new[j] = at[j] if states[j] == JointState.FREE else JointState.FREE
+                new[j] = at[j] if states[j] == 0 else 0      # FREE <-> locked at its stop
         key = flip.tobytes()
         if key in seen:
             if single:
@@ -268,7 +261,7 @@ def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.n
             inc = solve(new)
             bad = _violations(new, crit, at, inc, tol_phi, tol_mu, held)
             if not bad:
-                keep = {j for j in crit if held[j] and new[j] != JointState.FREE}
+                keep = {j for j in crit if held[j] and new[j] != 0}
                 return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
         for j in (bad[:1] if single else bad):
             flip[where[j]] ^= True
