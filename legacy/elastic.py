@@ -52,7 +52,7 @@ def wr2(p: ft.FortranProgram, a, f, x, dis, te, dis1, dis2, dte, n: int) -> None
     """SUBROUTINE WR2 (ELASTIC.f 195-217): HINGE's WR2 plus a block DIS1(1), DIS2(1..N/2)."""
     #       WRITE(1,*)'*****A(I,J)*****'
     p.write(1, "*****A(I,J)*****")
-    #       WRITE(1,*)((A(I,J),J=1,N),I=1,N)
+    #       WRITE(1,*)((A(I,J),J=1,N),I=1,N)   (one record: QUIRK 9)
     p.write(1, *[a[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
     #       WRITE(1,*)'*****F(I)*****'
     p.write(1, "*****F(I)*****")
@@ -145,7 +145,7 @@ def program(p: ft.FortranProgram) -> None:
         #       DO 76 I=1,N
         # 76    F(I)=G*F(I)
         for i in range(1, n + 1):
-            f[i] = g * f[i]
+            f[i] = g * f[i]  # QUIRK 16: loads in mass units, at pontoon centres only
         #       CE=1
         ce = ft.real(1)
         #       PRINT*, 'ENTER K FOR ELASTIC-CONNECTION KE='
@@ -203,15 +203,15 @@ def program(p: ft.FortranProgram) -> None:
         # *****
         #       WRITE(1,*)'*****'
         p.write(1, "*****")
-        #       WRITE(1,*)((AH(I,J),J=1,N),I=1,N)
+        #       WRITE(1,*)((AH(I,J),J=1,N),I=1,N)   (one record: QUIRK 9)
         p.write(1, *[ah[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
         #       WRITE(1,*)'*****'
         p.write(1, "*****")
-        #       WRITE(1,*)((AG(I,J),J=1,N),I=1,N)
+        #       WRITE(1,*)((AG(I,J),J=1,N),I=1,N)   (one record: QUIRK 9)
         p.write(1, *[ag[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
         #       WRITE(1,*)'*****'
         p.write(1, "*****")
-        #       WRITE(1,*)((AT(I,J),J=1,N),I=1,N)   (QUIRK 12: AT is the condensed matrix by now)
+        #       WRITE(1,*)((AT(I,J),J=1,N),I=1,N)   (QUIRK 9 and QUIRK 12: one record, the condensed matrix by now)
         p.write(1, *[at[i, j] for i in range(1, n + 1) for j in range(1, n + 1)])
         #       CALL WR1(EP,AA,BB,ALPHA,BETA,GAMA,PSI,ALPHA1,BETA1,GAMA1,PSI1)
         wr1(p, ep, aa, bb, alpha, beta, gama, psi, alpha1, beta1, gama1, psi1)
@@ -224,7 +224,7 @@ def program(p: ft.FortranProgram) -> None:
         #       CLOSE (UNIT=11)
         p.close(11)
         #       WRITE(1,*)'*****END*****'
-        p.write(1, "*****END*****")
+        p.write(1, "*****END*****")  # QUIRK 16: unit 1 is never opened, gfortran writes fort.1
     #       END
 
 

@@ -110,6 +110,7 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
     a[i + 3, i + 2] = psi * a[i, i + 2] + gama * a[i + 3, i] + a[i + 3, i + 2]
     #       A(I+3,I+3)=PSI*A(I,I+3)+PSI*A(I+3,I)+A(I+3,I+3)
     a[i + 3, i + 3] = psi * a[i, i + 3] + psi * a[i + 3, i] + a[i + 3, i + 3]
+    # QUIRK 8: S is an implicit REAL DO variable and subscript (exact values: an int loop)
     #       DO 40 S=1,I-1,1
     for s in range(1, i - 1 + 1):
         #   A(I+1,S)=BETA*A(I,S)+A(I+1,S)
@@ -129,6 +130,7 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
         #   A(S,I)=A(I,S)
         a[s, i] = a[i, s]
     # 40    CONTINUE
+    # QUIRK 8: S is an implicit REAL DO variable and subscript (exact values: an int loop)
     #       DO 41 S=I+4,N,1
     for s in range(i + 4, n + 1):
         #   A(I+1,S)=BETA*A(I,S)+A(I+1,S)
@@ -174,7 +176,7 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
     #       F(I)=-ALPHA*A(I,I)
     f[i] = -(alpha * a[i, i])  # QUIRK 6: -0.0 when ALPHA = 0 and A(I,I) > 0
     #       A(I,I)=-A(I,I)
-    a[i, i] = -a[i, i]
+    a[i, i] = -a[i, i]  # QUIRK 5: the negated diagonal makes A indefinite (GAUSS never pivots)
 
 
 def gauss(a: np.ndarray, y: np.ndarray, x: np.ndarray, n: int, rig: np.ndarray, f1: np.ndarray) -> None:
@@ -192,7 +194,7 @@ def gauss(a: np.ndarray, y: np.ndarray, x: np.ndarray, n: int, rig: np.ndarray, 
             #       DO 53 I=K+1,N
             for i in range(k + 1, n + 1):
                 #       Z=A(I,K)/A(K,K)
-                z = a[i, k] / a[k, k]
+                z = a[i, k] / a[k, k]  # QUIRK 5: no pivoting, a zero pivot gives Inf or NaN
                 #       DO 54 J=K,N
                 # 54    A(I,J)=A(I,J)-A(K,J)*Z   (elementwise: one float32 rounding per operation)
                 a[i, k:n + 1] = a[i, k:n + 1] - a[k, k:n + 1] * z
@@ -227,6 +229,7 @@ def def_(x: np.ndarray, y, z, n: int, dis, te, dis1, dis2, dte) -> None:
         te[i] = x[2 * i]
     #       DO 150 I=1,N/2
     for i in range(1, n // 2 + 1):
+        # QUIRK 12: (Y+Z)/2 = (L+L1)/2, at the hinge in mid-gap, not at the ends L/2
         #   DIS1(I)=DIS(I)-((Y+Z)/2)*TE(I)
         dis1[i] = dis[i] - ((y + z) / 2) * te[i]
         #   DIS2(I)=DIS(I)+((Y+Z)/2)*TE(I)
@@ -330,7 +333,7 @@ def program(p: ft.FortranProgram) -> None:
         #       ALPHA=0
         alpha = ft.real(0)
         #       BETA=-(L+L1)/2
-        beta = -((l + l1) / 2)
+        beta = -((l + l1) / 2)  # QUIRK 12: the hinge at (L+L1)/2 from the centre, in mid-gap
         #       GAMA=1
         gama = ft.real(1)
         #       PSI=-(L+L1)/2

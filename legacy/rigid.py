@@ -56,7 +56,7 @@ def max_(x: np.ndarray, n: int, p_: ft.FortranProgram) -> tuple[np.float32, int,
     for i in range(1, n // 2 - 1 + 1):
         #       IF (INT(100000*ABS(X(I))).EQ.INT(100000*M)) THEN
         if ft.ifix(100000 * abs(x[i])) == ft.ifix(100000 * m):
-            #   II=II+1 / Q(II)=I
+            #   II=II+1 / Q(II)=I / END IF
             ii = ii + 1
             q[ii] = i
     # 161   CONTINUE
@@ -138,7 +138,7 @@ def program(p: ft.FortranProgram) -> None:
         #       DO 76 I=1,N
         # 76    F(I)=F(I)*G
         for i in range(1, n + 1):
-            f[i] = f[i] * g
+            f[i] = f[i] * g  # QUIRK 14: loads in mass units, at pontoon centres only
         #       DO 80 I=1,N / DO 80 J=1,N
         # 80    A(I,J)=0
         a[1:n + 1, 1:n + 1] = 0
