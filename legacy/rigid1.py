@@ -98,6 +98,8 @@ def cond(a: np.ndarray, f: np.ndarray, alpha, beta, gama, psi, i: int, n: int) -
     a[i + 3, s] = psi * a[i, s] + a[i + 3, s]
     a[i, s] = ZERO
     # DO 41 S=I+4,N,1  (the same for the columns right of the block)
+    #   A(I+1,S)=BETA*A(I,S)+A(I+1,S); A(I+2,S)=GAMA*A(I,S)+A(I+2,S)
+    #   A(I+3,S)=PSI*A(I,S)+A(I+3,S);   A(I,S)=0
     if n >= i + 4:
         s = slice(i + 4, n + 1)
         a[i + 1, s] = beta * a[i, s] + a[i + 1, s]
@@ -203,15 +205,17 @@ def maxs(prog: FortranProgram, x: np.ndarray, n: int, q: np.ndarray, ep) -> tupl
     m = real(-100)                                            # M=-100
     iep = _int6(ep)
     for i in range(1, idiv(n, 2) - 1 + 1):                    # DO 160 I=1,N/2-1
-        if x[i] > m and _int6(x[i]) != iep:                   # IF (X(I).GT.M.AND.INT(1E6*X(I))
-            m = x[i]                                          #   .NE.INT(1E6*EP)) M=X(I)
+        # L270-273  IF (X(I).GT.M.AND.INT(1E6*X(I)).NE.INT(1E6*EP))THEN / M=X(I) / ELSE / END IF
+        if x[i] > m and _int6(x[i]) != iep:
+            m = x[i]
     ii = 0                                                    # II=0
     im = _int6(m)
     for i in range(1, idiv(n, 2) - 1 + 1):                    # DO 161 I=1,N/2-1
         xi = _int6(x[i])
-        if xi == im or xi == _iabs(iep):                      # IF (INT(1E6*X(I)).EQ.INT(1E6*M)
-            ii = ii + 1                                       # !.OR. ... .EQ.ABS(INT(1E6*EP)))
-            q[ii] = i                                         # Q(II)=I
+        # L277-278  IF (INT(1E6*X(I)).EQ.INT(1E6*M).OR.INT(1E6*X(I)).EQ.ABS(INT(1E6*EP)))THEN
+        if xi == im or xi == _iabs(iep):
+            ii = ii + 1                                       # L279 II=II+1
+            q[ii] = i                                         # L280-281 Q(II)=I / END IF
     p = ii                                                    # P=II
     prog.write(1, p)                                          # WRITE(1,*)P
     prog.write(1, *[int(q[i]) for i in range(1, p + 1)])      # WRITE(1,*)(Q(I),I=1,P)
@@ -224,16 +228,19 @@ def minm(prog: FortranProgram, x: np.ndarray, n: int, q: np.ndarray, ep) -> tupl
     m = real(100)                                             # M=100
     iep = _int6(ep)
     for i in range(1, idiv(n, 2) - 1 + 1):                    # DO 160 I=1,N/2-1
-        if x[i] < m and _int6(x[i]) != iep:                   # IF (X(I).LT.M.AND.INT(1E6*X(I))
-            m = x[i]                                          #   .NE.INT(1E6*EP)) M=X(I)
+        # L295-298  IF (X(I).LT.M.AND.INT(1E6*X(I)).NE.INT(1E6*EP))THEN / M=X(I) / ELSE / END IF
+        if x[i] < m and _int6(x[i]) != iep:
+            m = x[i]
     ii = 0                                                    # II=0
     im = _int6(m)
     imep = ifix(-(E6 * ep))                                   # INT(-1E6*EP)
     for i in range(1, idiv(n, 2) - 1 + 1):                    # DO 161 I=1,N/2-1
         xi = _int6(x[i])
-        if xi == im or xi == iep or xi == imep:               # IF (... .EQ.INT(1E6*M) .OR. ...  (QUIRK 16)
-            ii = ii + 1                                       #  .EQ.INT(1E6*EP) .OR. ...
-            q[ii] = i                                         #  .EQ.INT(-1E6*EP)) Q(II)=I
+        # L302-304  IF (INT(1E6*X(I)).EQ.INT(1E6*M).OR.INT(1E6*X(I)).EQ.INT(1E6*EP)
+        #           .OR.INT(1E6*X(I)).EQ.INT(-1E6*EP))THEN   (QUIRK 16: +EP and -EP)
+        if xi == im or xi == iep or xi == imep:
+            ii = ii + 1                                       # L305 II=II+1
+            q[ii] = i                                         # L306-307 Q(II)=I / END IF
     p = ii                                                    # P=II
     prog.write(1, p)                                          # WRITE(1,*)P
     prog.write(1, *[int(q[i]) for i in range(1, p + 1)])      # WRITE(1,*)(Q(I),I=1,P)
@@ -246,14 +253,21 @@ def minm(prog: FortranProgram, x: np.ndarray, n: int, q: np.ndarray, ep) -> tupl
 def wr1(prog: FortranProgram, ep, aa, bb, alpha, beta, gama, psi, alpha1, beta1, gama1,
         psi1) -> None:
     """Write the parameters to unit 1 (list-directed)."""
+    # L317 WRITE(1,*)'*****EP,AA,BB*****'
     prog.write(1, "*****EP,AA,BB*****")
+    # L318 WRITE(1,*)EP,AA,BB
     prog.write(1, ep, aa, bb)
+    # L319 WRITE(1,*)'*****ALPHA,BETA,GAMA,PSI*****'
     prog.write(1, "*****ALPHA,BETA,GAMA,PSI*****")
+    # L320 WRITE(1,*)ALPHA,BETA,GAMA,PSI
     prog.write(1, alpha, beta, gama, psi)
+    # L321 WRITE(1,*)'*****ALPHA1,BETA1,GAMA1,PSI1*****'
     prog.write(1, "*****ALPHA1,BETA1,GAMA1,PSI1*****")
+    # L322 WRITE(1,*)ALPHA1,BETA1,GAMA1,PSI1
     prog.write(1, alpha1, beta1, gama1, psi1)
 
 
+# 5     FORMAT(5(X,E12.5))   (never used: QUIRK 17)
 FMT6 = "(1(X,E12.5))"   # 6     FORMAT(1(X,E12.5))
 FMT7 = "(2(X,E12.5))"   # 7     FORMAT(2(X,E12.5))
 
@@ -261,20 +275,34 @@ FMT7 = "(2(X,E12.5))"   # 7     FORMAT(2(X,E12.5))
 def wr2(prog: FortranProgram, a, f, x, dis, te, dis1, dis2, dte, n: int) -> None:
     """Write the results to unit 1 (the matrix write is a comment in the listing: QUIRK 2)."""
     h = idiv(n, 2)
+    # L329 WRITE(1,*)'*****A(I,J)*****'
     prog.write(1, "*****A(I,J)*****")
-    # C WRITE(1,*)((A(I,J),J=1,N),I=1,N)
+    # C WRITE(1,*)((A(I,J),J=1,N),I=1,N)   (a comment in the listing: QUIRK 2)
+    # L331 WRITE(1,*)'*****F(I)*****'
     prog.write(1, "*****F(I)*****")
+    # L332 WRITE(1,6)(F(I),I=1,N)
     prog.write_fmt(1, FMT6, [f[i] for i in range(1, n + 1)])
+    # L333 WRITE(1,*)'*****X(I)*****'
     prog.write(1, "*****X(I)*****")
+    # L334 WRITE(1,6)(X(I),I=1,N)
     prog.write_fmt(1, FMT6, [x[i] for i in range(1, n + 1)])
+    # L335 WRITE(1,*)'*****DIS(I),TE(I)*****'
     prog.write(1, "*****DIS(I),TE(I)*****")
+    # L336 WRITE(1,7)(DIS(I),TE(I),I=1,N/2,1)
     prog.write_fmt(1, FMT7, [v for i in range(1, h + 1) for v in (dis[i], te[i])])
+    # L337 WRITE(1,*)'*****DIS1(I),DIS2(I)*****'
     prog.write(1, "*****DIS1(I),DIS2(I)*****")
+    # L338 WRITE(1,7)(DIS1(I),DIS2(I),I=1,N/2,1)
     prog.write_fmt(1, FMT7, [v for i in range(1, h + 1) for v in (dis1[i], dis2[i])])
+    # L339 WRITE(1,*)'*****DIS(I)*****'
     prog.write(1, "*****DIS(I)*****")
+    # L340 WRITE(1,6)DIS1(1)
     prog.write_fmt(1, FMT6, [dis1[1]])
+    # L341 WRITE(1,6)(DIS2(I),I=1,N/2,1)
     prog.write_fmt(1, FMT6, [dis2[i] for i in range(1, h + 1)])
+    # L342 WRITE(1,*)'*****DTE(I)*****'
     prog.write(1, "*****DTE(I)*****")
+    # L343 WRITE(1,6)(DTE(I),I=1,N/2-1,1)
     prog.write_fmt(1, FMT6, [dte[i] for i in range(1, h - 1 + 1)])
 
 
@@ -301,6 +329,8 @@ def _mat() -> np.ndarray:
 def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
     # L5-12: the declarations.  QUIRK 5: the arrays start as zeros (fresh stack pages in the original); the program
     # reads F, U, U1, DF, F2, F3 at indices it never set and relies on that.
+    # QUIRK 14: every REAL is REAL(4), so every array and scalar here is float32 (float64 would
+    # change fort.1 and, near EP, which joints lock).
     a, rig, e, e1, k, k1 = _mat(), _mat(), _mat(), _mat(), _mat(), _mat()
     f, x, f1, u2, v, u, f2, u1, f3, df, ft = (_vec() for _ in range(11))
     dis = np.zeros(26, dtype=np.float32)
@@ -310,7 +340,8 @@ def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
     p = 0
 
     prog.print("INPUT FILE NAME")                                 # L14
-    filnam = prog.read_a("*", 8, line=15)                         # L15 READ(*,8) FILNAM  (QUIRK 10)
+    # L15-16 READ(*,8) FILNAM / 8 FORMAT(A8)  (QUIRK 10)
+    filnam = prog.read_a("*", 8, line=15)
     prog.open(10, filnam, line=17)                                # L17 OPEN(UNIT=10,...)
     l = prog.read_real(10, old=ZERO, line=18)                     # L18-27 READ(10,*) ...
     b = prog.read_real(10, old=ZERO, line=19)
@@ -357,7 +388,7 @@ def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
     iii = 9                                                       # L67 III=9  (QUIRK 3)
     if v[iii] != 0:                                               # IF (V(III).NE.0)THEN
         u[iii] = (v[iii] / abs(v[iii])) * ONE                     #   U(III)=(V(III)/ABS(V(III)))*1
-        f[iii] = u[iii]                                           #   F(III)=U(III)
+        f[iii] = u[iii]                                           #   F(III)=U(III) / END IF
     u1[iii] = u[iii]                                              # L72-75
     df[iii] = f[iii] * ONE
     f2[iii] = f[iii]
@@ -397,7 +428,8 @@ def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
     s = 0                                                         # L113 S=0
     seen: set[tuple[int, ...]] = set()
     while True:
-        # 44    II=1 / 25 CALL COND(K,F,...) ... IF(II.LE.N-3) GO TO 25
+        # L114-120  44 II=1 / 25 CALL COND(K,F,ALPHA,BETA,GAMA,PSI,II,N) / II=II+2 /
+        #           IF(II.LE.N-3)THEN / GO TO 25 / ELSE / END IF
         ii = 1
         while True:
             cond(k, f, alpha, beta, gama, psi, ii, n)
@@ -415,12 +447,14 @@ def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
             if c > 0:
                 alpha1 = -ep                                      #   ALPHA1=-EP
                 m, p = maxs(prog, dte, n, q, ep)                  #   CALL MAXS(DTE,N,M,P,Q,EP)
-            else:
+            else:                                                 # ELSE
                 alpha1 = ep                                       #   ALPHA1=EP
                 m, p = minm(prog, dte, n, q, ep)                  #   CALL MINM(DTE,N,M,P,Q,EP)
+                # END IF
             if not m >= ep:                                       # IF (M.GE.EP)THEN ... (QUIRK 1)
-                break                                             #   ELSE GO TO 67
+                break                                             #   ELSE GO TO 67 / END IF
             prog.write(1, f3[iii])                                # L138 WRITE(1,*)F3(III)
+            # L139 GO TO 77  (label 77 follows)
             lock = tuple(int(q[i]) for i in range(1, p + 1))
             if lock in seen:
                 # QUIRK 13: the same joints are locked again on the same system: the same
@@ -449,6 +483,7 @@ def _program(prog: FortranProgram, name: str, locks: list | None) -> None:
         if abs(f3[iii]) >= abs(v[iii]):
             prog.write(1, f3[iii])
             break
+        # ELSE / END IF / GO TO 87   (label 87 follows, after the port's own check)
         if np.isnan(f3[iii]) or np.isnan(v[iii]) or abs(v[iii]) > LOAD_REACHABLE:
             # QUIRK 9: the test above can never become true
             raise NonTermination(

@@ -32,6 +32,8 @@ def program(prog: FortranProgram, locks: list | None = None) -> None:
     (``locks``: see ``legacy.rigid1.program``)."""
     # L34   BETA=-((L+L1)/2)     (RIGID1.f: BETA=-(L+L1)/2; both are -((L+L1)/2.0))
     # L36   PSI=-((L+L1)/2)
+    # QUIRK 1: the listing is RIGID1's, statement for statement (no joint locks at -EP, whatever
+    # the heading says), so the translation of RIGID1's statements runs it.
     rigid1.program(prog, name="RIGID2", locks=locks)
 
 
