@@ -86,6 +86,8 @@ class BeamModules:
             self.L[-1] /= 2
             self.P[-1] += self.Fc[-1] / 2   # half of the axis module's centre force, at the axis
             self.Fc[-1] = 0.0
+        #: PONTOON's rule (lines 111-112): a joint moment acts only where the end is built in
+        self.moments_at_locked_only = False
         self.history = PrintedHistory(self.EI, self.K, self.L, self.q) if self.printed else None
 
     def element_ends(self, mode: np.ndarray) -> np.ndarray:
@@ -139,6 +141,9 @@ class BeamModules:
         rl, rr = self.end_slope_rows(ends)
         # joint moments: half to each element end at the joint (all of it at an end joint)
         p = p * load_factor
+        if self.moments_at_locked_only:
+            rl = rl * (ends >= 2)[:, None]
+            rr = rr * (ends % 2 == 1)[:, None]
         p += (jm[:-1] * np.where(np.arange(n) == 0, 1.0, 0.5))[:, None] * rl
         p += (jm[1:] * np.where(np.arange(1, n + 1) == n, 1.0, 0.5))[:, None] * rr
         size = 4 * (n + 1)

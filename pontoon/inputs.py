@@ -161,9 +161,9 @@ def read_pont_dat(path: str | Path) -> Structure:
     half = m0 == 1
     jf, jm, cf = AF.copy(), M.copy(), np.zeros(n)
     if half:
-        if M[-1] != 0:
-            raise ValidationError(f"PONT.DAT M({N})", M[-1], "must be 0 on the axis of symmetry")
-        cf[-1], jf[-1] = 2 * AF[-1], 0.0    # the axis joint carries half of the centre load
+        # a moment on the axis acts on a rotation held at 0 (PONTOON: the unreduced last row,
+        # QUIRK 2): it has no effect, and it is dropped
+        cf[-1], jf[-1], jm[-1] = 2 * AF[-1], 0.0, 0.0   # the axis joint: half the centre load
     if m0 == 3:
         conn = Connection.rigid()
     else:

@@ -31,9 +31,24 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 
 
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
-          keep_steps: bool = True, max_events: int | None = None) -> Result:
-    """Solve ``structure`` from load factor 0 to 1; see pontoon.loadpath for the events."""
+          keep_steps: bool = True, max_events: int | None = None,
+          rules: str = "physical") -> Result:
+    """Solve ``structure`` from load factor 0 to 1; see pontoon.loadpath for the events.
+
+    ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
+    (pontoon.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
+    with the program, not for design."""
     model = build(structure, formulation, coefficients)
+    if rules == "pontoon":
+        if formulation != "beams":
+            raise ValidationError("rules", rules, "'pontoon' applies to the beam formulation only")
+        from .pontoon_rules import pontoon_path
+        path = pontoon_path(model)
+        result = to_result(model, path, formulation, coefficients)
+        result.notes.append("PONTOON's event rules (chord rotations; quirks 3, 4, 11, 12)")
+        return result
+    if rules != "physical":
+        raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
     path = load_path(model, keep_steps=keep_steps, max_events=max_events)
     return to_result(model, path, formulation, coefficients)
 

@@ -79,3 +79,54 @@ def test_generated_whole_structures_cycle_1(name, case, tmp_path):
     except legacy_pontoon.PontoonError as exc:      # the original stops on this input
         pytest.skip(f"PONTOON stops: {exc}")
     _cycle1_agrees(A, B)
+
+
+# --- PONTOON's own event rules on the clean printed assembly (pontoon.pontoon_rules) ----------
+
+H_EVENTS = [(7, "lock -"), (8, "lock +"), (7, "unlock -"), (6, "lock -"), (5, "lock -")]
+
+
+def test_pontoon_rules_reproduce_appendix_h_cycles_1_to_3():
+    """With PONTOON's rules the clean printed assembly gives Appendix H's five events (the last,
+    joint 5, beyond R = 1: QUIRK 4) and every field of cycles 1-3 as printed.  Cycle 4 differs
+    (R .46409 against .46070): PONTOON's Cholesky skips the zero pivot of the pinned rotation of
+    joint 7 but keeps its column entry K(y_8, r_7) = 57.6, a residual of the printed decimals
+    along subroutines 16, 15 and 19 ((11/280 - .0083 - 13/420) K L^2), which the clean solve drops."""
+    from pontoon.examples import appendix_h
+    st = appendix_h()
+    res = solve(st, "beams", "printed", rules="pontoon")
+    assert [(e.joint + 1, e.change) for e in res.events] == H_EVENTS
+    got = {f.key: f for f in gh.parse_report(report(st, res))}
+    golden = [f for f in gh.load() if f.cycle <= 3]
+    for kind in ("R",) + KINDS:
+        fields = [f for f in golden if f.kind == kind]
+        a = np.array([float(f.value) for f in fields])
+        b = np.array([float(got[f.key].value) for f in fields])
+        tol = 1e-6 * np.abs(a).max() + 0.6 * 10.0 ** -min(f.places for f in fields)
+        assert np.abs(a - b).max() <= tol, kind
+
+
+def _before_first_unlock(events, n_cycles):
+    for k, (_, _, text) in enumerate(events):
+        if "OPENED" in text:
+            return events[k][0]
+    return n_cycles
+
+
+@pytest.mark.parametrize("name,case", [(n, c) for n, c in pc.fixed_cases()
+                                       if "M0=2" in pc.describe(c)][:30],
+                         ids=[n for n, c in pc.fixed_cases() if "M0=2" in pc.describe(c)][:30])
+def test_pontoon_rules_match_the_port_until_the_first_unlock(name, case, tmp_path):
+    """Until a joint first unlocks, no printed residual sits in a pinned rotation's column, and
+    PONTOON's rules on the clean printed assembly give every load factor of the port to 1e-6."""
+    try:
+        out, screen = legacy_pontoon.run(case.text(), masks="appendix-h", arithmetic="ieee")
+    except legacy_pontoon.PontoonError as exc:
+        pytest.skip(f"PONTOON stops: {exc}")
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text(case.text(), encoding="latin-1")
+    res = solve(read_pont_dat(dat), "beams", "printed", rules="pontoon")
+    theirs = [float(f.value) for f in gh.parse_report(out) if f.kind == "R"]
+    ours = [s.load_factor for s in res.steps]
+    upto = _before_first_unlock(pc.screen_events(screen), len(theirs))
+    np.testing.assert_allclose(ours[:upto], theirs[:upto], rtol=1e-6)

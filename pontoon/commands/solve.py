@@ -32,6 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--ei", type=float, help="bending stiffness EI (with --fortran and beams)")
     parser.add_argument("--formulation", choices=["rigid-modules", "beams"])
     parser.add_argument("--coefficients", choices=["printed", "derived"])
+    parser.add_argument("--rules", choices=["physical", "pontoon"], default="physical",
+                        help="event rules: physical (default) or PONTOON's own (beams only, for "
+                             "comparison with the program)")
     parser.add_argument("--json", metavar="FILE", help="write the results as JSON")
     parser.add_argument("--report", metavar="FILE", help="write the Appendix H text report")
 
@@ -79,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     from ..solver import solve
     try:
         structure, formulation, coefficients = load(args)
-        result = solve(structure, formulation, coefficients)
+        result = solve(structure, formulation, coefficients, rules=args.rules)
     except (ValidationError, SingularSystemError, CyclingError, OSError) as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
         return 2
