@@ -758,31 +758,13 @@ def unmarked_quirks(port: Port, comments: list[Comment] | None = None) -> list[Q
 # --------------------------------------------------------------------------------------------
 # the claims
 
-#: (claim, program) -> what the port lacks: measured when this guard was written (13.12.2026,
-#: ``python tests/test_legacy_traceability.py`` lists every item); the case is skipped with this
-#: reason. Delete the entry when the port is fixed, so that the claim is checked again.
-KNOWN_GAPS: dict[tuple[str, str], str] = {
-    ("statements", "RIGID"): "RIGID.f line 184 (the END IF of SUBROUTINE MAX) has no annotation",
-    ("statements", "RIGID1"): (
-        "50 statements of RIGID1.f have no annotation: lines 16, 71, 116-120, 133, 136, 139, "
-        "142, 164-166, 204-207, 271-273, 279, 281, 296-298, 305-307, 317-322, 329, 331-344 "
-        "(8 FORMAT; ELSE / END IF / GO TO of block IFs; the second hinge loop, quoted as "
-        "'25 CALL COND(K,F,...) ... IF(II.LE.N-3) GO TO 25'; the body of DO 41; M=X(I), "
-        "II=II+1 in MAXS, MINM; every statement of WR1 and WR2)"),
-    ("statements", "RIGID2"): (
-        "the same 50 statements as RIGID1 (legacy/rigid1.py translates both): RIGID2.f lines "
-        "16, 71, 116-120, 133, 136, 139, 142, 164-166, 204-207, 271-273, 279, 281, 296-298, "
-        "305-307, 317-322, 329, 331-344"),
-    ("quirk entries", "HINGE"): "entries 5, 8, 12 are named in docstrings only (gauss, cond, def_)",
-    ("quirk entries", "ELASTIC"): (
-        "entries 5, 8 are named in legacy/hinge.py docstrings only; 9 and 16 nowhere"),
-    ("quirk entries", "RIGID"): (
-        "entries 5, 8 are named in legacy/hinge.py docstrings only; 14 nowhere"),
-    ("quirk entries", "RIGID1"): "entry 14 (single precision) is named in the module docstring only",
-    ("quirk entries", "RIGID2"): (
-        "entry 1 is named in legacy/rigid2.py's docstring only; 14 (RIGID1's) in "
-        "legacy/rigid1.py's docstring only"),
-}
+#: (claim, program) -> what the port lacks (``python tests/test_legacy_traceability.py`` lists
+#: every item); the case is skipped with this reason until the port is fixed and the entry
+#: deleted. Empty since 32c45f2 (13.12.2026): the gaps this guard found when it was written
+#: (RIGID1/RIGID2 WR1, WR2, block-IF ELSE/END IF, the second hinge loop; RIGID's END IF in MAX;
+#: PONTOON lines 3 and 6 quoted as printed, not as transcribed; quirk entries named only in
+#: docstrings or nowhere) were closed by the ports' authors.
+KNOWN_GAPS: dict[tuple[str, str], str] = {}
 
 CLAIMS = ("statements", "annotations", "quotes", "quirk markers", "quirk entries")
 
