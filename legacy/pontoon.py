@@ -583,7 +583,9 @@ class Pontoon:
         ka, k, fa, f, jj = self.ka_, self.k_, self.fa_, self.f_, self.j_
         # 110 FOR I = 1 TO 2 * N - 1 STEP 2: FOR J = 1 TO 4: KA(I, J) = K(I, J)
         # 111 IF J(I / 2 + .5) = 0 THEN KA(I + 1, J) = 0 ELSE KA(I + 1, J) = K(I + 1, J)
+        # QUIRK 17: only the row of the hinged rotation is zeroed, not its column below
         # 112 NEXT J: FA(I) = F(I): IF J(I / 2 + .5) = 0 THEN FA(I + 1) = 0 ELSE FA(I + 1) = F(I + 1)
+        # QUIRK 18: FA(I + 1) = 0 drops a joint moment on a hinged joint
         # 113 NEXT I
         self.line = 110
         for _ in basic_for(self, "i", 1, 2 * self.n - 1, 2):
