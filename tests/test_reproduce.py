@@ -29,6 +29,21 @@ def test_summary_counts_appendix_h_fields_matched_by_the_legacy_port(report):
     assert summary["appendix_h"]["legacy_port_matched"] == 300
 
 
+def test_summary_counts_of_the_other_sections(report):
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["section_4_1_10_1"]["load_factors_matched"] == 5
+    assert summary["section_4_1_10_1"]["event_sets_matched"] == 6
+    assert summary["errata"]["checked"] == sum(summary["errata"][k] for k in
+                                               ("agrees", "text", "code", "ocr", "undecidable"))
+    assert summary["chapter3"]["rigid1_runs"] == 15
+    assert summary["moving_load"]["runs"] == 15
+    # the original is not mirror-symmetric (legacy/quirks/PONTOON-asymmetry.md); the clean
+    # solver with derived coefficients is, to round-off of the largest deflection (~1 m)
+    assert summary["moving_load"]["mirror_residual_m"] > 1e-3
+    assert summary["clean_solver"]["moving_load_mirror_residual_m"] < 1e-9
+    assert summary["clean_solver"]["chapter3_unlocks"] >= 1
+
+
 def test_every_figure_is_a_readable_png_linked_from_the_report(report):
     from PIL import Image
 

@@ -20,5 +20,6 @@ SECTIONS = {
     "section_4_1_10_1": _lazy("section_4_1_10_1", "Section 4.1.10.1: load-factor events of the experimental example"),
     "moving_load": _lazy("moving_load", "Section 4.1.10.2: the load moved across the 15 units (figures 4.13-4.18)"),
     "chapter3": _lazy("chapter3", "Chapter 3 programs on the Table 1 pontoons (figures 3.4, 3.5)"),
+    "clean_solver": _lazy("clean_solver", "The clean solver on the thesis's examples"),
     "errata": _lazy("errata", "Errata: the printed formulas against their exact derivation"),
 }

@@ -1,0 +1,161 @@
+"""The clean solver (pontoon/) on the thesis's examples, beside the legacy port and the golden data.
+
+- Appendix H with the printed coefficients and PONTOON's own event rules (``rules="pontoon"``:
+  the chord-rotation lock test, the unlock test and the last-cycle cut), with the printed
+  coefficients and the physical rules (a joint unlocks when its moment returns to zero), and with
+  the derived coefficients: fields matched, and the largest differences from the legacy port.
+- Section 4.1.10.1 in both formulations: the thesis's steps beside this solver's events.
+- The chapter 3 case (Table 1, RIGID1's upward load) as rigid modules: the load path with
+  unlocking, which RIGID1/RIGID2 cannot do (section 3.3.5).
+- The moving load with derived coefficients: mirror symmetric, unlike the original.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from golden import appendix_h as gh
+from pontoon.reproduction.report import Figure, Section, Table, png
+from pontoon.reproduction.sections.common import optional
+
+ROOT = Path(__file__).resolve().parents[3]
+APPENDIX_H = ROOT / "legacy" / "cases" / "appendix_h" / "PONT-exact.DAT"
+
+
+def _numbers(fields) -> dict:
+    return {f.key: float(f.value) for f in fields if f.kind in gh.NUMERIC_KINDS}
+
+
+def _largest_differences(port: dict, ours: dict) -> list[list]:
+    """Per kind, the largest difference between two parsed reports and where it is."""
+    rows = []
+    for kind in ("R", "DEFL.Y", "ROTN.Z", "SHEAR.Y", "MOMENT.Z"):
+        keys = [k for k in port if k[1] == kind and k in ours]
+        if not keys:
+            continue
+        scale = max(abs(port[k]) for k in keys) or 1.0
+        worst = max(keys, key=lambda k: abs(port[k] - ours[k]))
+        rows.append([kind, len(keys), worst[0], worst[2] or "", worst[3] or "", port[worst],
+                     ours[worst], abs(port[worst] - ours[worst]) / scale])
+    return rows
+
+
+def _appendix_h(s: Section) -> None:
+    from pontoon import inputs, report, solve
+
+    st = inputs.read_pont_dat(APPENDIX_H)
+    golden = gh.load()
+    port = optional("legacy.pontoon")
+    port_numbers = None
+    if port is not None:
+        out, _ = port.run(APPENDIX_H.read_text(encoding="latin-1"), masks="appendix-h")
+        port_numbers = _numbers(gh.parse_report(out))
+    rows = []
+    for coef, rules in (("printed", "pontoon"), ("printed", "physical"), ("derived", "physical")):
+        result = solve(st, "beams", coef, rules=rules)
+        fields = gh.parse_report(report.report(st, result))
+        cmp = gh.compare(golden, fields)
+        events = "; ".join(f"{e.load_factor:.10f} {e.joint + 1} {e.change}" for e in result.events)
+        rows.append([coef, rules, cmp.matched, cmp.consistent, events])
+        s.summary[f"appendix_h_{coef}_{rules}_matched"] = cmp.matched
+        if port_numbers is not None and (coef, rules) == ("printed", "pontoon"):
+            s.tables.append(Table(
+                "clean_vs_port_appendix_h",
+                ["field", "fields compared", "cycle", "joint", "member", "legacy port",
+                 "clean solver", "difference / largest |value| of its kind"],
+                _largest_differences(port_numbers, _numbers(fields)),
+                "Appendix H: the clean solver (beams, printed coefficients, PONTOON's rules) "
+                "against the legacy port (x87), largest difference of each kind"))
+    s.tables.insert(0, Table("clean_appendix_h", ["coefficients", "event rules", "Appendix H fields "
+                             "matched", "consistent", "events (load factor, joint, change)"], rows,
+                             "The clean solver's beam formulation on Appendix H's input"))
+    s.text.append("With the printed coefficients and PONTOON's rules the clean solver follows the "
+                  "legacy program through cycles 1-3; from cycle 4 on it differs because the "
+                  "original keeps a rounding residue in the column of a skipped pivot "
+                  "(legacy/QUIRKS.md, PONTOON quirk 17: R(4) = .46070 printed against .46409). "
+                  "With the physical rules a joint unlocks when its moment returns to zero, not "
+                  "when its chord rotation returns to the stop (PONTOON quirk 12), so the later "
+                  "load factors differ; with the derived coefficients the three wrong decimals "
+                  "are gone too (see Errata).")
+
+
+def _section_4_1_10_1(s: Section) -> None:
+    from pontoon import examples
+
+    rows = []
+    for formulation, coef in (("beams", "printed"), ("beams", "derived"), ("rigid-modules", "derived")):
+        for load in ("uniform", "centre"):
+            for r in examples.compare_section_4_1_10_1(formulation, coef, load=load):
+                rows.append([formulation, coef if formulation == "beams" else "n/a", load, r["step"],
+                             "" if r["thesis_r"] is None else r["thesis_r"],
+                             "" if r["thesis_events"] is None else
+                             ", ".join(f"{j} {c}" for j, c in r["thesis_events"]),
+                             "" if r["r"] is None else round(r["r"], 4),
+                             "" if r["events"] is None else ", ".join(f"{j} {c}" for j, c in r["events"])])
+    s.tables.append(Table("clean_section_4_1_10_1",
+                          ["formulation", "coefficients", "15 kg as", "step", "thesis R",
+                           "thesis events", "clean R", "clean events"], rows,
+                          "Section 4.1.10.1 (EI = 17000 kgf m^2 for beams): the thesis's steps "
+                          "beside the clean solver's events (ties grouped)"))
+    s.text.append("The clean solver locks each mirror pair in one event, as the thesis describes; "
+                  "the printed program splits them (PONTOON-asymmetry). Its load factors are not "
+                  "the thesis's: they are those of the corrected model.")
+
+
+def _chapter3(s: Section) -> None:
+    import matplotlib.pyplot as plt
+
+    from pontoon import Connection, Loads, Module, Structure, Water, solve
+
+    n, ep = 9, 0.011765
+    cf = np.zeros(n)
+    cf[4] = -15.0 * 9.81
+    st = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03, 5.04), n, Connection.hinged_rigid(ep),
+                           Loads(n, centre_forces=cf), Water(1000.0, 9.81), gap=0.01)
+    result = solve(st, "rigid-modules")
+    lf = np.array([0.0] + [st_.load_factor for st_ in result.steps])
+    phi = np.array([np.zeros(n + 1)] + [st_.relative_rotation for st_ in result.steps])
+    fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
+    for j in range(1, n):
+        ax.plot(lf * 15, -phi[:, j], marker=".", label=f"joint {j}")
+    for v in (ep, -ep):
+        ax.axhline(v, color="k", ls="--", lw=0.8)
+    ax.set_xlabel("upward load at the centre of pontoon 5 (kg)")
+    ax.set_ylabel("relative pitch TE(I+1)-TE(I) (rad)")
+    ax.set_title("Clean solver, rigid modules, Table 1: locking and unlocking (cf. thesis figs 3.4d, 3.5d)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    s.figures.append(Figure("clean_chapter3_relative_pitch", png(fig),
+                            "Relative pitch of each joint against load, Table 1 pontoons, load "
+                            "lifting pontoon 5, clean solver (rigid modules, hinged-rigid joints "
+                            "at +/-0.011765 rad): joints lock and unlock, unlike RIGID1/RIGID2"))
+    unlocks = sum(1 for e in result.events if e.change.startswith("unlock"))
+    s.summary.update(chapter3_events=len(result.events), chapter3_unlocks=unlocks)
+    s.text.append(f"Table 1 as rigid modules under the 15 kg lifting pontoon 5: {len(result.events)} "
+                  f"events, {unlocks} of them unlocks; RIGID1/RIGID2 lock only "
+                  "(legacy/QUIRKS.md, RIGID1 quirks 1 and 15).")
+
+
+def _moving_load(s: Section) -> None:
+    from pontoon import Connection, Loads, Module, Structure, Water, solve
+
+    finals = []
+    for unit in range(15):
+        u = np.zeros(15)
+        u[unit] = 12000.0
+        st = Structure.uniform(Module(12.0, 12.0, 2.0, 0.5, EI=2.1e10 * 3.2), 15,
+                               Connection.hinged_rigid(0.01), Loads(15, uniform=u), Water(1000.0, 1.0))
+        finals.append(solve(st, "beams", "derived").final.displacement)
+    mirror = max(float(np.max(np.abs(finals[u] - finals[14 - u][::-1]))) for u in range(15))
+    s.summary["moving_load_mirror_residual_m"] = float(f"{mirror:.3g}")
+    s.text.append(f"The load moved over the 15 units with derived coefficients: unit u and unit "
+                  f"16-u give mirror-image shapes to {mirror:.1e} m (the original: 0.03 m).")
+
+
+def build() -> Section:
+    s = Section("clean_solver", "The clean solver on the thesis's examples")
+    s.text.append(__doc__.split("\n\n", 1)[1].replace("\n", " "))
+    for part in (_appendix_h, _section_4_1_10_1, _chapter3, _moving_load):
+        part(s)
+    return s
