@@ -312,8 +312,14 @@ def measure() -> int:
             tally[f"x87 compared {scope}"] = tally.get(f"x87 compared {scope}", 0) + 1
             for p in problems[:3]:
                 print(f"  {name}: {p}")
-            worst = max(worst, t.x87_deviation(sections["pcbasic-double.pont.out"],
-                                               runs["x87"][1]))
+            if scope == "all" and runs["x87"][0] == "ok":
+                want = sections["pcbasic-double.pont.out"]
+                worst = max(worst, t.x87_deviation(want, runs["x87"][1]))
+                fe, fa = t.parse_report(want), t.parse_report(runs["x87"][1])
+                tally["x87 fields compared"] = tally.get("x87 fields compared", 0) + len(fe)
+                tally["x87 fields printed differently"] = tally.get(
+                    "x87 fields printed differently", 0) + sum(
+                    e.text.strip() != a.text.strip() for e, a in zip(fe, fa))
     print(json.dumps(tally, indent=1))
     print(f"largest x87 deviation from pcbasic /D beyond the printed digits: {worst:.3g} of "
           f"the column scale (EPS_X87 = {t.EPS_X87:g})")
