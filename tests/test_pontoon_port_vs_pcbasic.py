@@ -525,20 +525,35 @@ def test_live_pcbasic_reproduces_recording(run_basic, name):
     assert run.stdout == sections["pcbasic.screen"]
 
 
+def _live(run_basic, text: str, double: bool) -> tuple[str, str]:
+    """(pont.out, screen) of PONTOON.BAS run now under pcbasic (with /D through PCBASIC.INI)."""
+    inputs = {"PONT.DAT": text}
+    if double:
+        inputs["PCBASIC.INI"] = "[pcbasic]\r\ndouble=True\r\n"
+    run = run_basic("PONTOON", inputs)
+    out = next((v.decode("latin-1") for k, v in run.files.items() if k.upper() == "PONT.OUT"), "")
+    return out, run.stdout
+
+
 @settings(max_examples=3, deadline=None, suppress_health_check=list(HealthCheck))
 @given(case=pc.pontdat(max_n=6, first=(0.1, 0.9)))
-def test_live_generated_case_port_mbf_is_pcbasic(run_basic, case):
-    """A freshly drawn case (hypothesis) run live under pcbasic: the mbf port writes the same
-    pont.out and screen."""
+def test_live_generated_case_port_agrees_with_pcbasic(run_basic, case):
+    """A freshly drawn case (hypothesis) run live under pcbasic, by default and under /D: the
+    mbf port writes the same pont.out and screen as the first, the x87 port agrees with the
+    second in the sense of x87_problems."""
     text = case.text()
-    run = run_basic("PONTOON", {"PONT.DAT": text})
-    want_out = next((v.decode("latin-1") for k, v in run.files.items() if k.upper() == "PONT.OUT"),
-                    "")
+    want_out, want_screen = _live(run_basic, text, double=False)
     outcome, out, screen = _port(text, "mbf")
-    assert outcome == pc.screen_outcome(run.stdout)
+    assert outcome == pc.screen_outcome(want_screen)
     if outcome == "ok":
         assert out == want_out, "\n".join(compare_reports(want_out, out, 0)[:20])
-    assert screen == run.stdout, "\n".join(compare_screens(run.stdout, screen, 0)[:20])
+    assert screen == want_screen, "\n".join(compare_screens(want_screen, screen, 0)[:20])
+    d_out, d_screen = _live(run_basic, text, double=True)
+    entry = {"pcbasic-double": {"outcome": pc.screen_outcome(d_screen),
+                                "warnings": pc.screen_warnings(d_screen)}}
+    problems, scope = x87_problems({"PONT.DAT": text, "pcbasic-double.pont.out": d_out,
+                                    "pcbasic-double.screen": d_screen}, entry)
+    assert not problems, "\n".join([f"x87 port vs live pcbasic /D ({scope})"] + problems[:20])
 
 
 # --------------------------------------------------------------------------------------------
