@@ -393,9 +393,9 @@ def _identical(name: str, variant: str, arithmetic: str) -> None:
     outcome, out, screen = _port(sections["PONT.DAT"], arithmetic)
     assert outcome == entry["outcome"], f"{name}: port {outcome!r}, pcbasic {entry['outcome']!r}"
     want_out, want_screen = sections[f"{variant}.pont.out"], sections[f"{variant}.screen"]
-    if outcome == "ok":
-        assert out == want_out, "\n".join(
-            [f"{name}: pont.out differs from {variant}'s"] + compare_reports(want_out, out, 0)[:20])
+    # also after a run-time error or "NOT POSITIVE DEFINITE": what was written until then
+    assert out == want_out, "\n".join(
+        [f"{name}: pont.out differs from {variant}'s"] + compare_reports(want_out, out, 0)[:20])
     assert screen == want_screen, "\n".join(
         [f"{name}: screen differs from {variant}'s"]
         + compare_screens(want_screen, screen, 0)[:20])
@@ -484,7 +484,8 @@ def x87_problems(sections: dict[str, str], entry: dict) -> tuple[list[str], str]
         if outcome != qb:
             return [f"outcome: port {outcome!r}, pcbasic {want!r} (QuickBASIC: {qb!r})"], ""
         cut = lambda t: t.replace("\r\n", "\n").rstrip("\n\xff").rsplit("\n", 1)[0]  # noqa: E731
-        return compare_screens(cut(want_screen), cut(screen), EPS_X87), "to the error"
+        return compare_screens(cut(want_screen), cut(screen), EPS_X87) + compare_reports(
+            want_out, out, EPS_X87), "to the error"
     if outcome != want:
         return [f"outcome: port {outcome!r}, pcbasic {want!r}"], ""
     scope = "all"
@@ -494,8 +495,7 @@ def x87_problems(sections: dict[str, str], entry: dict) -> tuple[list[str], str]
         want_out, out = (_through_cycle_report(t, tie) for t in (want_out, out))
         scope = f"to the tie in cycle {tie}"
     problems = compare_screens(want_screen, screen, EPS_X87)
-    if outcome == "ok":
-        problems += compare_reports(want_out, out, EPS_X87)
+    problems += compare_reports(want_out, out, EPS_X87)
     return problems, scope
 
 
@@ -545,8 +545,7 @@ def test_live_generated_case_port_agrees_with_pcbasic(run_basic, case):
     want_out, want_screen = _live(run_basic, text, double=False)
     outcome, out, screen = _port(text, "mbf")
     assert outcome == pc.screen_outcome(want_screen)
-    if outcome == "ok":
-        assert out == want_out, "\n".join(compare_reports(want_out, out, 0)[:20])
+    assert out == want_out, "\n".join(compare_reports(want_out, out, 0)[:20])
     assert screen == want_screen, "\n".join(compare_screens(want_screen, screen, 0)[:20])
     d_out, d_screen = _live(run_basic, text, double=True)
     entry = {"pcbasic-double": {"outcome": pc.screen_outcome(d_screen),
