@@ -146,7 +146,8 @@ def kkt_residuals(P, q, A, b, ne, w, y) -> dict[str, float]:
     # The scale of a multiplier: the largest one, but never less than the force scale over the
     # constraint rows' scale. Dividing by the largest multiplier alone would turn round-off
     # multipliers (1e-15, when no stop is active) into residuals of order one.
-    amax = abs(A).max() if A.shape[0] and A.nnz else 1.0
+    amax = float(abs(A).max()) if A.shape[0] else 0.0
+    amax = amax or 1.0
     ymax = max(np.abs(y).max(initial=0.0), scale_f / amax, 1e-300)
     dual = max(0.0, (-y[ne:]).max(initial=0.0)) / ymax
     comp = np.abs(y[ne:] * slack[ne:]).max(initial=0.0) / max(ymax * scale_x, 1e-300)
