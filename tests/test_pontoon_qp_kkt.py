@@ -27,5 +27,7 @@ def test_a_wrong_multiplier_still_fails_complementarity():
     good = kkt_residuals(P, q, A, b, 0, np.array([1.0]), np.array([0.0]))
     bad = kkt_residuals(P, q, A, b, 0, np.array([1.0]), np.array([0.5]))
     assert max(good.values()) < 1e-15
-    assert bad["complementarity"] == pytest.approx(0.5)
+    # y * slack = 0.5 * 1, over (multiplier scale max(0.5, |q| / |A|) = 1) x (scale of b: 2)
+    assert bad["complementarity"] == pytest.approx(0.25)
+    # grad + A^T y = 0 + 0.5, over the force scale 1
     assert bad["stationarity"] == pytest.approx(0.5)
