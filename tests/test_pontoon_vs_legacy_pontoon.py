@@ -48,6 +48,19 @@ def _both(text: str, tmp_path):
             screen, res)
 
 
+def _no_event_where_pontoon_stops_at_213(exc, text: str, tmp_path) -> None:
+    """PONTOON stops with "Subscript out of range in 213" when its chord-rotation test finds no
+    joint reaching a limit (QUIRK 10: S1 stays 0 and line 213 reads J(-1)); the clean solver
+    with PONTOON's rules must come to the same dead end, and say so."""
+    from pontoon.errors import CyclingError
+
+    assert "213" in str(exc), f"PONTOON stops for another reason: {exc}"
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text(text, encoding="latin-1")
+    with pytest.raises(CyclingError, match="QUIRK 10"):
+        solve(read_pont_dat(dat), "beams", "printed", rules="pontoon")
+
+
 def _cycle1_agrees(A, B):
     r_a, r_b = float(A[(1, "R", None, None)].value), float(B[(1, "R", None, None)].value)
     assert r_b == pytest.approx(r_a, rel=1e-6)
@@ -77,7 +90,8 @@ def test_generated_whole_structures_cycle_1(name, case, tmp_path):
     try:
         A, B, _, _ = _both(case.text(), tmp_path)
     except legacy_pontoon.PontoonError as exc:      # the original stops on this input
-        pytest.skip(f"PONTOON stops: {exc}")
+        _no_event_where_pontoon_stops_at_213(exc, case.text(), tmp_path)
+        return
     _cycle1_agrees(A, B)
 
 
@@ -122,7 +136,8 @@ def test_pontoon_rules_match_the_port_until_the_first_unlock(name, case, tmp_pat
     try:
         out, screen = legacy_pontoon.run(case.text(), masks="appendix-h", arithmetic="ieee")
     except legacy_pontoon.PontoonError as exc:
-        pytest.skip(f"PONTOON stops: {exc}")
+        _no_event_where_pontoon_stops_at_213(exc, case.text(), tmp_path)
+        return
     dat = tmp_path / "PONT.DAT"
     dat.write_text(case.text(), encoding="latin-1")
     res = solve(read_pont_dat(dat), "beams", "printed", rules="pontoon")
