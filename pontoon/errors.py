@@ -7,6 +7,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 
 class ValidationError(ValueError):
     """An input field breaks a rule. ``field``, ``value`` and ``rule`` are kept as attributes."""
@@ -25,7 +27,13 @@ class CyclingError(RuntimeError):
 
 
 def finite(field: str, value: Any) -> float:
-    """``value`` as a float; ValidationError unless it is a finite real number."""
+    """``value`` as a float; ValidationError unless it is a finite real number.
+
+    A string or a boolean is not a number here even when ``float()`` would take it (``"0.6"``,
+    ``true``): a case file that spells a length as a string has a mistake in it.  Readers of text
+    files convert their tokens with :func:`number` first."""
+    if isinstance(value, (str, bytes, bool, np.bool_)) or value is None:
+        raise ValidationError(field, value, "must be a real number") from None
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -48,4 +56,16 @@ def non_negative(field: str, value: Any) -> float:
     x = finite(field, value)
     if x < 0:
         raise ValidationError(field, value, "must not be negative")
+    return x
+
+
+def number(field: str, token: str) -> float:
+    """A finite float from the text ``token`` of an input file (Fortran ``D`` exponents allowed)."""
+    text = str(token).strip()
+    try:
+        x = float(text.replace("D", "E").replace("d", "e"))
+    except ValueError:
+        raise ValidationError(field, token, "must be a real number") from None
+    if not math.isfinite(x):
+        raise ValidationError(field, token, "must be finite (not NaN or infinity)")
     return x

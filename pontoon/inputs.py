@@ -14,11 +14,43 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ValidationError, finite, positive
+from .errors import ValidationError, finite, non_negative, number, positive
 from .model import Connection, Kind, Loads, Module, Structure, Water
 
 LOAD_KEYS = {"joint_forces": "joint", "joint_moments": "joint", "centre_forces": "module",
              "centre_moments": "module", "uniform": "module"}
+
+
+def read_text(field: str, path: str | Path, encoding: str = "utf-8") -> str:
+    """The text of the input file ``path``; ValidationError naming ``field`` when it cannot be read
+    (missing, a directory, unreadable, not in ``encoding``)."""
+    target = Path(path)
+    if not target.exists():
+        raise ValidationError(field, str(path), "does not exist")
+    if target.is_dir():
+        raise ValidationError(field, str(path), "is a directory, not a file")
+    try:
+        return target.read_text(encoding=encoding)
+    except UnicodeDecodeError as exc:
+        raise ValidationError(field, str(path), f"is not {encoding} text (byte {exc.start}: "
+                              f"{exc.reason})") from None
+    except OSError as exc:
+        raise ValidationError(field, str(path), f"cannot be read: {exc.strerror or exc}") from None
+
+
+def _table(data: dict, key: str, where: str) -> dict:
+    value = data.get(key, {})
+    if not isinstance(value, dict):
+        raise ValidationError(where, value, "must be a table")
+    return value
+
+
+def _whole(field: str, value, low: int) -> int:
+    """``value`` as an int; ValidationError unless it is a whole number (not a boolean) >= low."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value) \
+            or value < low:
+        raise ValidationError(field, value, f"must be a whole number >= {low}")
+    return int(value)
 
 
 def _check_keys(table: dict, allowed: set, where: str) -> None:
@@ -59,6 +91,8 @@ def _load_array(name: str, spec, n: int) -> np.ndarray:
 
 
 def _connection(table: dict, where: str) -> Connection:
+    if not isinstance(table, dict):
+        raise ValidationError(where, table, "must be a table")
     _check_keys(table, {"kind", "stiffness", "lock_positive", "lock_negative", "index"}, where)
     kind = Kind.parse(table.get("kind", "hinged"), f"{where}.kind")
     return Connection(kind, table.get("stiffness"), table.get("lock_positive"),
@@ -67,21 +101,32 @@ def _connection(table: dict, where: str) -> Connection:
 
 def load_case(path: str | Path) -> tuple[Structure, dict]:
     """A Structure and the ``[solve]`` options from a TOML case file."""
+    text = read_text("case file", path)
     try:
-        data = tomllib.loads(Path(path).read_text())
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValidationError("case file", str(path), f"is not valid TOML: {exc}") from None
     _check_keys(data, {"water", "module", "modules", "structure", "connection", "joints",
                        "loads", "solve"}, "case")
     water = _make(Water, data.get("water", {}), "water")
-    st = data.get("structure", {})
+    st = _table(data, "structure", "structure")
     _check_keys(st, {"modules", "gap", "symmetric_half"}, "structure")
+    if "modules" in data and "module" in data:
+        raise ValidationError("case.module", data["module"], "give either a [module] table or a "
+                              "[[modules]] list, not both")
     if "modules" in data:
-        modules = [_make(Module, m, f"modules[{i + 1}]") for i, m in enumerate(data["modules"])]
+        listed = data["modules"]
+        if not isinstance(listed, list) or not listed:
+            raise ValidationError("modules", listed, "must be a non-empty list of tables "
+                                  "([[modules]], one per module)")
+        modules = [_make(Module, m, f"modules[{i + 1}]") for i, m in enumerate(listed)]
+        if "modules" in st and st["modules"] != len(modules):
+            raise ValidationError("structure.modules", st["modules"], f"must equal the number "
+                                  f"of [[modules]] tables {len(modules)} (or be left out)")
     elif "module" in data:
         module = _make(Module, data["module"], "module")
         count = st.get("modules")
-        if not isinstance(count, int) or count < 1:
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
             raise ValidationError("structure.modules", count, "must be a positive integer "
                                   "(the number of copies of [module])")
         modules = [module] * count
@@ -90,18 +135,34 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
     n = len(modules)
     default = _connection(data.get("connection", {}), "connection")
     connections = [default] * (n - 1)
-    for k, joint in enumerate(data.get("joints", [])):
+    joints = data.get("joints", [])
+    if not isinstance(joints, list):
+        raise ValidationError("joints", joints, "must be a list of tables ([[joints]])")
+    seen: dict[int, int] = {}
+    for k, joint in enumerate(joints):
+        if not isinstance(joint, dict):
+            raise ValidationError(f"joints[{k + 1}]", joint, "must be a table")
         j = joint.get("index")
-        if not isinstance(j, int) or not 2 <= j <= n:
+        if isinstance(j, bool) or not isinstance(j, int) or not 2 <= j <= n:
             raise ValidationError(f"joints[{k + 1}].index", j, f"must be an interior joint 2..{n}")
+        if j in seen:
+            raise ValidationError(f"joints[{k + 1}].index", j, f"is given twice (also "
+                                  f"joints[{seen[j]}])")
+        seen[j] = k + 1
         connections[j - 2] = _connection(joint, f"joints[{k + 1}]")
-    ld = data.get("loads", {})
+    ld = _table(data, "loads", "loads")
     _check_keys(ld, set(LOAD_KEYS), "loads")
     loads = Loads(n, **{name: _load_array(name, spec, n) for name, spec in ld.items()})
-    structure = Structure(modules, connections, loads, water, st.get("gap", 0.0),
-                          bool(st.get("symmetric_half", False)))
-    options = data.get("solve", {})
+    half = st.get("symmetric_half", False)
+    if not isinstance(half, bool):
+        raise ValidationError("structure.symmetric_half", half, "must be true or false")
+    structure = Structure(modules, connections, loads, water, st.get("gap", 0.0), half)
+    options = _table(data, "solve", "solve")
     _check_keys(options, {"formulation", "coefficients"}, "solve")
+    from .solver import COEFFICIENTS, FORMULATIONS
+    for key, allowed in (("formulation", FORMULATIONS), ("coefficients", COEFFICIENTS)):
+        if key in options and options[key] not in allowed:
+            raise ValidationError(f"solve.{key}", options[key], f"must be one of {list(allowed)}")
     return structure, options
 
 
@@ -116,10 +177,18 @@ def _val(line: str, what: str) -> float:
     return float(m.group(1).replace("D", "E").replace("d", "e"))
 
 
+def _code(name: str, token: str) -> int:
+    """One of PONT.DAT's load codes M6..M10 (appendix G line 17): a whole number."""
+    x = number(f"PONT.DAT {name}", token)
+    if x != int(x):
+        raise ValidationError(f"PONT.DAT {name}", token, "must be a whole number")
+    return int(x)
+
+
 def read_pont_dat(path: str | Path) -> Structure:
     """PONTOON's input (appendix G lines 6-22) as a Structure; K enters as Water(1, 1) and a
     breadth equal to K, so that rho g b = K."""
-    lines = [ln for ln in Path(path).read_text(encoding="latin-1").splitlines()]
+    lines = [ln for ln in read_text("PONT.DAT", path, "latin-1").splitlines()]
     pos = 0
 
     def nxt(what: str) -> float:
@@ -131,19 +200,29 @@ def read_pont_dat(path: str | Path) -> Structure:
         pos += 1
         return _val(lines[pos - 1], what)
 
-    m0 = int(nxt("M0 (structure type)"))
+    def code(what: str) -> int:
+        x = nxt(what)
+        if x != int(x):
+            raise ValidationError(f"PONT.DAT {what.split()[0]}", x, "must be a whole number")
+        return int(x)
+
+    m0 = code("M0 (structure type)")
     if m0 not in (1, 2, 3):
         raise ValidationError("PONT.DAT M0", m0, "must be 1 (symmetric), 2 (any) or 3 (continuous)")
-    N = int(nxt("N (number of joints)"))
+    N = code("N (number of joints)")
     if N < 2:
         raise ValidationError("PONT.DAT N", N, "must be at least 2 joints")
     ee = nxt("E")
-    ai = [nxt("I")] * (N - 1) if int(nxt("M2")) == 1 else [nxt(f"I({i + 1})") for i in range(N - 1)]
-    kk = [nxt("K")] * (N - 1) if int(nxt("M3")) == 1 else [nxt(f"K({i + 1})") for i in range(N - 1)]
+    ai = [nxt("I")] * (N - 1) if code("M2") == 1 else [nxt(f"I({i + 1})") for i in range(N - 1)]
+    kk = [nxt("K")] * (N - 1) if code("M3") == 1 else [nxt(f"K({i + 1})") for i in range(N - 1)]
     t1, t2, L = abs(nxt("T1")), abs(nxt("T2")), abs(nxt("L"))
+    positive("PONT.DAT L", L)
     while pos < len(lines) and not lines[pos].strip():
         pos += 1
-    codes = [int(float(x)) for x in lines[pos].replace(",", " ").split()[:5]]
+    if pos >= len(lines):
+        raise ValidationError("PONT.DAT load codes", "end of file", "are missing (M6 M7 M8 M9 M10)")
+    fields = lines[pos].replace(",", " ").split()[:5]
+    codes = [_code(f"M{6 + i}", x) for i, x in enumerate(fields)]
     if len(codes) != 5:
         raise ValidationError("PONT.DAT load codes", lines[pos], "must hold M6 M7 M8 M9 M10")
     pos += 2  # the codes line and the '; Load-Codes' comment line
@@ -180,31 +259,55 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
     """The Fortran programs' parameter and load files (appendices A-E), same units: loads in kg
     times G.  hinged-rigid locks at EP = 2 (D1 - D2) / H both ways (ELASTIC, RIGID1, RIGID2)."""
     names = ["L", "B", "D", "T", "D1", "D2", "L1", "H", "G", "RO"]
-    values = Path(params).read_text().replace(",", " ").split()
-    if len(values) < 10:
-        raise ValidationError("PARAMS", len(values), f"must hold the 10 values {names}")
-    p = {k: finite(f"PARAMS {k}", v.replace("D", "E")) for k, v in zip(names, values)}
-    if int(pontoons) != pontoons or pontoons < 1:
+    values = read_text("PARAMS", params).replace(",", " ").split()
+    if len(values) != 10:
+        raise ValidationError("PARAMS", len(values), f"must hold exactly the 10 values {names}, "
+                              "one a line")
+    p = {k: number(f"PARAMS {k}", v) for k, v in zip(names, values)}
+    if isinstance(pontoons, bool) or not isinstance(pontoons, (int, np.integer)) or pontoons < 1:
         raise ValidationError("--pontoons", pontoons, "must be a positive integer")
-    f = np.array([finite(f"LOADS F({i + 1})", v) for i, v in
-                  enumerate(Path(loads).read_text().replace(",", " ").split())])
-    if len(f) < 2 * pontoons:
-        raise ValidationError("LOADS", len(f), f"must hold 2*NP = {2 * pontoons} values")
-    f = f[: 2 * pontoons] * p["G"]
+    f = np.array([number(f"LOADS F({i + 1})", v) for i, v in
+                  enumerate(read_text("LOADS", loads).replace(",", " ").split())])
+    if len(f) != 2 * pontoons:
+        raise ValidationError("LOADS", len(f), f"must hold 2*NP = {2 * pontoons} values for "
+                              f"--pontoons {pontoons} (force and moment per pontoon)")
+    f = f * p["G"]
     kind = Kind.parse(connection, "--connection")
-    ep = 2 * (p["D1"] - p["D2"]) / p["H"]
+    if ke is not None and kind != Kind.ELASTIC:
+        raise ValidationError("--ke", ke, "applies only to --connection elastic")
     conn = {Kind.HINGED: Connection.hinged(), Kind.RIGID: Connection.rigid()}.get(kind)
     if kind == Kind.ELASTIC:
         if ke is None:
             raise ValidationError("--ke", None, "is required with --connection elastic")
-        conn = Connection.elastic(ke)
+        conn = _renamed(lambda: Connection.elastic(ke), {"connection.stiffness": "--ke"})
     if kind == Kind.HINGED_RIGID:
+        positive("PARAMS H", p["H"])
+        ep = 2 * (p["D1"] - p["D2"]) / p["H"]
         if not ep > 0:
             raise ValidationError("PARAMS D1, D2, H", (p["D1"], p["D2"], p["H"]),
                                   "must give a positive lock angle 2*(D1-D2)/H")
         conn = Connection.hinged_rigid(ep)
-    module = Module(p["L"], p["B"], p["D"], p["T"], EI=EI)
+    water = Water(positive("PARAMS RO", p["RO"]), positive("PARAMS G", p["G"]))
+    non_negative("PARAMS L1", p["L1"])
     n = int(pontoons)
-    return Structure([module] * n, [conn] * (n - 1),
-                     Loads(n, centre_forces=f[0::2], centre_moments=f[1::2]),
-                     Water(positive("PARAMS RO", p["RO"]), positive("PARAMS G", p["G"])), p["L1"])
+
+    def build() -> Structure:
+        module = Module(p["L"], p["B"], p["D"], p["T"], EI=EI)
+        return Structure([module] * n, [conn] * (n - 1),
+                         Loads(n, centre_forces=f[0::2], centre_moments=f[1::2]), water, p["L1"])
+    return _renamed(build, FORTRAN_FIELDS)
+
+
+FORTRAN_FIELDS = {"module.length": "PARAMS L", "module.breadth": "PARAMS B",
+                  "module.height": "PARAMS D", "module.draft": "PARAMS T", "module.EI": "--ei"}
+
+
+def _renamed(make, names: dict[str, str]):
+    """``make()``, with the model's field names in a ValidationError replaced by the names the
+    input file uses (``module.length`` -> ``PARAMS L``), so that the message points into the file."""
+    try:
+        return make()
+    except ValidationError as exc:
+        if exc.field in names:
+            raise ValidationError(names[exc.field], exc.value, exc.rule) from None
+        raise

@@ -33,6 +33,10 @@ class Water:
     def __post_init__(self) -> None:
         positive("water.density", self.density)
         positive("water.g", self.g)
+        w = float(self.density) * float(self.g)
+        if not (math.isfinite(w) and w > 0):
+            raise ValidationError("water.density*water.g", w, "must be a positive finite weight "
+                                  "density (the product over- or underflows)")
 
     @property
     def weight_density(self) -> float:
@@ -90,11 +94,22 @@ class Module:
                 raise ValidationError("module.mass", self.mass,
                                       f"must equal density*length*breadth*draft = {floating:.6g} "
                                       "(the module floats at its draft)")
-        gm = d / 2 + L ** 2 / (12 * d) - D / 2
+        try:
+            gm = d / 2 + L ** 2 / (12 * d) - D / 2
+        except OverflowError:
+            gm = math.inf
+        if not math.isfinite(gm):
+            raise ValidationError("module.length", L, f"gives a metacentric height GM_L = {gm}"
+                                  " that is not finite (length too large for the draft)")
         if gm <= 0:
             raise ValidationError("module.height", D, f"gives a metacentric height GM_L = {gm:.6g}"
                                   " that is not positive (the module is unstable in pitch)")
         k = water.weight_density * b
+        for name, value in (("foundation modulus density*g*breadth", k),
+                            ("pitch stiffness density*g*length*breadth*draft*GM_L", k * L * d * gm)):
+            if not (math.isfinite(value) and value > 0):
+                raise ValidationError(f"module ({name})", value, "must be positive and finite "
+                                      "(the product of the inputs over- or underflows)")
         return Hydrostatics(foundation=k, heave=k * L, gm=gm, pitch=k * L * d * gm)
 
 
@@ -182,10 +197,13 @@ class Connection:
 def _vector(name: str, value, length: int) -> np.ndarray:
     if value is None:
         return np.zeros(length)
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != (length,):
+    numeric = isinstance(value, np.ndarray) and value.dtype.kind in "iuf"
+    raw = value if numeric else np.asarray(value, dtype=object)
+    if raw.shape != (length,):
         raise ValidationError(name, value, f"must hold {length} values, one per "
                               f"{'joint' if 'joint' in name else 'module'}")
+    arr = (raw.astype(float) if numeric else
+           np.array([finite(f"{name}[{i + 1}]", v) for i, v in enumerate(raw)], dtype=float))
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         raise ValidationError(f"{name}[{bad[0] + 1}]", float(arr[bad[0]]), "must be finite")
@@ -258,6 +276,9 @@ class Structure:
         if self.loads.n != n:
             raise ValidationError("loads.n", self.loads.n, f"must equal the number of modules {n}")
         non_negative("structure.gap", self.gap)
+        if not isinstance(self.symmetric_half, (bool, np.bool_)):
+            raise ValidationError("structure.symmetric_half", self.symmetric_half,
+                                  "must be true or false")
         if self.symmetric_half:
             for name, arr in (("joint_forces", self.loads.joint_forces),
                               ("joint_moments", self.loads.joint_moments)):

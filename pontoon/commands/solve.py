@@ -6,7 +6,9 @@
 
 each with ``--formulation rigid-modules|beams``, ``--coefficients printed|derived``,
 ``--json FILE`` and ``--report FILE`` (the Appendix H text format).  Output files are written
-whole or not at all (written to a temporary file, then renamed).
+whole or not at all: their folders are checked before solving, and both are written to
+temporary files first, then renamed.  Wrong input gives one line on stderr naming the field, the
+value and the rule, and exit status 2; nothing is written then.
 """
 from __future__ import annotations
 
@@ -39,18 +41,54 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--report", metavar="FILE", help="write the Appendix H text report")
 
 
-def _write(path: str, text: str) -> None:
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
-                               prefix=f".{target.name}.")
+def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
+    """The output files asked for, checked before anything is solved or written: each must lie in
+    an existing, writable folder, must not be a folder itself, must not be one of the inputs, and
+    --json and --report must differ."""
+    outputs = [(opt, Path(value)) for opt, value in (("--json", args.json), ("--report", args.report))
+               if value is not None]
+    inputs = [Path(x) for x in [args.case, args.pont_dat, *(args.fortran or [])] if x]
+    for opt, target in outputs:
+        if not str(target).strip() or str(target).endswith(("/", os.sep)):
+            raise ValidationError(opt, str(target), "must name a file")
+        folder = target.parent
+        if target.is_dir():
+            raise ValidationError(opt, str(target), "is a directory, not a file")
+        if not folder.is_dir():
+            raise ValidationError(opt, str(target), f"must be in an existing folder "
+                                  f"({folder} does not exist)")
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise ValidationError(opt, str(target), f"must be in a writable folder "
+                                  f"({folder} is not writable)")
+        if target.exists() and not os.access(target, os.W_OK):
+            raise ValidationError(opt, str(target), "exists and is not writable")
+        for source in inputs:
+            if source.exists() and target.exists() and os.path.samefile(source, target):
+                raise ValidationError(opt, str(target), "must not be an input file")
+    if len(outputs) == 2 and (outputs[0][1].resolve() == outputs[1][1].resolve()):
+        raise ValidationError("--report", str(outputs[1][1]), "must differ from --json")
+    return outputs
+
+
+def _write_all(files: list[tuple[Path, str]]) -> None:
+    """Write every ``(path, text)`` whole or none at all: each text goes to a temporary file beside
+    its target first; only when all are written are they renamed into place."""
+    temps: list[tuple[str, Path]] = []
     try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        for target, text in files:
+            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+            temps.append((tmp, target))
+            with os.fdopen(fd, "w") as fh:
+                fh.write(text)
+        for tmp, target in temps:
+            os.replace(tmp, target)
+    finally:
+        for tmp, _ in temps:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+
+FORTRAN_ONLY = ("pontoons", "connection", "ke", "ei")
 
 
 def load(args: argparse.Namespace):
@@ -60,6 +98,11 @@ def load(args: argparse.Namespace):
     if len(given) != 1:
         raise ValidationError("input", [str(g) for g in given],
                               "give exactly one of CASE, --pont-dat FILE or --fortran PARAMS LOADS")
+    if not args.fortran:
+        for name in FORTRAN_ONLY:
+            if getattr(args, name) is not None:
+                raise ValidationError(f"--{name}", getattr(args, name),
+                                      "applies only to --fortran PARAMS LOADS")
     options: dict = {}
     if args.case:
         structure, options = inputs.load_case(args.case)
@@ -81,11 +124,24 @@ def run(args: argparse.Namespace) -> int:
     from ..report import report
     from ..solver import solve
     try:
+        outputs = _check_outputs(args)
         structure, formulation, coefficients = load(args)
         result = solve(structure, formulation, coefficients, rules=args.rules)
-    except (ValidationError, SingularSystemError, CyclingError, OSError) as exc:
+        texts = {"--json": lambda: result.to_json(), "--report": lambda: report(structure, result)}
+        _write_all([(target, texts[opt]()) for opt, target in outputs])
+    except (ValidationError, SingularSystemError, CyclingError) as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        print(f"pontoon solve: error: {exc.filename or ''}: {exc.strerror or exc}"
+              " (nothing was written)", file=sys.stderr)
+        return 2
+    except Exception as exc:     # a bug: say so in one line; PONTOON_TRACEBACK=1 shows where
+        if os.environ.get("PONTOON_TRACEBACK"):
+            raise
+        print(f"pontoon solve: internal error: {type(exc).__name__}: {exc} (nothing was written; "
+              "set PONTOON_TRACEBACK=1 for the traceback)", file=sys.stderr)
+        return 3
     print(f"{formulation} ({result.coefficients}): {structure.n} modules, "
           f"{len(result.events)} events, {result.solves} solves")
     for e in result.events:
@@ -94,8 +150,4 @@ def run(args: argparse.Namespace) -> int:
     locked = [f"{j + 1}{'+' if s > 0 else '-'}" for j, s in enumerate(f.states) if s != 0]
     print(f"  end state: locked joints {', '.join(locked) or 'none'}; "
           f"max displacement {abs(f.displacement).max():.6g}")
-    if args.json:
-        _write(args.json, result.to_json())
-    if args.report:
-        _write(args.report, report(structure, result))
     return 0
