@@ -95,6 +95,13 @@ def _connection(table: dict, where: str) -> Connection:
         raise ValidationError(where, table, "must be a table")
     _check_keys(table, {"kind", "stiffness", "lock_positive", "lock_negative", "index"}, where)
     kind = Kind.parse(table.get("kind", "hinged"), f"{where}.kind")
+    applies = {"stiffness": Kind.ELASTIC, "lock_positive": Kind.HINGED_RIGID,
+               "lock_negative": Kind.HINGED_RIGID}
+    for key, owner in applies.items():
+        if key in table and kind != owner:
+            raise ValidationError(f"{where}.{key}", table[key], f"applies only to kind = "
+                                  f"'{owner.name.lower().replace('_', '-')}' (this joint is "
+                                  f"'{kind.name.lower().replace('_', '-')}')")
     return Connection(kind, table.get("stiffness"), table.get("lock_positive"),
                       table.get("lock_negative", table.get("lock_positive")))
 
@@ -178,10 +185,11 @@ def _val(line: str, what: str) -> float:
 
 
 def _code(name: str, token: str) -> int:
-    """One of PONT.DAT's load codes M6..M10 (appendix G line 17): a whole number."""
+    """One of PONT.DAT's load codes M6..M10 (appendix G line 17): 0 or 1."""
     x = number(f"PONT.DAT {name}", token)
-    if x != int(x):
-        raise ValidationError(f"PONT.DAT {name}", token, "must be a whole number")
+    if x not in (0, 1):
+        raise ValidationError(f"PONT.DAT {name}", token, "must be 0 or 1 (a load code: PONTINPUT1 "
+                              "lines 72-83 set it to 1 or leave it 0)")
     return int(x)
 
 
