@@ -228,8 +228,11 @@ class Loads:
     uniform: np.ndarray | None = None
 
     def __post_init__(self) -> None:
-        if int(self.n) != self.n or self.n < 1:
-            raise ValidationError("loads.n", self.n, "must be a positive whole number of modules")
+        n = self.n
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, float, np.integer, np.floating)) \
+                or not math.isfinite(n) or int(n) != n or n < 1:
+            raise ValidationError("loads.n", n, "must be a positive whole number of modules")
+        self.n = int(n)
         self.joint_forces = _vector("loads.joint_forces", self.joint_forces, self.n + 1)
         self.joint_moments = _vector("loads.joint_moments", self.joint_moments, self.n + 1)
         self.centre_forces = _vector("loads.centre_forces", self.centre_forces, self.n)
@@ -244,6 +247,20 @@ class Loads:
     def total_force(self, lengths: np.ndarray) -> float:
         return float(self.joint_forces.sum() + self.centre_forces.sum()
                      + (self.uniform * lengths).sum())
+
+
+def _as_connection(value, where: str) -> Connection:
+    """``value`` if it is a Connection; a Connection from a dict of its fields; else an error."""
+    if isinstance(value, Connection):
+        return value
+    if isinstance(value, dict):
+        names = {"kind", "stiffness", "lock_positive", "lock_negative"}
+        for key in value:
+            if key not in names:
+                raise ValidationError(f"{where}.{key}", value[key],
+                                      f"is not a known key; known: {sorted(names)}")
+        return Connection(**value)
+    raise ValidationError(where, value, "must be a Connection (or a dict of its fields)")
 
 
 @dataclass
@@ -268,11 +285,15 @@ class Structure:
         for i, m in enumerate(self.modules):
             if not isinstance(m, Module):
                 raise ValidationError(f"structure.modules[{i + 1}]", m, "must be a Module")
+        if not isinstance(self.loads, Loads):
+            raise ValidationError("structure.loads", self.loads, "must be a Loads")
+        if not isinstance(self.water, Water):
+            raise ValidationError("structure.water", self.water, "must be a Water")
         if len(self.connections) != n - 1:
             raise ValidationError("structure.connections", len(self.connections),
                                   f"must hold n-1 = {n - 1} connections for {n} modules")
-        self.connections = [c if isinstance(c, Connection) else Connection(**c)
-                            for c in self.connections]
+        self.connections = [_as_connection(c, f"structure.connections[{j + 2}]")
+                            for j, c in enumerate(self.connections)]
         if self.loads.n != n:
             raise ValidationError("loads.n", self.loads.n, f"must equal the number of modules {n}")
         non_negative("structure.gap", self.gap)

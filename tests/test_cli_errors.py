@@ -535,3 +535,57 @@ def test_process_exit_status_and_no_traceback(tmp_path, argv, text):
     assert proc.returncode == 2
     assert text in proc.stderr and "Traceback" not in proc.stderr
     assert proc.stdout == ""
+
+
+# --- the Python entry points: the same rules, as ValidationError ------------------------------
+
+def _api_cases():
+    from pontoon.model import Connection, Loads, Module, Structure, Water
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    hinge = Connection.hinged()
+    return [
+        ("connection as a string", lambda: Structure([m] * 3, ["hinged", "rigid"], Loads(3)),
+         "structure.connections[2] = 'hinged'", "must be a Connection"),
+        ("connection dict with an unknown key",
+         lambda: Structure([m] * 3, [dict(kind="rigid", colour=1)] * 2, Loads(3)),
+         "structure.connections[2].colour = 1", "is not a known key"),
+        ("loads as a list", lambda: Structure([m] * 3, [hinge] * 2, [0.0, 1.0, 0.0]),
+         "structure.loads = [0.0, 1.0, 0.0]", "must be a Loads"),
+        ("water as a number", lambda: Structure([m] * 3, [hinge] * 2, Loads(3), 1000.0),
+         "structure.water = 1000.0", "must be a Water"),
+        ("loads for 2 modules on 3", lambda: Structure([m] * 3, [hinge] * 2, Loads(2)),
+         "loads.n = 2", "must equal the number of modules 3"),
+        ("too few connections", lambda: Structure([m] * 3, [hinge], Loads(3)),
+         "structure.connections = 1", "must hold n-1 = 2 connections for 3 modules"),
+        ("module count as a string", lambda: Loads("3"), "loads.n = '3'",
+         "must be a positive whole number of modules"),
+        ("module count True", lambda: Loads(True), "loads.n = True",
+         "must be a positive whole number of modules"),
+        ("load array of strings", lambda: Loads(3, uniform=["1", "2", "3"]),
+         "loads.uniform[1] = '1'", "must be a real number"),
+        ("NaN in a numpy load array", lambda: Loads(3, joint_forces=[0.0, float("nan"), 0.0, 0.0]),
+         "loads.joint_forces[2] = nan", "must be finite"),
+        ("string for g", lambda: Water(1000.0, "9.81"), "water.g = '9.81'", "must be a real number"),
+        ("infinite EI", lambda: Module(0.6, 0.28, 0.2, 0.03, EI=float("inf")),
+         "module.EI = inf", "must be finite"),
+        ("negative lock angle given as -inf", lambda: Connection.hinged_rigid(float("inf"), -float("inf")),
+         "connection.lock_negative = -inf", "must be a positive magnitude"),
+        ("length whose square overflows", lambda: Structure.uniform(Module(1e200, 1.0, 1.0, 0.5), 2, hinge,
+                                                                      Loads(2)),
+         "module.length = 1e+200", "metacentric height GM_L = inf that is not finite"),
+        ("fractional n", lambda: Structure.uniform(m, 2.5, hinge, Loads(2)), "structure.n = 2.5",
+         "must be a positive whole number"),
+    ]
+
+
+@pytest.mark.parametrize("index", range(15), ids=lambda i: _api_cases()[i][0])
+def test_python_entry_points_name_field_value_and_rule(index):
+    from pontoon.errors import ValidationError
+    _, make, field, rule = _api_cases()[index]
+    with pytest.raises(ValidationError) as exc:
+        make()
+    assert field in str(exc.value) and rule in str(exc.value)
+
+
+def test_python_entry_point_cases_are_all_run():
+    assert len(_api_cases()) == 15
