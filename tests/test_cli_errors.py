@@ -423,6 +423,26 @@ def test_output_that_is_a_folder(tmp_path, capsys):
     assert _leftovers(tmp_path / "out") == []
 
 
+@pytest.mark.parametrize("name", ["", "sub/", "sub/.."])
+def test_output_that_names_no_file(tmp_path, capsys, name):
+    (tmp_path / "sub").mkdir()
+    rc, err = _solve([_case(tmp_path, CASE), "--json", name], capsys)
+    assert rc == 2 and f"--json = '{name}': must name a file" in err
+    assert _leftovers(tmp_path) == ["case.toml", "sub"] and _leftovers(tmp_path / "sub") == []
+
+
+def test_written_files_have_the_usual_permissions(tmp_path, capsys, monkeypatch):
+    """Written through a temporary file, but not with its mode 0600: 0666 less the umask."""
+    monkeypatch.chdir(tmp_path)
+    umask = os.umask(0o022)
+    try:
+        rc, _ = _solve([_case(tmp_path, CASE), "--json", "r.json", "--report", "r.txt"], capsys)
+    finally:
+        os.umask(umask)
+    assert rc == 0 and _leftovers(tmp_path) == ["case.toml", "r.json", "r.txt"]
+    assert {(tmp_path / f).stat().st_mode & 0o777 for f in ("r.json", "r.txt")} == {0o644}
+
+
 def test_json_and_report_to_the_same_file(tmp_path, capsys):
     out = tmp_path / "r.out"
     rc, err = _solve([_case(tmp_path, CASE), "--json", out, "--report", out], capsys)

@@ -45,12 +45,14 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
     """The output files asked for, checked before anything is solved or written: each must lie in
     an existing, writable folder, must not be a folder itself, must not be one of the inputs, and
     --json and --report must differ."""
-    outputs = [(opt, Path(value)) for opt, value in (("--json", args.json), ("--report", args.report))
-               if value is not None]
+    named = [(opt, value) for opt, value in (("--json", args.json), ("--report", args.report))
+             if value is not None]
+    for opt, value in named:
+        if not value.strip() or value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
+            raise ValidationError(opt, value, "must name a file")
+    outputs = [(opt, Path(value)) for opt, value in named]
     inputs = [Path(x) for x in [args.case, args.pont_dat, *(args.fortran or [])] if x]
     for opt, target in outputs:
-        if not str(target).strip() or str(target).endswith(("/", os.sep)):
-            raise ValidationError(opt, str(target), "must name a file")
         folder = target.parent
         if target.is_dir():
             raise ValidationError(opt, str(target), "is a directory, not a file")
@@ -70,18 +72,27 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
     return outputs
 
 
-def _write_all(files: list[tuple[Path, str]]) -> None:
-    """Write every ``(path, text)`` whole or none at all: each text goes to a temporary file beside
-    its target first; only when all are written are they renamed into place."""
+def _write_all(files: list[tuple[str, Path, str]]) -> None:
+    """Write every ``(option, path, text)`` whole or none at all: each text goes to a temporary
+    file beside its target first; only when all are written are they renamed into place (a
+    failure of the last rename, after the first succeeded, is the one case left).  The files get
+    the usual permissions (0666 less the umask), not the temporary file's 0600."""
+    umask = os.umask(0)
+    os.umask(umask)
     temps: list[tuple[str, Path]] = []
+    opt, target = "output", Path()
     try:
-        for target, text in files:
+        for opt, target, text in files:
             fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
             temps.append((tmp, target))
             with os.fdopen(fd, "w") as fh:
                 fh.write(text)
-        for tmp, target in temps:
+            os.chmod(tmp, 0o666 & ~umask)
+        for (tmp, target), (opt, _, _) in zip(temps, files):
             os.replace(tmp, target)
+    except OSError as exc:
+        raise ValidationError(opt, str(target), f"cannot be written: {exc.strerror or exc} "
+                              "(nothing was written)") from None
     finally:
         for tmp, _ in temps:
             if os.path.exists(tmp):
@@ -128,13 +139,13 @@ def run(args: argparse.Namespace) -> int:
         structure, formulation, coefficients = load(args)
         result = solve(structure, formulation, coefficients, rules=args.rules)
         texts = {"--json": lambda: result.to_json(), "--report": lambda: report(structure, result)}
-        _write_all([(target, texts[opt]()) for opt, target in outputs])
+        _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
     except (ValidationError, SingularSystemError, CyclingError) as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
-        print(f"pontoon solve: error: {exc.filename or ''}: {exc.strerror or exc}"
-              " (nothing was written)", file=sys.stderr)
+        print(f"pontoon solve: error: {exc.filename or ''}: {exc.strerror or exc}",
+              file=sys.stderr)
         return 2
     except Exception as exc:     # a bug: say so in one line; PONTOON_TRACEBACK=1 shows where
         if os.environ.get("PONTOON_TRACEBACK"):
