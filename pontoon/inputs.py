@@ -108,7 +108,7 @@ def _connection(table: dict, where: str) -> Connection:
 
 def load_case(path: str | Path) -> tuple[Structure, dict]:
     """A Structure and the ``[solve]`` options from a TOML case file."""
-    text = read_text("case file", path)
+    text = read_text("case file", path).removeprefix("\ufeff")   # a byte-order mark is no error
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
@@ -196,7 +196,8 @@ def _code(name: str, token: str) -> int:
 def read_pont_dat(path: str | Path) -> Structure:
     """PONTOON's input (appendix G lines 6-22) as a Structure; K enters as Water(1, 1) and a
     breadth equal to K, so that rho g b = K."""
-    lines = [ln for ln in read_text("PONT.DAT", path, "latin-1").splitlines()]
+    # GW-BASIC reads up to the Ctrl-Z that ends a file PONTINPUT1 writes, and no further
+    lines = read_text("PONT.DAT", path, "latin-1").split("\x1a")[0].splitlines()
     pos = 0
 
     def nxt(what: str) -> float:
@@ -262,12 +263,27 @@ def read_pont_dat(path: str | Path) -> Structure:
                      0.0, half)
 
 
+def _one_a_line(field: str, path: str | Path) -> list[str]:
+    """The values of a Fortran parameter or load file, one a line as the programs read them: each
+    value has its own list-directed ``READ(10,*) L`` / ``READ(11,*) F(I)`` (appendix A), which
+    takes the first item of a line and skips the rest, so a second value on a line would be lost
+    by the original and is an error here.  Blank lines are skipped, as list-directed READ does."""
+    values = []
+    for k, line in enumerate(read_text(field, path).splitlines(), start=1):
+        items = line.replace(",", " ").split()
+        if len(items) > 1:
+            raise ValidationError(f"{field} line {k}", line.strip(), "must hold one value (the "
+                                  "Fortran programs READ one value a line and skip the rest)")
+        values += items
+    return values
+
+
 def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connection: str,
                  ke: float | None = None, EI: float | None = None) -> Structure:
     """The Fortran programs' parameter and load files (appendices A-E), same units: loads in kg
     times G.  hinged-rigid locks at EP = 2 (D1 - D2) / H both ways (ELASTIC, RIGID1, RIGID2)."""
     names = ["L", "B", "D", "T", "D1", "D2", "L1", "H", "G", "RO"]
-    values = read_text("PARAMS", params).replace(",", " ").split()
+    values = _one_a_line("PARAMS", params)
     if len(values) != 10:
         raise ValidationError("PARAMS", len(values), f"must hold exactly the 10 values {names}, "
                               "one a line")
@@ -275,7 +291,7 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
     if isinstance(pontoons, bool) or not isinstance(pontoons, (int, np.integer)) or pontoons < 1:
         raise ValidationError("--pontoons", pontoons, "must be a positive integer")
     f = np.array([number(f"LOADS F({i + 1})", v) for i, v in
-                  enumerate(read_text("LOADS", loads).replace(",", " ").split())])
+                  enumerate(_one_a_line("LOADS", loads))])
     if len(f) != 2 * pontoons:
         raise ValidationError("LOADS", len(f), f"must hold 2*NP = {2 * pontoons} values for "
                               f"--pontoons {pontoons} (force and moment per pontoon)")

@@ -273,6 +273,23 @@ def test_wrong_pont_dat_names_field_value_and_rule(tmp_path, capsys, text, field
     assert not out.exists()
 
 
+def test_pont_dat_ends_at_ctrl_z(tmp_path, capsys):
+    """GW-BASIC stops at the Ctrl-Z that PONTINPUT1 writes last: a value missing before it is
+    missing, not the text 'Ctrl-Z'."""
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text("".join(DAT_LINES[:-1]) + "\x1a", encoding="latin-1")
+    rc, err = _solve(["--pont-dat", dat], capsys)
+    assert rc == 2 and "PONT.DAT P(8) = 'end of file': is missing" in err
+    dat.write_text(DAT + "\x1a", encoding="latin-1")
+    assert _solve(["--pont-dat", dat], capsys)[0] == 0
+
+
+def test_case_file_with_a_byte_order_mark_reads(tmp_path, capsys):
+    path = tmp_path / "case.toml"
+    path.write_text("\ufeff" + CASE, encoding="utf-8")
+    assert _solve([path], capsys)[0] == 0
+
+
 def test_missing_and_directory_pont_dat(tmp_path, capsys):
     rc, err = _solve(["--pont-dat", tmp_path / "PONT.DAT"], capsys)
     assert rc == 2 and "PONT.DAT = " in err and "does not exist" in err
@@ -295,6 +312,9 @@ FORTRAN_ERRORS = [
     ("nine parameters", dict(params="\n".join(PARAMS.split()[:9])), "PARAMS = 9",
      "must hold exactly the 10 values"),
     ("eleven parameters", dict(params=PARAMS + "5.0\n"), "PARAMS = 11", "must hold exactly the 10 values"),
+    ("two values on a line", dict(params=_edit(PARAMS, "0.6\n0.28\n", "0.6 0.28\n")),
+     "PARAMS line 1 = '0.6 0.28'", "must hold one value"),
+    ("two loads on a line", dict(loads="0 0\n" * 9), "LOADS line 1 = '0 0'", "must hold one value"),
     ("breadth not a number", dict(params=_edit(PARAMS, "0.28", "abc")), "PARAMS B = 'abc'",
      "must be a real number"),
     ("breadth NaN", dict(params=_edit(PARAMS, "0.28", "NaN")), "PARAMS B = 'NaN'", "must be finite"),
