@@ -15,7 +15,10 @@ class ValidationError(ValueError):
 
     def __init__(self, field: str, value: Any, rule: str):
         self.field, self.value, self.rule = field, value, rule
-        super().__init__(f"{field} = {value!r}: {rule}")
+        text = repr(value.item() if isinstance(value, np.generic) else value)  # 1.0, not np.float64(1.0)
+        if len(text) > 120:     # a long list or table: its start, and how long it is
+            text = f"{text[:100]} ... ({len(value) if hasattr(value, '__len__') else '?'} items)"
+        super().__init__(f"{field} = {text}: {rule}")
 
 
 class SingularSystemError(ArithmeticError):

@@ -180,6 +180,26 @@ def test_wrong_case_file_names_field_value_and_rule(tmp_path, capsys, edit, fiel
     assert not out.exists()
 
 
+def test_a_long_value_is_shortened_in_the_message(tmp_path, capsys):
+    text = _edit(CASE, "{ 2 = 100.0 }", "[" + ", ".join(["1.5"] * 500) + "]")
+    rc, err = _solve([_case(tmp_path, text)], capsys)
+    assert rc == 2 and "loads.centre_forces = [1.5, 1.5" in err and "... (500 items): must list 3 values" in err
+    assert len(err) < 250
+
+
+@pytest.mark.parametrize("load,field", [
+    ("joint_forces = { 4 = 10.0 }", "loads.joint_forces[4] = 10.0"),
+    ("joint_moments = { 4 = 1.0 }", "loads.joint_moments[4] = 1.0"),
+    ("centre_moments = { 3 = 1.0 }", "loads.centre_moments[3] = 1.0"),
+], ids=["joint force", "joint moment", "centre moment on the axis module"])
+def test_symmetric_half_loaded_beyond_its_axis(tmp_path, capsys, load, field):
+    text = _edit(_edit(CASE, "modules = 3", "modules = 3\nsymmetric_half = true"),
+                 "centre_forces = { 2 = 100.0 }", f"centre_forces = {{ 2 = 100.0 }}\n{load}")
+    rc, err = _solve([_case(tmp_path, text)], capsys)
+    assert rc == 2 and field in err and "must be 0 in a symmetric half" in err
+    assert _solve([_case(tmp_path, _edit(text, load, ""))], capsys)[0] == 0
+
+
 def test_loads_given_as_a_number_not_a_table(tmp_path, capsys):
     rc, err = _solve([_case(tmp_path, "loads = 3\n" + CASE.split("[loads]")[0])], capsys)
     assert rc == 2 and "loads = 3: must be a table" in err
