@@ -8,7 +8,9 @@ each with ``--formulation rigid-modules|beams``, ``--coefficients printed|derive
 ``--json FILE`` and ``--report FILE`` (the Appendix H text format).  Output files are written
 whole or not at all: their folders are checked before solving, and both are written to
 temporary files first, then renamed.  Wrong input gives one line on stderr naming the field, the
-value and the rule, and exit status 2; nothing is written then.
+value and the rule, and exit status 2; nothing is written then.  A failure that is a bug (any
+other exception) gives one line and exit status 3; ``PONTOON_TRACEBACK=1`` shows its traceback.
+The --pontoons, --connection, --ke and --ei options belong to --fortran and are an error elsewhere.
 """
 from __future__ import annotations
 
