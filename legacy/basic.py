@@ -379,6 +379,34 @@ def arith_for(name: str) -> Arith:
 # arrays and FOR loops
 # ------------------------------------------------------------------------------------------
 
+class DefdblDefintIJ:
+    """The variables of a program that opens with ``DEFDBL A-Z: DEFINT I-J`` (PONTINPUT1 line 1,
+    PONTOON line 2), as attributes: a name starting with I or J is an integer (assigning rounds,
+    ``arith.cint``), every other name a double (``arith.store``: one rounding on assignment); a
+    variable never assigned reads 0 (or "" for a string, a name ending in ``_s``). Names ending in
+    ``_`` (arrays) and those in ``INTERNAL`` (the interpreter's own state) are plain attributes.
+    The subclass sets ``self.arith`` first."""
+
+    INTERNAL: frozenset = frozenset({"arith"})
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name in self.INTERNAL or name.endswith("_") or name.endswith("_s"):
+            object.__setattr__(self, name, value)
+        elif name[0] in "ij":
+            object.__setattr__(self, name, self.arith.cint(value))
+        else:
+            object.__setattr__(self, name, self.arith.store(value))
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__") or name in self.INTERNAL:
+            raise AttributeError(name)
+        if name.endswith("_s"):
+            return ""
+        if name[0] in "ij":
+            return 0
+        return self.arith.zero()
+
+
 class Array:
     """A DIMmed BASIC array, subscripts from 0 to each bound (OPTION BASE 0).
 

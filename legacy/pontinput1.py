@@ -35,7 +35,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from legacy.basic import (COMMA, SEMI, Array, BasicError, Device, arith_for, basic_for,
+from legacy.basic import (COMMA, SEMI, Array, BasicError, DefdblDefintIJ, Device, arith_for, basic_for,
                           parse_number_prefix)
 
 __all__ = ["run", "main", "DialogueEnded", "answers_for"]
@@ -70,28 +70,12 @@ class _Keyboard:
         return s
 
 
-_INTERNAL = frozenset({"arith", "scr", "kbd", "out"})
 
 
-class PontInput1:
+class PontInput1(DefdblDefintIJ):
     """The state of one run of PONTINPUT1 (DEFDBL A-Z: DEFINT I-J, as in line 1)."""
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        if name in _INTERNAL or name.endswith("_") or name.endswith("_s"):
-            object.__setattr__(self, name, value)
-        elif name[0] in "ij":
-            object.__setattr__(self, name, self.arith.cint(value))
-        else:
-            object.__setattr__(self, name, self.arith.store(value))
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("__") or name in _INTERNAL:
-            raise AttributeError(name)
-        if name.endswith("_s"):
-            return ""
-        if name[0] in "ij":
-            return 0
-        return self.arith.zero()
+    INTERNAL = frozenset({"arith", "scr", "kbd", "out"})
 
     def __init__(self, answers: str, arithmetic: str = "x87"):
         self.arith = arith_for(arithmetic)

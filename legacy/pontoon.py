@@ -41,7 +41,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from legacy.basic import (COMMA, SEMI, Array, BasicError, Device, SeqFile, arith_for, basic_for)
+from legacy.basic import (COMMA, SEMI, Array, BasicError, DefdblDefintIJ, Device, SeqFile, arith_for, basic_for)
 
 __all__ = ["run", "main", "MASKS", "NonTermination", "PontoonError", "MAX_CYCLES", "ARITHMETICS"]
 
@@ -80,31 +80,14 @@ class _End(Exception):
     """``END`` (lines 95, 147)."""
 
 
-_INTERNAL = frozenset({"arith", "scr", "out", "dat", "masks", "cycles", "max_cycles", "passes",
-                       "line", "dim"})
 
 
-class Pontoon:
+class Pontoon(DefdblDefintIJ):
     """The state of one run of PONTOON: every BASIC variable is an attribute (see module doc)."""
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        # line 2: DEFDBL A-Z: DEFINT I-J
-        if name in _INTERNAL or name.endswith("_") or name.endswith("_s"):
-            object.__setattr__(self, name, value)
-        elif name[0] in "ij":
-            object.__setattr__(self, name, self.arith.cint(value))
-        else:
-            object.__setattr__(self, name, self.arith.store(value))
-
-    def __getattr__(self, name: str) -> Any:
-        # a BASIC variable never assigned is 0 (or "")
-        if name.startswith("__") or name in _INTERNAL:
-            raise AttributeError(name)
-        if name.endswith("_s"):
-            return ""
-        if name[0] in "ij":
-            return 0
-        return self.arith.zero()
+    # line 2: DEFDBL A-Z: DEFINT I-J (the variables: legacy.basic.DefdblDefintIJ)
+    INTERNAL = frozenset({"arith", "scr", "out", "dat", "masks", "cycles", "max_cycles", "passes",
+                          "line", "dim"})
 
     def __init__(self, pont_dat: str, masks: str = "printed", arithmetic: str = "x87",
                  max_cycles: int = MAX_CYCLES, dim: int = 200):
