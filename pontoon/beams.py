@@ -45,6 +45,25 @@ from .rigid import FREE, LOCKED, SPRING
 BW = 7
 
 
+#: Largest EI / (K L^4) of a module that the beam formulation solves. Beyond it the foundation
+#: terms (K L) are lost to round-off beside the bending terms (EI / L^3) of the element matrices
+#: and the solve returns wrong numbers without any warning: measured on three rigidly joined
+#: Table 1 modules against the rigid limit, the mean displacement is off by 1e-7 at 1e6, 4e-6 at
+#: 1e9, 1.2e-4 at 1e11 and 3e-2 at 2.8e13 (the reciprocal condition number of the equilibrated
+#: system falls as 4e-3 / ratio). Such a module is rigid for all purposes: use rigid modules.
+STIFFNESS_RATIO_MAX = 1e9
+
+
+def _check_stiffness_ratio(EI: np.ndarray, K: np.ndarray, L: np.ndarray) -> None:
+    ratio = EI / (K * L ** 4)
+    worst = int(np.argmax(ratio))
+    if not ratio[worst] <= STIFFNESS_RATIO_MAX:
+        raise SingularSystemError(
+            f"beam system is numerically singular: module {worst + 1} has EI / (K L^4) = "
+            f"{ratio[worst]:.3g} > {STIFFNESS_RATIO_MAX:g}, so its foundation is lost to "
+            "round-off beside its bending stiffness; it is rigid: use the rigid-modules formulation")
+
+
 @dataclass
 class BeamSolution:
     """Joint deflections ``y`` (n+1), slopes left/right of each joint ``slope`` (n+1, 2), joint
@@ -75,6 +94,7 @@ class BeamModules:
         self.EI = np.array([m.EI for m in s.modules], float)
         self.K = np.array([h.foundation for h in s.hydro])
         self.L = s.lengths.astype(float).copy()
+        _check_stiffness_ratio(self.EI, self.K, self.L)
         ld = s.loads
         self.q = ld.uniform.astype(float).copy()
         self.Fc = ld.centre_forces.astype(float).copy()
