@@ -144,15 +144,22 @@ class RigidModules:
         w, mu = x[0::2], x[1::2] * sc
         return self.fields(w, mu, load_factor)
 
-    def fields(self, w: np.ndarray, mu: np.ndarray, load_factor: float = 1.0) -> RigidSolution:
-        """Module motions, joint rotations and member end forces from ``w`` and ``mu``."""
-        n, a = self.n, self.a
+    def kinematics(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Module heave z and pitch theta, and joint relative rotations phi, from the hinge
+        displacements ``w`` (theta = 0 for the axis module of a symmetric half)."""
+        n = self.n
         z = 0.5 * (w[:-1] + w[1:])
-        theta = (w[1:] - w[:-1]) / (2 * a)
+        theta = (w[1:] - w[:-1]) / (2 * self.a)
         if self.half:
             theta[-1] = 0.0
         phi = np.zeros(n + 1)
         phi[1:n] = theta[:-1] - theta[1:]
+        return z, theta, phi
+
+    def fields(self, w: np.ndarray, mu: np.ndarray, load_factor: float = 1.0) -> RigidSolution:
+        """Module motions, joint rotations and member end forces from ``w`` and ``mu``."""
+        n, a = self.n, self.a
+        z, theta, phi = self.kinematics(w)
         R = self.Fz * load_factor - self.A * z
         mext = self.Mt * load_factor - self.B * theta + mu[:-1] - mu[1:]
         vr = -(R + mext / a) / 2
@@ -182,15 +189,10 @@ class RigidModules:
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray) -> RigidSolution:
         """The accumulated solution from an accumulated ``vector`` and ``mu``."""
-        n, a = self.n, self.a
+        n = self.n
         w = vector[: n + 1]
         shear = vector[n + 1:].reshape(n, 2)
-        z = 0.5 * (w[:-1] + w[1:])
-        theta = (w[1:] - w[:-1]) / (2 * a)
-        if self.half:
-            theta[-1] = 0.0
-        phi = np.zeros(n + 1)
-        phi[1:n] = theta[:-1] - theta[1:]
+        z, theta, phi = self.kinematics(w)
         if self.half:
             mu = mu.copy()
             mu[n] = self.axis_moment(shear[-1, 0], z[-1], 1.0, mu[n - 1])
