@@ -49,3 +49,26 @@ def script_module(name: str):
     sys.modules[name] = module  # dataclasses look their module up there
     spec.loader.exec_module(module)
     return module
+
+
+def shape_figure(name: str, title: str, x, shapes, labels, caption: str,
+                 xlabel: str = "position along the structure (m)", mm: bool = False,
+                 legend_outside: bool = False):
+    """A figure of deflected shapes (joint deflection, positive down, drawn downward)."""
+    import matplotlib.pyplot as plt
+
+    from pontoon.reproduction.report import Figure, png
+
+    fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
+    for y, lab in zip(shapes, labels):
+        ax.plot(x, y * (1000 if mm else 1), marker=".", label=lab)
+    ax.invert_yaxis()
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(f"joint deflection DEFL.Y ({'mm' if mm else 'm'}, + down)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    if legend_outside:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    else:
+        ax.legend(fontsize=7, ncol=3)
+    return Figure(name, png(fig), caption)

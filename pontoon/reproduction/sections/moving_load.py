@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from golden import appendix_h as gh
-from pontoon.reproduction.report import Figure, Section, Table, png
-from pontoon.reproduction.sections.common import optional
+from pontoon.reproduction.report import Section, Table
+from pontoon.reproduction.sections.common import optional, shape_figure
 
 CASE = Path(__file__).resolve().parents[3] / "legacy" / "cases" / "appendix_h" / "PONT-exact.DAT"
 UNITS = 15
@@ -47,21 +47,6 @@ def _cycles(report: str) -> dict[int, dict[str, np.ndarray]]:
     return out
 
 
-def _shape_figure(name, title, x, shapes, labels, caption) -> Figure:
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
-    for y, lab in zip(shapes, labels):
-        ax.plot(x, y, marker=".", label=lab)
-    ax.invert_yaxis()
-    ax.set_xlabel("position along the structure (m)")
-    ax.set_ylabel("joint deflection DEFL.Y (m, + down)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=3)
-    ax.set_title(title)
-    return Figure(name, png(fig), caption)
-
-
 def build() -> Section:
     s = Section("moving_load", "Section 4.1.10.2: the load moved across the 15 units (figures 4.13-4.18)")
     s.text.append(__doc__.split("\n\n", 1)[1].replace("\n", " "))
@@ -85,13 +70,13 @@ def build() -> Section:
                                           "at joint", "joints locked at the end"], rows,
                           "The whole structure with the load on each unit (legacy PONTOON port)"))
     for unit_set, fig in (((1, 2, 3), "4.13-4.15"), ((4, 6, 8), "4.16")):
-        s.figures.append(_shape_figure(
+        s.figures.append(shape_figure(
             f"moving_load_units_{'_'.join(map(str, unit_set))}",
             f"Deflected shape, load on units {unit_set} (cf. thesis figs {fig})", x,
             [finals[u - 1] for u in unit_set], [f"load on unit {u}" for u in unit_set],
             f"Final deflected shape of the 15-unit structure with 12000 per metre on units "
             f"{unit_set} (legacy PONTOON port; cf. thesis figures {fig})"))
-    s.figures.append(_shape_figure(
+    s.figures.append(shape_figure(
         "moving_load_all", "Deflected shapes, load on each unit in turn (cf. thesis fig 4.17)", x,
         finals, [f"unit {u}" for u in range(1, UNITS + 1)],
         "Final deflected shapes with the load on each of the 15 units (cf. thesis figure 4.17)"))
@@ -102,7 +87,7 @@ def build() -> Section:
             golden.setdefault(f.cycle, {})[f.joint] = float(f.value)
     xh = np.arange(9) * UNIT_LENGTH
     shapes = [np.array([golden[c][j] for j in range(1, 10)]) for c in sorted(golden)]
-    s.figures.append(_shape_figure(
+    s.figures.append(shape_figure(
         "appendix_h_cycles", "Load cycles with the load on unit 8 (cf. thesis fig 4.18)", xh,
         shapes, [f"cycle {c} (Appendix H)" for c in sorted(golden)],
         "Deflection of the symmetric half after each load cycle of Appendix H (golden values; "

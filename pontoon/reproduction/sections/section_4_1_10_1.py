@@ -16,8 +16,8 @@ import numpy as np
 
 from golden import appendix_h as gh
 from golden import section_4_1_10_1 as golden
-from pontoon.reproduction.report import Figure, Section, Table, png
-from pontoon.reproduction.sections.common import optional, script_module
+from pontoon.reproduction.report import Section, Table
+from pontoon.reproduction.sections.common import optional, script_module, shape_figure
 
 CASE = Path(__file__).resolve().parents[3] / "legacy" / "cases" / "section_4_1_10_1" / "PONT.DAT"
 LENGTH = 0.6
@@ -29,25 +29,6 @@ def _shapes(report: str) -> list[np.ndarray]:
         if f.kind == "DEFL.Y":
             shapes.setdefault(f.cycle, {})[f.joint] = float(f.value)
     return [np.array([c[j] for j in sorted(c)]) for _, c in sorted(shapes.items())]
-
-
-def _figure(shapes: list[np.ndarray], labels: list[str]) -> Figure:
-    import matplotlib.pyplot as plt
-
-    x = np.arange(len(shapes[0])) * LENGTH
-    fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
-    for y, lab in zip(shapes, labels):
-        ax.plot(x, y * 1000, marker="o", ms=3, label=lab)
-    ax.invert_yaxis()
-    ax.set_xlabel("position along the nine pontoons (m)")
-    ax.set_ylabel("joint deflection DEFL.Y (mm, + down)")
-    ax.set_title("Deflected shape after each load cycle, 15 kg on pontoon 5 (cf. thesis figs 4.6-4.12)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    return Figure("section_4_1_10_1_shapes", png(fig),
-                  "Legacy PONTOON port on the reconstructed section 4.1.10.1 case: deflection of "
-                  "the 10 joints after each load cycle (cumulative R x 15 kg; cf. thesis figures "
-                  "4.6-4.12)")
 
 
 def build() -> Section:
@@ -74,8 +55,15 @@ def build() -> Section:
                           "Thesis section 4.1.10.1 beside the legacy PONTOON port (x87)"))
     report, _ = port.run(text, masks="appendix-h")
     shapes = _shapes(report)
-    s.figures.append(_figure(shapes, [f"cycle {i + 1}, R = {float(c.r_text.replace('D', 'E')):.4f}" for i, c in
-                                      enumerate(cycles[:len(shapes)])]))
+    labels = [f"cycle {i + 1}, R = {float(c.r_text.replace('D', 'E')):.4f}"
+              for i, c in enumerate(cycles[:len(shapes)])]
+    s.figures.append(shape_figure(
+        "section_4_1_10_1_shapes",
+        "Deflected shape after each load cycle, 15 kg on pontoon 5 (cf. thesis figs 4.6-4.12)",
+        np.arange(len(shapes[0])) * LENGTH, shapes, labels,
+        "Legacy PONTOON port on the reconstructed section 4.1.10.1 case: deflection of the 10 "
+        "joints after each load cycle (cumulative R x 15 kg; cf. thesis figures 4.6-4.12)",
+        xlabel="position along the nine pontoons (m)", mm=True, legend_outside=True))
     s.summary.update(printed_load_factors=len(rows), load_factors_matched=sc.n_r,
                      event_sets_matched=sc.n_events, port_cycles=sc.n_cycles)
     s.text.append(f"Matched: {sc.n_r} of the {len(rows)} printed load factors and {sc.n_events} "
