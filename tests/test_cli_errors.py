@@ -39,28 +39,8 @@ lock_negative = 0.01
 centre_forces = { 2 = 100.0 }
 """
 
-# the Appendix H PONT.DAT as PONTINPUT1 writes it (tests/test_pontoon_cli.py: APPENDIX_H_DAT)
-DAT = """ 1            ; Structure type
- 9            ; Number of Nodes
- 21000000000  ; Modulus of Elasticity
- 1            ; IF=1 Constant I ELSE variable I
- 3.2
- 1            ; IF=1 Constant K ELSE variable I
- 12000
- .01          ; Positive Rigid Rotation
- .01          ; Negative Rigid Rotation
- 12           ; Member Lengths
- 1             0             0             0             1
-; Load-Codes: Distributed; joint-Moment-& Forces
- 0
- 0
- 0
- 0
- 0
- 0
- 0
- 12000
-"""
+# the Appendix H PONT.DAT as PONTINPUT1 writes it
+from test_pontoon_cli import APPENDIX_H_DAT as DAT  # noqa: E402
 
 
 def _solve(argv, capsys) -> tuple[int, str]:
