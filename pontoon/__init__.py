@@ -4,17 +4,25 @@
     st = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03, 5.04, EI=50.0), 9,
                            Connection.hinged_rigid(0.011765), Loads(9, centre_forces=[0]*4+[147.15]+[0]*4))
     result = solve(st, "beams", "derived")      # or "rigid-modules"; coefficients "printed"
-    result.events, result.final.displacement, result.to_json()
+    result.events, result.final.displacement   # pontoon.io.result_json.to_json(result)
 
-Method, equations and sign conventions: docs/method.md.  Modules: model (input, validation),
-rigid (chapter 3), beams + elements + printed (chapter 4), loadpath (events), qp (end-state
-check), results / report (output), inputs (case files), solver (entry point), examples (thesis).
+Method, equations and sign conventions: docs/method.md.  Layout (dependencies point one way,
+commands -> io -> path/checks -> formulations -> model):
+
+    model/         modules, connections, loads, structures; shared states and result types
+    formulations/  rigid modules (chapter 3), beams + element matrices (chapter 4)
+    path/          the event-driven load path; PONTOON's own event rules
+    checks/        the end state as a convex QP, with its KKT residuals
+    io/            case files, PONT.DAT and Fortran inputs, JSON results, the Appendix H report
+    commands/      the command line (pontoon solve / reproduce / audit)
+    reproduction/  the thesis's cases and the report of ``pontoon reproduce``
+    solver.py      the entry point: solve(structure, formulation, coefficients)
 """
 from __future__ import annotations
 
-from .errors import CyclingError, SingularSystemError, ValidationError
-from .model import Connection, JointState, Kind, Loads, Module, Structure, Water
-from .solver import solve
+from pontoon.errors import CyclingError, SingularSystemError, ValidationError
+from pontoon.model import Connection, JointState, Kind, Loads, Module, Structure, Water
+from pontoon.solver import solve
 
 __all__ = ["Connection", "CyclingError", "JointState", "Kind", "Loads", "Module",
            "SingularSystemError", "Structure", "ValidationError", "Water", "solve"]

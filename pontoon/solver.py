@@ -1,18 +1,20 @@
-"""One entry point: ``solve(structure, formulation, coefficients)`` -> pontoon.results.Result.
+"""One entry point: ``solve(structure, formulation, coefficients)`` -> pontoon.model.results.Result.
 
 Linear connections (hinged, elastic, rigid) take one banded solve; hinged-rigid joints follow
-the event-driven load path (pontoon.loadpath) in either formulation.
+the event-driven load path (pontoon.path.loadpath) in either formulation.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .beams import BeamModules
-from .errors import ValidationError
-from .loadpath import Path, joint_modes, load_path
-from .model import Structure
-from .results import Result, State
-from .rigid import FREE, RigidModules
+from pontoon.formulations.beams import BeamModules
+from pontoon.errors import ValidationError
+from pontoon.model.chain import joint_modes
+from pontoon.path.loadpath import Path, load_path
+from pontoon.model import Structure
+from pontoon.model.results import Result, State
+from pontoon.formulations.rigid import RigidModules
+from pontoon.model.states import FREE
 
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
@@ -33,16 +35,16 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
           keep_steps: bool = True, max_events: int | None = None,
           rules: str = "physical") -> Result:
-    """Solve ``structure`` from load factor 0 to 1; see pontoon.loadpath for the events.
+    """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
     ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
-    (pontoon.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
+    (pontoon.path.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
     with the program, not for design."""
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
             raise ValidationError("rules", rules, "'pontoon' applies to the beam formulation only")
-        from .pontoon_rules import pontoon_path
+        from pontoon.path.pontoon_rules import pontoon_path
         path = pontoon_path(model)
         result = to_result(model, path, formulation, coefficients)
         result.notes.append("PONTOON's event rules (chord rotations; quirks 3, 4, 11, 12)")

@@ -48,7 +48,7 @@ class Ends(IntEnum):
     @property
     def pontoon_code(self) -> int:
         """PONTOON's order as a number, 2*left_builtin + right_builtin (PP 0, PB 1, BP 2, BB 3);
-        ``pontoon.elements.Ends`` numbers its members this way."""
+        ``pontoon.formulations.elements.Ends`` numbers its members this way."""
         return 2 * int(self.left_builtin) + int(self.right_builtin)
 
     @property

@@ -524,12 +524,12 @@ def test_failed_input_leaves_an_existing_output_untouched(tmp_path, capsys):
 def test_unexpected_failure_is_one_line_and_writes_nothing(tmp_path, capsys, monkeypatch):
     """A bug below the command line (here: the report raises) gives one line and status 3, not a
     traceback, and leaves no output (the JSON, though ready, is not written)."""
-    import pontoon.report
+    import pontoon.io.report
 
     def broken(*args, **kwargs):
         raise KeyError("simulated bug")
 
-    monkeypatch.setattr(pontoon.report, "report", broken)
+    monkeypatch.setattr(pontoon.io.report, "report", broken)
     monkeypatch.delenv("PONTOON_TRACEBACK", raising=False)
     rc, err = _solve([_case(tmp_path, CASE), "--json", tmp_path / "r.json",
                       "--report", tmp_path / "r.txt"], capsys)

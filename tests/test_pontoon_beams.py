@@ -2,11 +2,12 @@
 import numpy as np
 import pytest
 
-from pontoon.beams import BeamModules
-from pontoon.elements import DERIVED, Ends, shape_polys
-from pontoon.loadpath import joint_modes, load_path
+from pontoon.formulations.beams import BeamModules
+from pontoon.formulations.elements import DERIVED, Ends, shape_polys
+from pontoon.model.chain import joint_modes
+from pontoon.path.loadpath import load_path
 from pontoon.model import Connection, Loads, Module, Structure, Water
-from pontoon.rigid import RigidModules
+from pontoon.formulations.rigid import RigidModules
 
 # Appendix H (thesis text lines 4967-5190): cycle 1 of the full-scale example
 H_R1 = .1074984088234942
@@ -33,7 +34,7 @@ def test_appendix_h_cycle_1_with_printed_coefficients():
     first = path.events[0]
     assert (first.joint + 1, first.change) == (7, "lock -")
     # PONTOON ran in GW-BASIC double precision with single-precision literals (.0976 ...),
-    # emulated in pontoon.printed: the printed 16 digits agree to 1e-12
+    # emulated in pontoon.formulations.printed: the printed 16 digits agree to 1e-12
     assert first.load_factor == pytest.approx(H_R1, rel=1e-12)
     sol = model.unpack(path.steps[0].vector, path.steps[0].mu, path.steps[0].phi)
     np.testing.assert_allclose(sol.y, H_DEFL1, rtol=0, atol=5.01e-7)         # 6 printed decimals
@@ -125,9 +126,9 @@ def test_stiff_beams_tend_to_rigid_modules(EI):
 
 @pytest.mark.parametrize("ends", list(Ends))
 def test_symbolic_derivation_equals_the_numeric_shape_integration(ends):
-    """pontoon.elements.DERIVED comes from symbolic/ (sympy); NUMERIC integrates the shape
+    """pontoon.formulations.elements.DERIVED comes from symbolic/ (sympy); NUMERIC integrates the shape
     polynomials with numpy: two derivations of the same matrices."""
-    from pontoon.elements import NUMERIC, SymbolicCoefficients
+    from pontoon.formulations.elements import NUMERIC, SymbolicCoefficients
     sym = SymbolicCoefficients()
     for a, b in zip(sym.matrices(ends), NUMERIC.matrices(ends)):
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-15)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from pontoon.cli import main
-from pontoon.inputs import load_case, read_fortran, read_pont_dat
+from pontoon.io.inputs import load_case, read_fortran, read_pont_dat
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "golden" / "reference" / "case-format.toml"

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pontoon import Connection, Loads, Module, SingularSystemError, Structure, Water, solve
-from pontoon.beams import STIFFNESS_RATIO_MAX
+from pontoon.formulations.beams import STIFFNESS_RATIO_MAX
 
 K = 1000 * 9.81 * 0.28   # Table 1: rho g b
 L = 0.6

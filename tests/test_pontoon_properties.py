@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pontoon.model import Connection, Kind, Loads, Module, Structure, Water
-from pontoon.qp import solve_qp
-from pontoon.rigid import RigidModules
+from pontoon.checks.qp import solve_qp
+from pontoon.formulations.rigid import RigidModules
 from pontoon.solver import solve
 
 FORMS = ["rigid-modules", "beams"]

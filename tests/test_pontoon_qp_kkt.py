@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from pontoon import Connection, Loads, Module, Structure, Water
-from pontoon.qp import kkt_residuals, solve_qp
-from pontoon.rigid import RigidModules
+from pontoon.checks.qp import kkt_residuals, solve_qp
+from pontoon.formulations.rigid import RigidModules
 
 
 def test_no_active_stop_passes_the_kkt_check():

@@ -7,9 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pontoon.inputs import load_case
-from pontoon.qp import solve_qp
-from pontoon.rigid import RigidModules
+from pontoon.io.result_json import to_dict
+from pontoon.io.inputs import load_case
+from pontoon.checks.qp import solve_qp
+from pontoon.formulations.rigid import RigidModules
 from pontoon.solver import solve
 
 CASES = Path(__file__).resolve().parents[1] / "golden" / "reference" / "cases"
@@ -30,7 +31,7 @@ def test_there_are_a_dozen_reference_cases():
 def test_solver_reproduces_its_reference(name):
     structure, opts, ref = _load(name)
     assert "own result" in ref["source"]
-    got = solve(structure, opts["formulation"], opts["coefficients"]).to_dict()
+    got = to_dict(solve(structure, opts["formulation"], opts["coefficients"]))
     assert [(e["joint"], e["change"]) for e in got["events"]] == \
         [(e["joint"], e["change"]) for e in ref["events"]]
     np.testing.assert_allclose([e["load_factor"] for e in got["events"]],
@@ -75,7 +76,7 @@ def test_table1_references_equal_the_fortran_ports(name, port):
 
 def test_half_reference_equals_the_whole_structure():
     structure, opts, ref = _load("half_hinged_rigid_rigid_modules")
-    whole = solve(structure.mirrored(), opts["formulation"]).to_dict()
+    whole = to_dict(solve(structure.mirrored(), opts["formulation"]))
     n = structure.n
     a = np.array([j["displacement"] for j in ref["joints"]])[:n]
     b = np.array([j["displacement"] for j in whole["joints"]])[:n]

@@ -3,10 +3,10 @@ against the QP end state and the thesis's section 4.1.10.1 event order."""
 import numpy as np
 import pytest
 
-from pontoon.loadpath import load_path
+from pontoon.path.loadpath import load_path
 from pontoon.model import Connection, Loads, Module, Structure, Water
-from pontoon.qp import solve_qp
-from pontoon.rigid import FREE, LOCKED, SPRING, RigidModules
+from pontoon.checks.qp import solve_qp
+from pontoon.formulations.rigid import FREE, LOCKED, SPRING, RigidModules
 
 TABLE1 = Module(0.6, 0.28, 0.2, 0.03, 5.04)
 G = 9.81

@@ -8,10 +8,10 @@ import re
 import numpy as np
 import pytest
 
-from pontoon.inputs import read_fortran
-from pontoon.loadpath import joint_modes
+from pontoon.io.inputs import read_fortran
+from pontoon.model.chain import joint_modes
 from pontoon.model import Connection, Structure
-from pontoon.rigid import RigidModules
+from pontoon.formulations.rigid import RigidModules
 
 legacy_hinge = pytest.importorskip("legacy.hinge")
 legacy_rigid = pytest.importorskip("legacy.rigid")

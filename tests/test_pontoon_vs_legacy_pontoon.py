@@ -23,8 +23,8 @@ import pytest
 
 legacy_pontoon = pytest.importorskip("legacy.pontoon")
 from golden import appendix_h as gh  # noqa: E402
-from pontoon.inputs import read_pont_dat  # noqa: E402
-from pontoon.report import report  # noqa: E402
+from pontoon.io.inputs import read_pont_dat  # noqa: E402
+from pontoon.io.report import report  # noqa: E402
 from pontoon.solver import solve  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -95,7 +95,7 @@ def test_generated_whole_structures_cycle_1(name, case, tmp_path):
     _cycle1_agrees(A, B)
 
 
-# --- PONTOON's own event rules on the clean printed assembly (pontoon.pontoon_rules) ----------
+# --- PONTOON's own event rules on the clean printed assembly (pontoon.path.pontoon_rules) ----------
 
 H_EVENTS = [(7, "lock -"), (8, "lock +"), (7, "unlock -"), (6, "lock -"), (5, "lock -")]
 
@@ -106,7 +106,7 @@ def test_pontoon_rules_reproduce_appendix_h_cycles_1_to_3():
     (R .46409 against .46070): PONTOON's Cholesky skips the zero pivot of the pinned rotation of
     joint 7 but keeps its column entry K(y_8, r_7) = 57.6, a residual of the printed decimals
     along subroutines 16, 15 and 19 ((11/280 - .0083 - 13/420) K L^2), which the clean solve drops."""
-    from pontoon.examples import appendix_h
+    from pontoon.reproduction.examples import appendix_h
     st = appendix_h()
     res = solve(st, "beams", "printed", rules="pontoon")
     assert [(e.joint + 1, e.change) for e in res.events] == H_EVENTS

@@ -186,11 +186,11 @@ def test_single_precision_literals_are_what_gw_basic_stores():
 
 
 def test_the_solver_s_printed_table_is_the_printed_api():
-    """pontoon/printed.py (the clean solver's own table of subroutines 14-17) against
+    """pontoon/formulations/printed.py (the clean solver's own table of subroutines 14-17) against
     symbolic's reading of the printed lines, single-precision literals as GW-BASIC stores them."""
-    printed = pytest.importorskip("pontoon.printed")
+    printed = pytest.importorskip("pontoon.formulations.printed")
     if not hasattr(printed, "difference"):
-        pytest.skip("pontoon.printed has no difference(): the solver reads symbolic directly")
+        pytest.skip("pontoon.formulations.printed has no difference(): the solver reads symbolic directly")
     from symbolic.pontoon_code import TRANSITIONS
     L_, EI_, K_ = np.array([1.3, 12.0]), np.array([2.0, 6.72e10]), np.array([5.0, 12000.0])
     for sub in (14, 15, 16, 17):

@@ -57,11 +57,12 @@ def _solve(name: str, body: str, formulation: str, coefficients: str = "derived"
             f'[solve]\nformulation = "{formulation}"\ncoefficients = "{coefficients}"\n')
     path = HERE / f"{name}.toml"
     path.write_text(text)
-    from pontoon.inputs import load_case
+    from pontoon.io.inputs import load_case
+    from pontoon.io.result_json import to_dict
     from pontoon.solver import solve
     structure, opts = load_case(path)
     result = solve(structure, opts["formulation"], opts["coefficients"])
-    data = result.to_dict()
+    data = to_dict(result)
     data["source"] = ("pontoon clean solver, this repository: its own result (a test vector for "
                       "other ports), not a value printed in the thesis")
     (HERE / f"{name}.json").write_text(json.dumps(data, indent=1) + "\n")

@@ -20,7 +20,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ..errors import CyclingError, SingularSystemError, ValidationError
+from pontoon.errors import CyclingError, SingularSystemError, ValidationError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -106,7 +106,7 @@ FORTRAN_ONLY = ("pontoons", "connection", "ke", "ei")
 
 def load(args: argparse.Namespace):
     """(structure, formulation, coefficients) from the command-line arguments."""
-    from .. import inputs
+    from pontoon.io import inputs
     given = [x for x in (args.case, args.pont_dat, args.fortran) if x]
     if len(given) != 1:
         raise ValidationError("input", [str(g) for g in given],
@@ -134,13 +134,14 @@ def load(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..report import report
-    from ..solver import solve
+    from pontoon.io.report import report
+    from pontoon.solver import solve
     try:
         outputs = _check_outputs(args)
         structure, formulation, coefficients = load(args)
         result = solve(structure, formulation, coefficients, rules=args.rules)
-        texts = {"--json": lambda: result.to_json(), "--report": lambda: report(structure, result)}
+        from pontoon.io.result_json import to_json
+        texts = {"--json": lambda: to_json(result), "--report": lambda: report(structure, result)}
         _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
     except (ValidationError, SingularSystemError, CyclingError) as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)

@@ -42,7 +42,8 @@ def _largest_differences(port: dict, ours: dict) -> list[list]:
 
 
 def _appendix_h(s: Section) -> None:
-    from pontoon import inputs, report, solve
+    from pontoon import solve
+    from pontoon.io import inputs, report
 
     st = inputs.read_pont_dat(APPENDIX_H)
     golden = gh.load()
@@ -81,7 +82,7 @@ def _appendix_h(s: Section) -> None:
 
 
 def _section_4_1_10_1(s: Section) -> None:
-    from pontoon import examples
+    from pontoon.reproduction import examples
 
     rows = []
     for formulation, coef in (("beams", "printed"), ("beams", "derived"), ("rigid-modules", "derived")):

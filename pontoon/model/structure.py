@@ -20,7 +20,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from .errors import ValidationError, finite, non_negative, positive
+from pontoon.errors import ValidationError, finite, non_negative, positive
 
 
 @dataclass(frozen=True)
@@ -129,18 +129,6 @@ class Kind(IntEnum):
         if key not in names:
             raise ValidationError(field_name, text, f"must be one of {sorted(set(names) - {'hinge'})}")
         return names[key]
-
-
-class JointState(IntEnum):
-    """State of a joint on the load path; the value is PONTOON's J(I) (appendix G line 4)."""
-
-    LOCKED_NEGATIVE = -1
-    FREE = 0
-    LOCKED_POSITIVE = 1
-
-    @property
-    def label(self) -> str:
-        return {-1: "fixed (-)", 0: "pin", 1: "fixed (+)"}[int(self)]
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""Results of a solve as plain dataclasses with numpy arrays, and their JSON form.
+"""Results of a solve as plain dataclasses with numpy arrays (their JSON form: pontoon.io.result_json).
 
 Numbering inside the arrays is 0-based (joints 0..n, modules 0..n-1); JSON and reports number
 from 1.  Signs (docs/method.md): displacement positive downward, slopes dz/dx, relative rotation
@@ -7,13 +7,11 @@ phi = slope left - slope right (positive sagging), moments sagging positive; mem
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .loadpath import Event
-from .model import JointState
+from pontoon.model.states import Event, JointState
 
 
 @dataclass
@@ -69,35 +67,3 @@ class Result:
     @property
     def final(self) -> State:
         return self.steps[-1]
-
-    def to_dict(self) -> dict:
-        f = self.final
-        joints = [{"index": j + 1, "displacement": float(f.displacement[j]),
-                   "rotation": float(f.rotation[j]), "slope_left": float(f.slope[j, 0]),
-                   "slope_right": float(f.slope[j, 1]),
-                   "relative_rotation": float(f.relative_rotation[j]),
-                   "moment": float(f.moment[j]), "state": f.labels()[j]}
-                  for j in range(len(f.displacement))]
-        members = []
-        for m in range(len(f.end_shear)):
-            row = {"index": m + 1, "joints": [m + 1, m + 2],
-                   "end_shears": [float(v) for v in f.end_shear[m]],
-                   "end_moments": [float(v) for v in f.end_moment[m]]}
-            if self.heave is not None:
-                row["heave"], row["pitch"] = float(self.heave[m]), float(self.pitch[m])
-            members.append(row)
-        events = [{"load_factor": float(e.load_factor), "joint": e.joint + 1, "change": e.change}
-                  for e in self.events]
-        steps = [{"load_factor": float(s.load_factor), "states": s.labels(),
-                  "displacement": [float(v) for v in s.displacement]} for s in self.steps]
-        return {"formulation": self.formulation, "coefficients": self.coefficients,
-                "symmetric_half": self.symmetric_half, "solves": self.solves,
-                "conventions": "displacement and force positive downward; rotations are slopes "
-                               "dz/dx; relative_rotation = slope left - slope right (positive "
-                               "sagging); moments sagging positive; end_shears (T_L, T_R) and "
-                               "end_moments (M_L, M_R) as eq 4.81 / Appendix H",
-                "joints": joints, "members": members, "events": events, "steps": steps,
-                "notes": self.notes}
-
-    def to_json(self, indent: int | None = 1) -> str:
-        return json.dumps(self.to_dict(), indent=indent)

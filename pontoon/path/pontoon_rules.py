@@ -22,8 +22,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import CyclingError
-from .loadpath import Event, Path, Step, _base_modes, joint_modes
+from pontoon.errors import CyclingError
+from pontoon.model.chain import chain_slots, joint_modes
+from pontoon.path.loadpath import Event, Path, Step
 
 SINGLE_1E6 = float(np.float32(0.000001))
 SINGLE_1E5 = float(np.float32(0.00001))
@@ -33,8 +34,8 @@ def pontoon_path(model, max_cycles: int = 1000) -> Path:
     """The load path of ``model`` (a BeamModules) by PONTOON's rules; see the module docstring."""
     st = model.structure
     n = st.n
-    base = _base_modes(st)
-    hr = base[2]
+    base = chain_slots(st)
+    hr = base.hinged_rigid
     up = np.array([np.inf] + [c.lock_positive if c.lock_positive else np.inf
                               for c in st.connections] + [np.inf])
     lo = np.array([np.inf] + [c.lock_negative if c.lock_negative else np.inf

@@ -4,7 +4,7 @@ PONTOON assembles every element as pinned-pinned (subroutine 5, lines 223-233) a
 joint locks or unlocks, adds or subtracts the *difference* between two element matrices with
 decimal coefficients (subroutines 14-21, lines 319-452).  Its member end forces use the element
 matrices of subroutines 6-9 and the load terms of 10-13, which equal the derived ones
-(pontoon.elements).  So the printed model differs from the derived one only in the global
+(pontoon.formulations.elements).  So the printed model differs from the derived one only in the global
 matrix, and that matrix depends on the order in which an element's ends locked (14 then 17, or
 16 then 15: their decimals differ).  ``PrintedHistory`` keeps, per element, the sum of the
 differences applied so far.  Each entry below quotes its program line; local DOFs of an element

@@ -1,6 +1,6 @@
 """Independent end-state check: the hinged-rigid end state as a convex quadratic programme.
 
-For the rigid-module formulation (pontoon.rigid) the end state at load factor 1 minimises the
+For the rigid-module formulation (pontoon.formulations.rigid) the end state at load factor 1 minimises the
 potential energy over the hinge displacements w (hinges hold identically in these unknowns):
 
     minimise   1/2 w^T (K + sum_elastic k_j c_j c_j^T) w - f^T w
@@ -21,8 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .model import Kind
-from .rigid import RigidModules
+from pontoon.model import Kind
+from pontoon.formulations.rigid import RigidModules
 
 
 @dataclass

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import Structure
-from .results import Result
+from pontoon.model import Structure
+from pontoon.model.results import Result
 
 STRUCTURE = {True: "SYMMETRIC STRUCTURE", False: "ANTISYMMETRIC STRUCTURE"}
 

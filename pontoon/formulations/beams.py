@@ -10,7 +10,7 @@ Unknowns per joint j, in this order (banded, 7 sub- and super-diagonals):
 
     y_j,  r_j^L (slope of element j-1 at j),  r_j^R (slope of element j at j),  mu_j
 
-with the joint row  (r^L - r^R) - mu/k = phi_target  as in pontoon.rigid (k = 0 for a locked
+with the joint row  (r^L - r^R) - mu/k = phi_target  as in pontoon.formulations.rigid (k = 0 for a locked
 joint: mu is then the moment its stop carries, sagging positive).  A rotation that is not a DOF
 (pinned end) has the row r = 0 and mu_j = 0.  The relative rotation of a free joint is
 phi_j = slope of element j-1 at its right end - slope of element j at its left end, both from the
@@ -36,11 +36,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import LinAlgError, solve_banded
 
-from .elements import DERIVED, X, Coefficients, Ends, element_load, element_stiffness, shape_polys
-from .errors import SingularSystemError, ValidationError
-from .model import Structure
-from .printed import PrintedHistory
-from .rigid import FREE, LOCKED, SPRING
+from pontoon.formulations.elements import DERIVED, X, Coefficients, Ends, element_load, element_stiffness, shape_polys
+from pontoon.errors import SingularSystemError, ValidationError
+from pontoon.model import Structure
+from pontoon.model.chain import chain_slots
+from pontoon.formulations.printed import PrintedHistory
+from pontoon.model.states import FREE, LOCKED, SPRING, Increment
 
 BW = 7
 
@@ -83,6 +84,7 @@ class BeamModules:
     def __init__(self, structure: Structure, coefficients: str | Coefficients = "derived"):
         s = structure
         self.structure, self.n, self.half = s, s.n, s.symmetric_half
+        self.slots = chain_slots(s)
         if coefficients not in ("derived", "printed") and not isinstance(coefficients, Coefficients):
             raise ValidationError("coefficients", coefficients, "must be 'printed' or 'derived'")
         self.printed = coefficients == "printed"
@@ -252,7 +254,7 @@ class BeamModules:
                   + self.K[-1] * L**2 * float(arm @ dd))
         return yc, 0.0, moment
 
-    # -- the load-path interface (pontoon.loadpath.Formulation) ---------------------------------
+    # -- the load-path interface (pontoon.path.loadpath.Formulation) ---------------------------------
     def commit(self, mode: np.ndarray) -> None:
         """The load path accepted the joint modes ``mode`` (printed coefficients keep a history)."""
         if self.printed:
@@ -263,7 +265,7 @@ class BeamModules:
             self.history.commit(self.element_ends(mode))
 
     def increment(self, mode: np.ndarray, compliance: np.ndarray):
-        from .loadpath import Increment
+
         sol = self.solve(mode, compliance, np.zeros(self.n + 1))
         return Increment(sol.phi, sol.mu,
                          np.concatenate([sol.y, sol.slope.ravel(), sol.forces.ravel()]))

@@ -17,7 +17,7 @@ and end slopes.  ``DERIVED`` takes them from the exact sympy derivation of ``sym
 (symbolic.elements.api.element_matrices and symbolic.elements.derive.shape_functions);
 ``Coefficients`` itself integrates the shape polynomials with numpy, an independent check of
 symbolic and the fallback when it cannot be imported.  PONTOON's printed global-matrix
-differences are ``pontoon.printed``.
+differences are ``pontoon.formulations.printed``.
 """
 from __future__ import annotations
 

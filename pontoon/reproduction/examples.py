@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import Connection, Loads, Module, Structure, Water
-from .solver import solve
+from pontoon.model import Connection, Loads, Module, Structure, Water
+from pontoon.solver import solve
 
 EI_SECTION_4_1_10_1 = 17000.0
 

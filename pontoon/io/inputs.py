@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ValidationError, finite, non_negative, number, positive
-from .model import Connection, Kind, Loads, Module, Structure, Water
+from pontoon.errors import ValidationError, finite, non_negative, number, positive
+from pontoon.model import Connection, Kind, Loads, Module, Structure, Water
 
 LOAD_KEYS = {"joint_forces": "joint", "joint_moments": "joint", "centre_forces": "module",
              "centre_moments": "module", "uniform": "module"}
@@ -166,7 +166,7 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
     structure = Structure(modules, connections, loads, water, st.get("gap", 0.0), half)
     options = _table(data, "solve", "solve")
     _check_keys(options, {"formulation", "coefficients"}, "solve")
-    from .solver import COEFFICIENTS, FORMULATIONS
+    from pontoon.solver import COEFFICIENTS, FORMULATIONS
     for key, allowed in (("formulation", FORMULATIONS), ("coefficients", COEFFICIENTS)):
         if key in options and options[key] not in allowed:
             raise ValidationError(f"solve.{key}", options[key], f"must be one of {list(allowed)}")

@@ -32,10 +32,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import LinAlgError, solve_banded
 
-from .errors import SingularSystemError
-from .model import Structure
+from pontoon.errors import SingularSystemError
+from pontoon.model import Structure
+from pontoon.model.chain import chain_slots
+from pontoon.model.states import FREE, LOCKED, SPRING, Increment
 
-FREE, SPRING, LOCKED = 0, 1, 2
 
 
 @dataclass
@@ -59,6 +60,7 @@ class RigidModules:
     def __init__(self, structure: Structure):
         s = structure
         self.structure, self.n, self.half = s, s.n, s.symmetric_half
+        self.slots = chain_slots(s)
         n = self.n
         self.a = (s.lengths + s.gap) / 2.0
         self.A = np.array([h.heave for h in s.hydro])
@@ -171,10 +173,10 @@ class RigidModules:
         return RigidSolution(w, mu, z, theta, phi, np.stack([vl, vr], 1),
                              np.stack([mu[:-1], mu[1:]], 1))
 
-    # -- the load-path interface (pontoon.loadpath.Formulation) ---------------------------------
+    # -- the load-path interface (pontoon.path.loadpath.Formulation) ---------------------------------
     def increment(self, mode: np.ndarray, compliance: np.ndarray):
         """The response to the whole load with locked joints held (target 0)."""
-        from .loadpath import Increment
+
         sol = self.solve(mode, compliance, np.zeros(self.n + 1))
         return Increment(sol.phi, sol.mu, np.concatenate([sol.w, sol.shear.ravel()]))
 

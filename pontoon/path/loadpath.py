@@ -26,37 +26,19 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-from .errors import CyclingError
-from .model import JointState, Kind, Structure
-from .rigid import FREE, LOCKED, SPRING
+from pontoon.errors import CyclingError
+from pontoon.model.states import Event, Increment, JointState, Slots
 
 TIE = 1e-8
 
 
-@dataclass
-class Increment:
-    """The response to the whole load with fixed joint states: ``phi`` and ``mu`` per joint (n+1)
-    and ``vector``, every other linear output flattened (the formulation unpacks it)."""
-
-    phi: np.ndarray
-    mu: np.ndarray
-    vector: np.ndarray
-
-
 class Formulation(Protocol):
-    structure: Structure
+    """What the load path needs of a formulation: its rotation ``slots`` and the linear response
+    ``increment`` for given slot modes (and, optionally, ``commit(mode)`` when a step is taken)."""
+
+    slots: Slots
 
     def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment: ...
-
-
-@dataclass
-class Event:
-    """One change of joint state: at ``load_factor`` the joint ``joint`` (0-based; 1-based in
-    reports) changed by ``change`` ('lock +', 'lock -', 'unlock +', 'unlock -')."""
-
-    load_factor: float
-    joint: int
-    change: str
 
 
 @dataclass
@@ -82,78 +64,40 @@ class Path:
         return self.steps[-1]
 
 
-def _base_modes(structure: Structure):
-    """(mode without hinged-rigid states, compliance, hinged-rigid mask) per joint 0..n."""
-    n = structure.n
-    mode = np.full(n + 1, FREE)
-    compliance = np.zeros(n + 1)
-    hr = np.zeros(n + 1, bool)
-    for j, c in enumerate(structure.connections, start=1):
-        if c.kind == Kind.RIGID:
-            mode[j] = LOCKED
-        elif c.kind == Kind.ELASTIC and c.stiffness > 0:
-            mode[j], compliance[j] = SPRING, 1.0 / c.stiffness
-        elif c.kind == Kind.HINGED_RIGID:
-            hr[j] = True
-    if structure.symmetric_half:
-        mode[n] = LOCKED  # the axis of symmetry: zero slope
-    return mode, compliance, hr
-
-
-def joint_modes(structure: Structure, states: np.ndarray, base=None) -> tuple[np.ndarray, np.ndarray]:
-    """Solver mode (FREE/SPRING/LOCKED) and compliance 1/k of each joint 0..n for ``states``."""
-    mode, compliance, hr = base if base is not None else _base_modes(structure)
-    mode = mode.copy()
-    mode[hr & (np.asarray(states) != JointState.FREE)] = LOCKED
-    return mode, compliance
-
-
-def _stops(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    n = structure.n
-    hr = np.zeros(n + 1, bool)
-    up, lo = np.full(n + 1, np.inf), np.full(n + 1, np.inf)
-    for j, c in enumerate(structure.connections, start=1):
-        if c.kind == Kind.HINGED_RIGID:
-            hr[j], up[j], lo[j] = True, c.lock_positive, c.lock_negative
-    return hr, up, lo
-
-
 def load_path(model: Formulation, keep_steps: bool = True,
               max_events: int | None = None) -> Path:
     """Follow the load from 0 to 1 through every lock and unlock; see the module docstring."""
-    st = model.structure
-    n = st.n
-    hr, up, lo = _stops(st)
-    states = np.zeros(n + 1, dtype=int)
+    slots = model.slots
+    hr, up, lo = slots.hinged_rigid, slots.lock_positive, slots.lock_negative
+    size = slots.size
+    states = np.zeros(size, dtype=int)
     lam = 0.0
-    phi = np.zeros(n + 1)
-    mu = np.zeros(n + 1)
+    phi = np.zeros(size)
+    mu = np.zeros(size)
     vec = None
     path = Path()
-    budget = max_events if max_events is not None else 20 * (n + 1) + 100
+    budget = max_events if max_events is not None else 20 * (size) + 100
     seen: set = set()
     zero_steps = 0
-    held = np.zeros(n + 1, bool)
-
-    base = _base_modes(st)
+    held = np.zeros(size, bool)
 
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
-        mode, comp = joint_modes(st, s, base)
+        mode, comp = slots.modes(s)
         return model.increment(mode, comp)
 
     commit = getattr(model, "commit", None)
 
     def accept(s: np.ndarray) -> None:
         if commit is not None:
-            commit(joint_modes(st, s, base)[0])
+            commit(slots.modes(s)[0])
 
     accept(states)
     inc = solve(states)
     while True:
         if vec is None:
             vec = np.zeros_like(inc.vector)
-        steps = np.full(n + 1, np.inf)
+        steps = np.full(size, np.inf)
         sp = np.abs(inc.phi[hr]).max(initial=0.0) * 1e-12 + 1e-300
         sm = np.abs(inc.mu[hr]).max(initial=0.0) * 1e-12 + 1e-300
         free = hr & (states == JointState.FREE)
@@ -196,13 +140,13 @@ def load_path(model: Formulation, keep_steps: bool = True,
                 change = "lock" if new_states[j] != 0 else "unlock"
                 path.events.append(Event(lam, j, f"{change} {sign}" + (" (held)" if j in now_held
                                                                        else "")))
-        held = np.zeros(n + 1, bool)
+        held = np.zeros(size, bool)
         held[list(now_held)] = True
         states = new_states
         accept(states)
         zero_steps = zero_steps + 1 if dmin <= 1e-14 else 0
         key = (round(lam, 12), tuple(states))
-        if key in seen or zero_steps > n + 1 or len(path.events) > budget:
+        if key in seen or zero_steps > size or len(path.events) > budget:
             raise CyclingError(f"the load path cycles at load factor {lam:.12g} after "
                                f"{len(path.events)} events (states revisit or no progress)")
         seen.add(key)
