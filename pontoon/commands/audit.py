@@ -1,7 +1,8 @@
 """``pontoon audit``: the errata of the thesis's formulas, derived with sympy (symbolic/).
 
 Prints the errata as a table; ``--json FILE`` and ``--md FILE`` write them in full (each file is
-written whole or not at all: to a temporary file in the same folder, then renamed).
+written whole or not at all: to a temporary file in the same folder, then renamed; it gets the
+usual mode, 0666 less the umask).
 """
 from __future__ import annotations
 
@@ -35,9 +36,12 @@ def _write_whole(path: str, text: str) -> None:
     target = Path(path)
     folder = _check_target(path)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
+    umask = os.umask(0)
+    os.umask(umask)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
+        os.chmod(tmp, 0o666 & ~umask)    # the usual mode, not mkstemp's 0600
         os.replace(tmp, target)
     except BaseException:
         if os.path.exists(tmp):

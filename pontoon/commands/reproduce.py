@@ -1,7 +1,9 @@
 """``pontoon reproduce [--out DIR]``: regenerate the thesis's numbers and figures as a report.
 
 Runs each section of :mod:`pontoon.reproduction.sections` in turn, printing progress, and writes
-the report with :func:`pontoon.reproduction.report.write_report` (whole, or not at all).
+the report with :func:`pontoon.reproduction.report.write_report` (whole, or not at all) into a
+folder that is new, empty or an earlier reproduction (:mod:`pontoon.io.output_dir`); any other
+folder is refused before the sections run.
 """
 from __future__ import annotations
 
@@ -16,7 +18,9 @@ TITLE = "Articulations in floating arrays: the thesis reproduced"
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("reproduction"),
                         help="folder for report.md, report.html, figures/, tables/, summary.json "
-                             "(default: ./reproduction; replaced whole)")
+                             "(default: ./reproduction): a new or empty folder, or one that "
+                             "pontoon reproduce wrote before, whose files it replaces; any other "
+                             "folder is refused, nothing of yours is deleted or overwritten")
     parser.add_argument("--only", action="append", metavar="SECTION",
                         help="run only this section (repeatable); see --list")
     parser.add_argument("--list", action="store_true", help="list the sections and exit")
@@ -38,8 +42,15 @@ def run(args: argparse.Namespace) -> int:
         print(f"pontoon reproduce: --only {unknown[0]!r} is not a section; "
               f"choose from {', '.join(SECTIONS)}", file=sys.stderr)
         return 2
+    from pontoon.errors import ValidationError
+    from pontoon.io.output_dir import check
     from pontoon.reproduction.report import write_report
 
+    try:
+        check(args.out)          # before the minute of computing, not after it
+    except ValidationError as exc:
+        print(f"pontoon reproduce: error: {exc}", file=sys.stderr)
+        return 2
     sections = []
     start = time.perf_counter()
     for n, key in enumerate(wanted, 1):
@@ -51,7 +62,15 @@ def run(args: argparse.Namespace) -> int:
         brief = ", ".join([f"{k}={v}" for k, v in section.summary.items()
                            if isinstance(v, (int, float, str)) and not isinstance(v, bool)][:4])
         print(f"      done in {time.perf_counter() - t0:.1f} s  {brief}", flush=True)
-    out = write_report(args.out, TITLE, sections)
+    try:
+        out = write_report(args.out, TITLE, sections)
+    except ValidationError as exc:
+        print(f"pontoon reproduce: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        print(f"pontoon reproduce: error: --out = {str(args.out)!r}: cannot be written: "
+              f"{exc.strerror or exc}", file=sys.stderr)
+        return 2
     print(f"report written to {out}/report.md and report.html "
           f"({time.perf_counter() - start:.1f} s in all)")
     return 0

@@ -8,8 +8,8 @@ Output folder layout::
     tables/*.csv     every table
     summary.json     per-section counts (for example Appendix H fields matched out of 300)
 
-Nothing is written half: everything goes to a temporary folder beside ``out`` first, which then
-replaces ``out`` in one rename.
+Nothing is written half, and nothing in ``out`` that pontoon did not write is touched: see
+:mod:`pontoon.io.output_dir` (a new, empty or earlier-reproduction folder; staged, then renamed).
 """
 from __future__ import annotations
 
@@ -18,9 +18,6 @@ import csv
 import html
 import io
 import json
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -115,36 +112,25 @@ def render_html(title: str, sections: list[Section]) -> str:
 
 
 def write_report(out: Path, title: str, sections: list[Section]) -> Path:
-    """Write the report into ``out`` (replacing it) whole, or leave ``out`` untouched on error."""
-    out = Path(out).resolve()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=out.parent))
-    try:
-        (tmp / "figures").mkdir()
-        (tmp / "tables").mkdir()
-        for s in sections:
-            for f in s.figures:
-                (tmp / "figures" / f"{f.name}.png").write_bytes(f.png)
-            for t in s.tables:
-                with open(tmp / "tables" / f"{t.name}.csv", "w", newline="") as fh:
-                    w = csv.writer(fh)
-                    w.writerow(t.columns)
-                    w.writerows(t.rows)
-        (tmp / "report.md").write_text(render_markdown(title, sections))
-        (tmp / "report.html").write_text(render_html(title, sections))
-        summary = {s.key: s.summary for s in sections}
-        (tmp / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
-        if out.exists():
-            old = out.with_name(f".{out.name}-old-{os.getpid()}")
-            out.rename(old)
-            tmp.rename(out)
-            shutil.rmtree(old)
-        else:
-            tmp.rename(out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out
+    """Write the report into the folder ``out`` whole, or leave ``out`` as it was on error; only
+    ever replaces pontoon's own earlier output there (:mod:`pontoon.io.output_dir`)."""
+    from pontoon.io.output_dir import replace_contents
+
+    files: dict[str, bytes] = {}
+    for s in sections:
+        for f in s.figures:
+            files[f"figures/{f.name}.png"] = f.png
+        for t in s.tables:
+            buf = io.StringIO(newline="")
+            w = csv.writer(buf)
+            w.writerow(t.columns)
+            w.writerows(t.rows)
+            files[f"tables/{t.name}.csv"] = buf.getvalue().encode("utf-8")
+    files["report.md"] = render_markdown(title, sections).encode("utf-8")
+    files["report.html"] = render_html(title, sections).encode("utf-8")
+    summary = {s.key: s.summary for s in sections}
+    files["summary.json"] = (json.dumps(summary, indent=2, sort_keys=True) + "\n").encode("utf-8")
+    return replace_contents(Path(out), files).resolve()
 
 
 def png(fig) -> bytes:
