@@ -5,9 +5,20 @@ Every input error names the field, the value and the rule (DESIGN.md, "Input tha
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 import numpy as np
+
+
+class _Missing:
+    """The value of a required key that the input does not give: shown as ``(missing)``."""
+
+    def __repr__(self) -> str:
+        return "(missing)"
+
+
+MISSING = _Missing()
 
 
 class ValidationError(ValueError):
@@ -16,6 +27,9 @@ class ValidationError(ValueError):
     def __init__(self, field: str, value: Any, rule: str):
         self.field, self.value, self.rule = field, value, rule
         text = repr(value.item() if isinstance(value, np.generic) else value)  # 1.0, not np.float64(1.0)
+        if isinstance(value, int) and not isinstance(value, bool) and len(text) > 20:
+            digits = text.lstrip("-")          # a huge count: 1.845e+19, not its 20 digits
+            text = f"{'-' if value < 0 else ''}{digits[0]}.{digits[1:4]}e+{len(digits) - 1}"
         if len(text) > 120:     # a long list or table: its start, and how long it is
             text = f"{text[:100]} ... ({len(value) if hasattr(value, '__len__') else '?'} items)"
         super().__init__(f"{field} = {text}: {rule}")
@@ -62,13 +76,25 @@ def non_negative(field: str, value: Any) -> float:
     return x
 
 
+#: a real number as Fortran's list-directed READ and GW-BASIC write it: ASCII digits, an optional
+#: point, an optional E/D exponent; no ``_`` digit separators and no other scripts' digits, which
+#: Python's float() would take ("0_0.6", "\u0661\u0665") and gfortran refuses ("Bad real number")
+REAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eEdD][+-]?[0-9]+)?")
+#: the spellings of infinity and NaN that float() takes; they are reported as not finite
+NON_FINITE = re.compile(r"[+-]?(inf|infinity|nan)", re.IGNORECASE)
+
+
 def number(field: str, token: str) -> float:
-    """A finite float from the text ``token`` of an input file (Fortran ``D`` exponents allowed)."""
+    """A finite float from the text ``token`` of an input file (Fortran ``D`` exponents allowed;
+    only the ASCII digits 0-9, see :data:`REAL`)."""
     text = str(token).strip()
-    try:
-        x = float(text.replace("D", "E").replace("d", "e"))
-    except ValueError:
-        raise ValidationError(field, token, "must be a real number") from None
-    if not math.isfinite(x):
+    if NON_FINITE.fullmatch(text):
         raise ValidationError(field, token, "must be finite (not NaN or infinity)")
+    if not REAL.fullmatch(text):
+        raise ValidationError(field, token, "must be a real number (digits 0-9, an optional "
+                              "point and exponent)")
+    x = float(text.replace("D", "E").replace("d", "e"))
+    if not math.isfinite(x):
+        raise ValidationError(field, token, "must be finite: it overflows double precision "
+                              "(largest 1.8e308)")
     return x

@@ -111,7 +111,7 @@ CASE_ERRORS = [
      "loads.joint_forces = [0.0, 100.0, 0.0]", "must list 4 values"),
     ("elastic joint without stiffness",
      ('kind = "hinged-rigid"\nlock_positive = 0.01\nlock_negative = 0.01', 'kind = "elastic"'),
-     "connection.stiffness = None", "is required for an elastic joint"),
+     "connection.stiffness = (missing)", "is required for kind = 'elastic'"),
     ("negative stiffness",
      ('kind = "hinged-rigid"\nlock_positive = 0.01\nlock_negative = 0.01',
       'kind = "elastic"\nstiffness = -5.0'), "connection.stiffness = -5.0", "must not be negative"),
@@ -232,33 +232,40 @@ def test_directory_given_as_case_file(tmp_path, capsys):
 
 DAT_LINES = DAT.splitlines(keepends=True)
 DAT_ERRORS = [
-    ("empty", "", "PONT.DAT M0 (structure type) = 'end of file'", "is missing"),
-    ("ends before M3", "".join(DAT_LINES[:5]), "PONT.DAT M3 = 'end of file'", "is missing"),
-    ("ends before the load codes", "".join(DAT_LINES[:10]), "PONT.DAT load codes = 'end of file'",
-     "are missing"),
-    ("ends inside the loads", "".join(DAT_LINES[:15]), "PONT.DAT P(4) = 'end of file'", "is missing"),
-    ("E not a number", _edit(DAT, " 21000000000", " abc"), "PONT.DAT E = ' abc", "must start with a number"),
+    ("empty", "", "PONT.DAT after line 0 (M0) = 'end of file'", "is missing"),
+    ("ends before M3", "".join(DAT_LINES[:5]), "PONT.DAT after line 5 (M3) = 'end of file'", "is missing"),
+    ("ends before the load codes", "".join(DAT_LINES[:10]), "PONT.DAT after line 10 (M6 M7 M8 M9 M10) = 'end of file'", "is missing"),
+    ("ends inside the loads", "".join(DAT_LINES[:15]), "PONT.DAT after line 15 (P(4)) = 'end of file'",
+     "is missing"),
+    ("E not a number", _edit(DAT, " 21000000000", " abc"), "PONT.DAT line 3 (E) = ' abc",
+     "must start with a number"),
     ("a load code not a number", _edit(DAT, " 1             0             0", " 1  x  0"),
-     "PONT.DAT M7 = 'x'", "must be a real number"),
+     "PONT.DAT line 11 (M7) = 'x'", "must be a real number"),
     ("a load code 2", _edit(DAT, " 1             0             0             0             1",
-                            " 1  2  0  0  1"), "PONT.DAT M7 = '2'", "must be 0 or 1"),
+                            " 1  2  0  0  1"), "PONT.DAT line 11 (M7) = '2'", "must be 0 or 1"),
     ("four load codes", _edit(DAT, " 1             0             0             0             1",
-                              " 1 0 0 0"), "PONT.DAT load codes = ' 1 0 0 0'", "must hold M6 M7 M8 M9 M10"),
+                              " 1 0 0 0"), "PONT.DAT line 11 (M6 M7 M8 M9 M10) = ' 1 0 0 0'",
+     "must hold the five load codes M6 M7 M8 M9 M10"),
     ("N = 0", _edit(DAT, " 9            ; Number", " 0            ; Number"),
-     "PONT.DAT N = 0", "must be at least 2 joints"),
+     "PONT.DAT line 2 (N) = 0", "must be at least 2 joints"),
     ("N = 1", _edit(DAT, " 9            ; Number", " 1            ; Number"),
-     "PONT.DAT N = 1", "must be at least 2 joints"),
+     "PONT.DAT line 2 (N) = 1", "must be at least 2 joints"),
     ("N = 2.5", _edit(DAT, " 9            ; Number", " 2.5          ; Number"),
-     "PONT.DAT N = 2.5", "must be a whole number"),
+     "PONT.DAT line 2 (N) = 2.5", "must be a whole number"),
     ("structure type 4", _edit(DAT, " 1            ; Structure", " 4            ; Structure"),
-     "PONT.DAT M0 = 4", "must be 1 (symmetric), 2 (any) or 3 (continuous)"),
+     "PONT.DAT line 1 (M0) = 4", "must be 1 (symmetric), 2 (any) or 3 (continuous)"),
     ("member length 0", _edit(DAT, " 12           ; Member", " 0            ; Member"),
-     "PONT.DAT L = 0.0", "must be positive"),
-    ("E = 0", _edit(DAT, " 21000000000", " 0"), "PONT.DAT E*I(1) = 0.0", "must be positive"),
-    ("E overflows", _edit(DAT, " 21000000000", " 1E400"), "PONT.DAT E*I(1) = inf", "must be finite"),
-    ("K = 0", _edit(DAT, " 12000\n .01", " 0\n .01"), "PONT.DAT K(1) = 0.0", "must be positive"),
+     "PONT.DAT line 10 (L) = 0.0", "member length must be positive"),
+    ("E = 0", _edit(DAT, " 21000000000", " 0"), "PONT.DAT lines 3, 5 (E, I) = 0.0",
+     "E*I must be positive and finite"),
+    ("E overflows", _edit(DAT, " 21000000000", " 1E400"), "PONT.DAT line 3 (E) = '1E400'",
+     "must be a finite number (it overflows double precision)"),
+    ("E*I overflows", _edit(DAT, " 21000000000", " 1E308"), "PONT.DAT lines 3, 5 (E, I) = inf",
+     "E*I must be positive and finite"),
+    ("K = 0", _edit(DAT, " 12000\n .01", " 0\n .01"), "PONT.DAT line 7 (K) = 0.0",
+     "foundation modulus must be positive"),
     ("lock angle 0", _edit(DAT, " .01          ; Positive", " 0            ; Positive"),
-     "PONT.DAT T1 = 0.0", "lock angle must be positive"),
+     "PONT.DAT line 8 (T1) = 0.0", "lock angle must be positive"),
 ]
 
 
@@ -279,7 +286,7 @@ def test_pont_dat_ends_at_ctrl_z(tmp_path, capsys):
     dat = tmp_path / "PONT.DAT"
     dat.write_text("".join(DAT_LINES[:-1]) + "\x1a", encoding="latin-1")
     rc, err = _solve(["--pont-dat", dat], capsys)
-    assert rc == 2 and "PONT.DAT P(8) = 'end of file': is missing" in err
+    assert rc == 2 and "PONT.DAT after line 19 (P(8)) = 'end of file': is missing" in err
     dat.write_text(DAT + "\x1a", encoding="latin-1")
     assert _solve(["--pont-dat", dat], capsys)[0] == 0
 

@@ -8,14 +8,14 @@ programs multiply by G (appendix A).
 """
 from __future__ import annotations
 
-import re
 import tomllib
 from pathlib import Path
 
 import numpy as np
 
-from pontoon.errors import ValidationError, finite, non_negative, number, positive
+from pontoon.errors import MISSING, ValidationError, finite, non_negative, number, positive
 from pontoon.model import Connection, Kind, Loads, Module, Structure, Water
+from pontoon.model.limits import check_modules
 
 LOAD_KEYS = {"joint_forces": "joint", "joint_moments": "joint", "centre_forces": "module",
              "centre_moments": "module", "uniform": "module"}
@@ -61,11 +61,18 @@ def _check_keys(table: dict, allowed: set, where: str) -> None:
 
 
 def _make(cls, table, where: str):
-    """``cls(**table)`` with unknown keys reported as a ValidationError."""
+    """``cls(**table)`` with unknown and missing keys reported as a ValidationError."""
     import dataclasses
     if not isinstance(table, dict):
         raise ValidationError(where, table, "must be a table")
-    _check_keys(table, {f.name for f in dataclasses.fields(cls)}, where)
+    fields = dataclasses.fields(cls)
+    _check_keys(table, {f.name for f in fields}, where)
+    required = [f.name for f in fields if f.default is dataclasses.MISSING
+                and f.default_factory is dataclasses.MISSING]
+    for name in required:
+        if name not in table:
+            raise ValidationError(f"{where}.{name}", MISSING, f"is required (a {where.split('[')[0]}"
+                                  f" table gives {', '.join(required)})")
     return cls(**table)
 
 
@@ -79,10 +86,10 @@ def _load_array(name: str, spec, n: int) -> np.ndarray:
         raise ValidationError(f"loads.{name}", spec, "must be a list or a table index = value")
     arr = np.zeros(count)
     for key, value in spec.items():
-        try:
-            i = int(key)
-        except ValueError:
-            raise ValidationError(f"loads.{name}", key, "keys must be 1-based indices") from None
+        if not (key.isascii() and key.isdigit()):     # int() would take "1_0" and "\u0663"
+            raise ValidationError(f"loads.{name}", key, f"keys must be 1-based {LOAD_KEYS[name]} "
+                                  "numbers written in the digits 0-9")
+        i = int(key)
         if not 1 <= i <= count:
             raise ValidationError(f"loads.{name}[{i}]", value, f"{LOAD_KEYS[name]} {i} does not "
                                   f"exist (there are {count})")
@@ -91,6 +98,8 @@ def _load_array(name: str, spec, n: int) -> np.ndarray:
 
 
 def _connection(table: dict, where: str) -> Connection:
+    """The Connection a ``[connection]`` or ``[[joints]]`` table gives; errors name ``where``
+    (``connection``, or ``joint 9`` for the ``[[joints]]`` entry whose index is 9)."""
     if not isinstance(table, dict):
         raise ValidationError(where, table, "must be a table")
     _check_keys(table, {"kind", "stiffness", "lock_positive", "lock_negative", "index"}, where)
@@ -102,8 +111,16 @@ def _connection(table: dict, where: str) -> Connection:
             raise ValidationError(f"{where}.{key}", table[key], f"applies only to kind = "
                                   f"'{owner.name.lower().replace('_', '-')}' (this joint is "
                                   f"'{kind.name.lower().replace('_', '-')}')")
-    return Connection(kind, table.get("stiffness"), table.get("lock_positive"),
-                      table.get("lock_negative", table.get("lock_positive")))
+    required = {Kind.ELASTIC: ["stiffness"], Kind.HINGED_RIGID: ["lock_positive"]}.get(kind, [])
+    for key in required:
+        if key not in table:
+            raise ValidationError(f"{where}.{key}", MISSING, f"is required for kind = "
+                                  f"'{kind.name.lower().replace('_', '-')}'" + (
+                                      " (lock_negative defaults to it)" if key == "lock_positive"
+                                      else ""))
+    return _renamed(lambda: Connection(kind, table.get("stiffness"), table.get("lock_positive"),
+                                       table.get("lock_negative", table.get("lock_positive"))),
+                    {f"connection.{k}": f"{where}.{k}" for k in applies})
 
 
 def load_case(path: str | Path) -> tuple[Structure, dict]:
@@ -126,6 +143,7 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
         if not isinstance(listed, list) or not listed:
             raise ValidationError("modules", listed, "must be a non-empty list of tables "
                                   "([[modules]], one per module)")
+        check_modules("modules", len(listed))
         modules = [_make(Module, m, f"modules[{i + 1}]") for i, m in enumerate(listed)]
         if "modules" in st and st["modules"] != len(modules):
             raise ValidationError("structure.modules", st["modules"], f"must equal the number "
@@ -134,9 +152,9 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
         module = _make(Module, data["module"], "module")
         count = st.get("modules")
         if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise ValidationError("structure.modules", count, "must be a positive integer "
-                                  "(the number of copies of [module])")
-        modules = [module] * count
+            raise ValidationError("structure.modules", MISSING if count is None else count,
+                                  "must be a positive integer (the number of copies of [module])")
+        modules = [module] * check_modules("structure.modules", count)
     else:
         raise ValidationError("case.module", None, "a [module] table or [[modules]] list is required")
     n = len(modules)
@@ -156,7 +174,7 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
             raise ValidationError(f"joints[{k + 1}].index", j, f"is given twice (also "
                                   f"joints[{seen[j]}])")
         seen[j] = k + 1
-        connections[j - 2] = _connection(joint, f"joints[{k + 1}]")
+        connections[j - 2] = _connection(joint, f"joint {j}")
     ld = _table(data, "loads", "loads")
     _check_keys(ld, set(LOAD_KEYS), "loads")
     loads = Loads(n, **{name: _load_array(name, spec, n) for name, spec in ld.items()})
@@ -173,94 +191,10 @@ def load_case(path: str | Path) -> tuple[Structure, dict]:
     return structure, options
 
 
-_NUMBER = re.compile(r"^\s*([+-]?(\d+\.?\d*|\.\d+)([eEdD][+-]?\d+)?)")
-
-
-def _val(line: str, what: str) -> float:
-    """GW-BASIC VAL: the leading number of ``line`` (blanks ignored); error if there is none."""
-    m = _NUMBER.match(line.replace(" ", "") if line.strip() else line)
-    if not m:
-        raise ValidationError(f"PONT.DAT {what}", line.rstrip(), "must start with a number")
-    return float(m.group(1).replace("D", "E").replace("d", "e"))
-
-
-def _code(name: str, token: str) -> int:
-    """One of PONT.DAT's load codes M6..M10 (appendix G line 17): 0 or 1."""
-    x = number(f"PONT.DAT {name}", token)
-    if x not in (0, 1):
-        raise ValidationError(f"PONT.DAT {name}", token, "must be 0 or 1 (a load code: PONTINPUT1 "
-                              "lines 72-83 set it to 1 or leave it 0)")
-    return int(x)
-
-
 def read_pont_dat(path: str | Path) -> Structure:
-    """PONTOON's input (appendix G lines 6-22) as a Structure; K enters as Water(1, 1) and a
-    breadth equal to K, so that rho g b = K."""
-    # GW-BASIC reads up to the Ctrl-Z that ends a file PONTINPUT1 writes, and no further
-    lines = read_text("PONT.DAT", path, "latin-1").split("\x1a")[0].splitlines()
-    pos = 0
-
-    def nxt(what: str) -> float:
-        nonlocal pos
-        while pos < len(lines) and not lines[pos].strip():
-            pos += 1
-        if pos >= len(lines):
-            raise ValidationError(f"PONT.DAT {what}", "end of file", "is missing")
-        pos += 1
-        return _val(lines[pos - 1], what)
-
-    def code(what: str) -> int:
-        x = nxt(what)
-        if x != int(x):
-            raise ValidationError(f"PONT.DAT {what.split()[0]}", x, "must be a whole number")
-        return int(x)
-
-    m0 = code("M0 (structure type)")
-    if m0 not in (1, 2, 3):
-        raise ValidationError("PONT.DAT M0", m0, "must be 1 (symmetric), 2 (any) or 3 (continuous)")
-    N = code("N (number of joints)")
-    if N < 2:
-        raise ValidationError("PONT.DAT N", N, "must be at least 2 joints")
-    ee = nxt("E")
-    ai = [nxt("I")] * (N - 1) if code("M2") == 1 else [nxt(f"I({i + 1})") for i in range(N - 1)]
-    kk = [nxt("K")] * (N - 1) if code("M3") == 1 else [nxt(f"K({i + 1})") for i in range(N - 1)]
-    t1, t2, L = abs(nxt("T1")), abs(nxt("T2")), abs(nxt("L"))
-    positive("PONT.DAT L", L)
-    while pos < len(lines) and not lines[pos].strip():
-        pos += 1
-    if pos >= len(lines):
-        raise ValidationError("PONT.DAT load codes", "end of file", "are missing (M6 M7 M8 M9 M10)")
-    fields = lines[pos].replace(",", " ").split()[:5]
-    codes = [_code(f"M{6 + i}", x) for i, x in enumerate(fields)]
-    if len(codes) != 5:
-        raise ValidationError("PONT.DAT load codes", lines[pos], "must hold M6 M7 M8 M9 M10")
-    pos += 2  # the codes line and the '; Load-Codes' comment line
-    m6, m7, m8, m9, m10 = codes
-    P = np.zeros(N - 1)
-    if m9 == 1:
-        P[:] = nxt("P")
-    if m10 == 1:
-        P = np.array([nxt(f"P({i + 1})") for i in range(N - 1)])
-    AF = np.array([nxt(f"F({i + 1})") for i in range(N)]) if m7 == 1 else np.zeros(N)
-    M = np.array([nxt(f"M({i + 1})") for i in range(N)]) if m8 == 1 else np.zeros(N)
-    n = N - 1
-    modules = [Module(L, positive(f"PONT.DAT K({i + 1})", kk[i]), 1.0, 1.0,
-                      EI=positive(f"PONT.DAT E*I({i + 1})", ee * ai[i])) for i in range(n)]
-    half = m0 == 1
-    jf, jm, cf = AF.copy(), M.copy(), np.zeros(n)
-    if half:
-        # a moment on the axis acts on a rotation held at 0 (PONTOON: the unreduced last row,
-        # QUIRK 2): it has no effect, and it is dropped
-        cf[-1], jf[-1], jm[-1] = 2 * AF[-1], 0.0, 0.0   # the axis joint: half the centre load
-    if m0 == 3:
-        conn = Connection.rigid()
-    else:
-        for name, t in (("T1", t1), ("T2", t2)):
-            if not t > 0:
-                raise ValidationError(f"PONT.DAT {name}", t, "lock angle must be positive")
-        conn = Connection.hinged_rigid(t1, t2)
-    return Structure(modules, [conn] * (n - 1), Loads(n, jf, jm, cf, None, P), Water(1.0, 1.0),
-                     0.0, half)
+    """PONTOON's input file (appendix G lines 6-22) as a Structure: :mod:`pontoon.io.pont_dat`."""
+    from pontoon.io.pont_dat import read_pont_dat as from_text
+    return from_text(read_text("PONT.DAT", path, "latin-1"))
 
 
 def _one_a_line(field: str, path: str | Path) -> list[str]:
@@ -290,6 +224,7 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
     p = {k: number(f"PARAMS {k}", v) for k, v in zip(names, values)}
     if isinstance(pontoons, bool) or not isinstance(pontoons, (int, np.integer)) or pontoons < 1:
         raise ValidationError("--pontoons", pontoons, "must be a positive integer")
+    check_modules("--pontoons", pontoons, "pontoons")
     f = np.array([number(f"LOADS F({i + 1})", v) for i, v in
                   enumerate(_one_a_line("LOADS", loads))])
     if len(f) != 2 * pontoons:

@@ -21,6 +21,7 @@ from enum import IntEnum
 import numpy as np
 
 from pontoon.errors import ValidationError, finite, non_negative, positive
+from pontoon.model.limits import check_modules
 
 
 @dataclass(frozen=True)
@@ -216,11 +217,7 @@ class Loads:
     uniform: np.ndarray | None = None
 
     def __post_init__(self) -> None:
-        n = self.n
-        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, float, np.integer, np.floating)) \
-                or not math.isfinite(n) or int(n) != n or n < 1:
-            raise ValidationError("loads.n", n, "must be a positive whole number of modules")
-        self.n = int(n)
+        self.n = check_modules("loads.n", self.n)
         self.joint_forces = _vector("loads.joint_forces", self.joint_forces, self.n + 1)
         self.joint_moments = _vector("loads.joint_moments", self.joint_moments, self.n + 1)
         self.centre_forces = _vector("loads.centre_forces", self.centre_forces, self.n)
@@ -269,7 +266,7 @@ class Structure:
     def __post_init__(self) -> None:
         if not self.modules:
             raise ValidationError("structure.modules", self.modules, "must hold at least one module")
-        n = len(self.modules)
+        n = check_modules("structure.modules", len(self.modules))
         for i, m in enumerate(self.modules):
             if not isinstance(m, Module):
                 raise ValidationError(f"structure.modules[{i + 1}]", m, "must be a Module")
@@ -312,9 +309,8 @@ class Structure:
                 water: Water | None = None, gap: float = 0.0,
                 symmetric_half: bool = False) -> "Structure":
         """n identical modules joined by identical connections."""
-        if int(n) != n or n < 1:
-            raise ValidationError("structure.n", n, "must be a positive whole number")
-        return cls([module] * int(n), [connection] * (int(n) - 1), loads,
+        n = check_modules("structure.n", n)
+        return cls([module] * n, [connection] * (n - 1), loads,
                    water or Water(), gap, symmetric_half)
 
     def mirrored(self) -> "Structure":
