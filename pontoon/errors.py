@@ -11,6 +11,11 @@ from typing import Any
 import numpy as np
 
 
+#: the range of the magnitude of every real input (limits.py says why; kept here, below the model,
+#: so that the checks need no import of it)
+SMALLEST, LARGEST = 1e-30, 1e30
+
+
 class _Missing:
     """The value of a required key that the input does not give: shown as ``(missing)``."""
 
@@ -57,6 +62,10 @@ def finite(field: str, value: Any) -> float:
         raise ValidationError(field, value, "must be a real number") from None
     if not math.isfinite(x):
         raise ValidationError(field, value, "must be finite (not NaN or infinity)")
+    if x != 0 and not SMALLEST <= abs(x) <= LARGEST:
+        raise ValidationError(field, value, f"must be 0 or between {SMALLEST:g} and {LARGEST:g} in "
+                              "magnitude (pontoon computes in double precision: see "
+                              "pontoon/model/limits.py)")
     return x
 
 

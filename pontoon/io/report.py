@@ -33,6 +33,11 @@ def _num(x: float) -> str:
     return (" " if x >= 0 else "") + text
 
 
+def _ei(value: float | None) -> str:
+    """An EI as PONTOON prints it, or `` none`` for a module that gives none."""
+    return " none" if value is None else _num(value)
+
+
 def header(structure: Structure) -> list[str]:
     s, n = structure, structure.n
     joints = n + 1
@@ -43,9 +48,9 @@ def header(structure: Structure) -> list[str]:
     K = [h.foundation for h in s.hydro]
     lines.append("MEMBER PROPERTIES:")
     if all(e == EI[0] for e in EI):
-        lines.append(f"CONSTANT EI{_num(EI[0]) if EI[0] is not None else ' none'} ALL")
-    else:
-        lines += [f"EI({i + 1})={_num(e)}" for i, e in enumerate(EI)]
+        lines.append(f"CONSTANT EI{_ei(EI[0])} ALL")
+    else:      # some modules may give no EI (the rigid-module formulation needs none)
+        lines += [f"EI({i + 1})={_ei(e)}" for i, e in enumerate(EI)]
     lines.append("SPRING COEFICENT:")
     if all(k == K[0] for k in K):
         lines.append(f"CONSTANT K{_num(K[0])} ALL")

@@ -12,6 +12,16 @@ for rigid modules and 3.3 kB for beams; :data:`BYTES_PER_MODULE` takes 4 kB, so 
 need about 4 GB, which a workstation has.  A hinged-rigid load path also keeps the state after
 each event (about :data:`BYTES_PER_JOINT_STEP` per joint per event, events being typically one
 or two per joint) unless the steps are left out.
+
+Why every real input (a length, a load, a stiffness, a lock angle, the gap, the water) is 0 or
+between :data:`SMALLEST` = 1e-30 and :data:`LARGEST` = 1e30 in magnitude: the solver works in
+double precision (largest 1.8e308, smallest normal 2.2e-308), and the largest products it forms
+have about eight input factors (the pitch stiffness rho g b L^3 GM_L/L, times a load, over a
+stiffness ...); with each factor within 1e+-30 every such product stays within 1e+-240, so no
+overflow, underflow or 0/0 can arise from the magnitudes alone.  Physical inputs in any unit
+system lie far inside this range (EI of a large pontoon in N mm^2 is about 1e18).  Before this
+rule, loads of 1e308 were reported as "system is singular" and a gap of 1e300 or a rotational
+stiffness of 1e-300 gave numpy RuntimeWarnings (issue 12, finding 5).
 """
 from __future__ import annotations
 
@@ -20,7 +30,9 @@ import numbers
 
 import numpy as np
 
-from pontoon.errors import ValidationError
+from pontoon.errors import LARGEST, SMALLEST, ValidationError
+
+__all__ = ["MAX_MODULES", "SMALLEST", "LARGEST", "check_modules", "memory_needed"]
 
 #: the largest number of modules any entry point accepts
 MAX_MODULES = 10**6

@@ -20,7 +20,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from pontoon.errors import ValidationError, finite, non_negative, positive
+from pontoon.errors import LARGEST, SMALLEST, ValidationError, finite, non_negative, positive
 from pontoon.model.limits import check_modules
 
 
@@ -196,6 +196,10 @@ def _vector(name: str, value, length: int) -> np.ndarray:
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         raise ValidationError(f"{name}[{bad[0] + 1}]", float(arr[bad[0]]), "must be finite")
+    size = np.abs(arr)
+    bad = np.flatnonzero((size != 0) & ((size < SMALLEST) | (size > LARGEST)))
+    if bad.size:       # the rule of pontoon.errors.finite, for a numeric array at once
+        finite(f"{name}[{bad[0] + 1}]", float(arr[bad[0]]))
     return arr
 
 
