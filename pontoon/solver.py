@@ -9,7 +9,7 @@ import numpy as np
 
 from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
-from pontoon.model.chain import joint_modes
+from pontoon.model.chain import joint_connections, joint_modes
 from pontoon.path.loadpath import Path, load_path
 from pontoon.model import Structure
 from pontoon.model.results import Result, State
@@ -46,8 +46,10 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
             raise ValidationError("rules", rules, "'pontoon' applies to the beam formulation only")
         from pontoon.path.pontoon_rules import pontoon_path
         path = pontoon_path(model)
-        result = to_result(model, path, formulation, coefficients)
-        result.notes.append("PONTOON's event rules (chord rotations; quirks 3, 4, 11, 12)")
+        result = to_result(model, path, formulation, coefficients, held_rule=False)
+        result.notes.append("PONTOON's event rules (chord rotations; quirks 3, 4, 11, 12): "
+                            "chord_rotation is the rotation these rules compare with the lock "
+                            "angles (PONTOON's T(I), appendix G line 176)")
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
@@ -55,8 +57,18 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     return to_result(model, path, formulation, coefficients)
 
 
-def to_result(model, path: Path, formulation: str, coefficients: str) -> Result:
+def to_result(model, path: Path, formulation: str, coefficients: str,
+              held_rule: bool = True) -> Result:
+    """The Result of ``path``; ``held_rule``: label a locked joint whose stop pulls 'held'
+    (the physical path's rule, pontoon.path.loadpath._resolve; PONTOON's rules have none)."""
     states = [state_of(model, s) for s in path.steps]
+    connection = joint_connections(model.structure)
+    hr = connection == "hinged-rigid"
+    for s in states:
+        s.connection = connection
+        if held_rule:
+            pull = s.states * s.moment
+            s.held = hr & (pull < -1e-9 * max(np.abs(s.moment).max(initial=0.0), 1e-300))
     held = joint_modes(model.structure, np.zeros(model.n + 1, int))[0] != FREE
     rot = np.zeros(model.n + 1)
     prev_rot, prev_states = np.zeros(model.n + 1), np.zeros(model.n + 1, int)
@@ -88,4 +100,5 @@ def state_of(model, step) -> State:
                      np.stack([sol.shear[:, 0], -sol.shear[:, 1]], 1), sol.moment, model.half)
     sol = model.unpack(step.vector, step.mu, step.phi)
     return State(step.load_factor, step.states, sol.y, sol.slope, step.phi, step.mu,
-                 sol.forces[:, [0, 2]], sol.forces[:, [1, 3]], model.half)
+                 sol.forces[:, [0, 2]], sol.forces[:, [1, 3]], model.half,
+                 chord_rotation=getattr(step, "chord", None))

@@ -62,7 +62,7 @@ def _solve(name: str, body: str, formulation: str, coefficients: str = "derived"
     from pontoon.solver import solve
     structure, opts = load_case(path)
     result = solve(structure, opts["formulation"], opts["coefficients"])
-    data = to_dict(result)
+    data = to_dict(result, steps="all")
     data["source"] = ("pontoon clean solver, this repository: its own result (a test vector for "
                       "other ports), not a value printed in the thesis")
     (HERE / f"{name}.json").write_text(json.dumps(data, indent=1) + "\n")

@@ -163,11 +163,12 @@ class BeamModules:
         rl, rr = self.end_slope_rows(ends)
         # joint moments: half to each element end at the joint (all of it at an end joint)
         p = p * load_factor
+        ml, mr = rl, rr        # the rows that take joint moments (rl, rr stay the slope rows)
         if self.moments_at_locked_only:
-            rl = rl * (ends >= 2)[:, None]
-            rr = rr * (ends % 2 == 1)[:, None]
-        p += (jm[:-1] * np.where(np.arange(n) == 0, 1.0, 0.5))[:, None] * rl
-        p += (jm[1:] * np.where(np.arange(1, n + 1) == n, 1.0, 0.5))[:, None] * rr
+            ml = rl * (ends >= 2)[:, None]
+            mr = rr * (ends % 2 == 1)[:, None]
+        p += (jm[:-1] * np.where(np.arange(n) == 0, 1.0, 0.5))[:, None] * ml
+        p += (jm[1:] * np.where(np.arange(1, n + 1) == n, 1.0, 0.5))[:, None] * mr
         size = 4 * (n + 1)
         m = np.arange(n)
         dof = np.stack([4 * m, 4 * m + 2, 4 * m + 4, 4 * m + 5], 1)   # y_m, r^R_m, y_m+1, r^L_m+1

@@ -6,8 +6,16 @@ member, all accumulated up to R(s).  Numbers are printed as the thesis prints th
 6 decimals for displacements and rotations, 4 for forces (the program's PRINT USING images
 "#####.#####" are OCR-damaged in the listing).  The rotation column is, as PONTOON prints it,
 the joint rotation accumulated while the joint was locked (a pinned joint has no rotation DOF).
-The events are listed after the header, before the cycles; the joint on the axis of a symmetric
-half is labelled "fixed (+)" as PONTOON labels it.
+The events are listed after the header, before the cycles.
+
+The report copies PONTOON's format, words included, and says so in its header: the COND. column
+holds PONTOON's words ("pin" for a free end, a hinge or an open hinged-rigid joint, "fixed (+)"
+/ "fixed (-)" for a locked one, "fixed (+)" for the axis of a symmetric half as PONTOON labels
+it, J(N) = 1, line 60); rigid and elastic joints, which PONTOON does not have, print "rigid" and
+"elastic".  The structure line is PONTOON's S$(M0) text: "SYMMETRIC STRUCTURE" for a symmetric
+half (M0 = 1) and, for a whole structure (M0 = 2), "ANTISYMMETRIC STRUCTURE", which is what
+PONTOON prints for any whole structure, symmetric or not.  The JSON result
+(pontoon.io.result_json, docs/results.md) names every joint state for what it is.
 """
 from __future__ import annotations
 
@@ -16,7 +24,11 @@ import numpy as np
 from pontoon.model import Structure
 from pontoon.model.results import Result
 
+#: PONTOON's S$(M0) (appendix G line 4): M0 = 1 a symmetric half, M0 = 2 any whole structure
 STRUCTURE = {True: "SYMMETRIC STRUCTURE", False: "ANTISYMMETRIC STRUCTURE"}
+FORMAT_NOTE = ("(PONTOON'S PONT.OUT FORMAT AND WORDS: THE LINE ABOVE IS ITS S$(M0) TEXT, "
+               "ANTISYMMETRIC = ANY WHOLE STRUCTURE; COND. PIN = FREE END, HINGE OR OPEN JOINT, "
+               "FIXED = LOCKED; ROTN.Z ACCUMULATES ONLY WHILE LOCKED)")
 
 
 def _num(x: float) -> str:
@@ -37,7 +49,7 @@ def header(structure: Structure) -> list[str]:
     s, n = structure, structure.n
     joints = n + 1
     lines = ["IN THE NAME OF GOD", "ANALYSIS OF THE FLOATING STRUCTUR",
-             STRUCTURE[s.symmetric_half], f"NUMBER OF JOINTS:{_num(joints)}",
+             STRUCTURE[s.symmetric_half], FORMAT_NOTE, f"NUMBER OF JOINTS:{_num(joints)}",
              f"NUMBER OF MEMBERS:{_num(n)}"]
     EI = [m.EI for m in s.modules]
     K = [h.foundation for h in s.hydro]
@@ -84,9 +96,7 @@ def report(structure: Structure, result: Result) -> str:
         lines += ["CYCLE LOADS;", f"R({_num(s)} )={_num(step.load_factor)}", " ",
                   "  DISPLACEMENTS OF ALL JOINTS:", "  JNT  DEFL.Y    ROTN.Z    COND."]
         rot = step.dof_rotation if step.dof_rotation is not None else step.rotation
-        labels = step.labels()
-        if labels[-1] == "axis":
-            labels[-1] = "fixed (+)"      # as PONTOON prints the axis joint (J(N) = 1, line 60)
+        labels = step.conds()
         for j in range(len(step.displacement)):
             lines.append(f"{j + 1:5d} {step.displacement[j]:12.6f} {rot[j]:12.6f}    {labels[j]}")
         lines += [" ", " FORCES AT END OF MEMBERS", " MBR JNT  SHEAR.Y    MOMENT.Z"]

@@ -37,3 +37,16 @@ def joint_modes(structure: Structure, states: np.ndarray,
                 slots: Slots | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Solver mode and compliance of each joint 0..n of the chain ``structure`` for ``states``."""
     return (slots or chain_slots(structure)).modes(states)
+
+
+def joint_connections(structure: Structure) -> np.ndarray:
+    """What connects each joint 0..n of the chain ``structure`` (pontoon.model.states.CONNECTIONS):
+    'free end' at joints 0 and n, the connection kind of each interior joint, and 'axis' for
+    joint n of a symmetric half."""
+    names = {Kind.HINGED: "hinged", Kind.ELASTIC: "elastic", Kind.RIGID: "rigid",
+             Kind.HINGED_RIGID: "hinged-rigid"}
+    out = np.array(["free end"] + [names[c.kind] for c in structure.connections] + ["free end"],
+                   dtype=object)
+    if structure.symmetric_half:
+        out[-1] = "axis"
+    return out

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pontoon.model.states import Event, JointState
+from pontoon.model.states import Event, JointState, joint_state_labels
 
 
 @dataclass
@@ -20,7 +20,11 @@ class State:
     ``displacement``, ``slope`` (n+1, 2: left and right of each joint), ``relative_rotation``,
     ``moment`` (joint moments), member ``end_shear`` (n, 2: T_L, T_R) and ``end_moment``
     (n, 2: M_L, M_R); ``dof_rotation``: the joint rotation accumulated only while the joint is
-    locked or rigid (PONTOON's ROTN.Z: a pinned joint has no rotation DOF)."""
+    locked or rigid (PONTOON's ROTN.Z: a pinned joint has no rotation DOF); ``connection``: what
+    connects each joint (pontoon.model.states.CONNECTIONS; one array shared by all steps);
+    ``held``: mask of locked joints whose stop pulls (the load path's 'held' rule);
+    ``chord_rotation``: with PONTOON's rules only, the chord rotation T(I) its rules act on
+    (pontoon.path.pontoon_rules)."""
 
     load_factor: float
     states: np.ndarray
@@ -32,6 +36,9 @@ class State:
     end_moment: np.ndarray
     axis: bool = False
     dof_rotation: np.ndarray | None = None
+    connection: np.ndarray | None = None
+    held: np.ndarray | None = None
+    chord_rotation: np.ndarray | None = None
 
     @property
     def rotation(self) -> np.ndarray:
@@ -41,10 +48,26 @@ class State:
         return s.mean(axis=1)
 
     def labels(self) -> list[str]:
-        """PONTOON's COND. labels; the last joint of a symmetric half is 'axis'."""
-        out = [JointState(int(v)).label for v in self.states]
+        """The state of every joint (pontoon.model.states.JOINT_STATES: 'free end', 'hinged',
+        'elastic', 'rigid', 'open', 'locked +', 'locked -', 'held +', 'held -', 'axis').
+        Without ``connection`` every joint is taken as hinged-rigid with free ends."""
+        connection = self.connection
+        if connection is None:
+            connection = np.array(["free end"] + ["hinged-rigid"] * (len(self.states) - 2)
+                                  + ["axis" if self.axis else "free end"], dtype=object)
+        return joint_state_labels(connection, self.states, self.held)
+
+    def conds(self) -> list[str]:
+        """PONTOON's COND. words (appendix G lines 65-70): 'pin' for a free end or a free
+        (hinged or open) joint, 'fixed (+)' / 'fixed (-)' for a locked one, 'fixed (+)' for the
+        axis of a symmetric half (J(N) = 1, line 60); joints PONTOON cannot have keep their
+        names ('rigid', 'elastic')."""
+        out = [JointState(int(v)).cond for v in self.states]
+        if self.connection is not None:
+            for j in np.flatnonzero(np.isin(self.connection, ("rigid", "elastic"))):
+                out[j] = str(self.connection[j])
         if self.axis:
-            out[-1] = "axis"
+            out[-1] = "fixed (+)"
         return out
 
 

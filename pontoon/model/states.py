@@ -24,7 +24,47 @@ class JointState(IntEnum):
 
     @property
     def label(self) -> str:
+        """The state of a hinged-rigid joint as pontoon reports it: 'open' (free between its
+        stops), 'locked +' (at +lock_positive), 'locked -' (at -lock_negative)."""
+        return {-1: "locked -", 0: "open", 1: "locked +"}[int(self)]
+
+    @property
+    def cond(self) -> str:
+        """PONTOON's COND. word for this state (appendix G lines 65-70, 78-83): 'pin',
+        'fixed (+)', 'fixed (-)'.  Only the Appendix H text report prints it."""
         return {-1: "fixed (-)", 0: "pin", 1: "fixed (+)"}[int(self)]
+
+
+#: What connects each joint of a chain (pontoon.model.chain.joint_connections): the two free
+#: ends, the four connection kinds of section 3.3.4, and the axis of a symmetric half.
+CONNECTIONS = ("free end", "hinged", "elastic", "rigid", "hinged-rigid", "axis")
+
+#: Every joint state that pontoon reports (JSON ``state``; docs/results.md says what each means).
+JOINT_STATES = ("free end", "hinged", "elastic", "rigid", "open", "locked +", "locked -",
+                "held +", "held -", "axis")
+
+
+def joint_state_labels(connection: np.ndarray, states: np.ndarray,
+                       held: np.ndarray | None = None) -> list[str]:
+    """The reported state of every joint, in one vectorised pass (O(n)).
+
+    ``connection``: one of CONNECTIONS per joint; ``states``: JointState value per joint;
+    ``held``: mask of locked hinged-rigid joints whose stop carries a pulling moment (the load
+    path's 'held' rule, pontoon.path.loadpath._resolve), reported 'held +' / 'held -'.  Joints
+    that are not hinged-rigid report their connection ('free end', 'hinged', 'elastic',
+    'rigid', 'axis'); a hinged-rigid joint 'open', 'locked +', 'locked -', 'held +' or 'held -'."""
+    connection = np.asarray(connection, dtype=object)
+    st = np.asarray(states)
+    hr = connection == "hinged-rigid"
+    out = connection.copy()
+    out[hr & (st == 0)] = "open"
+    out[hr & (st > 0)] = "locked +"
+    out[hr & (st < 0)] = "locked -"
+    if held is not None:
+        h = hr & np.asarray(held, bool)
+        out[h & (st > 0)] = "held +"
+        out[h & (st < 0)] = "held -"
+    return out.tolist()
 
 
 @dataclass

@@ -7,7 +7,8 @@ of legacy/QUIRKS.md (PONTOON entries):
 
 * the relative rotation of joint I is the chord rotation (line 176, entry 12)
   ``TT(I) = (y_I - y_(I+1))/L2 - (y_(I-1) - y_I)/L``, accumulated in ``T(I)`` for every interior
-  joint, locked or not;
+  joint, locked or not (each step keeps it as ``chord``; its ``phi`` is the end-slope
+  difference, as on the physical path);
 * the cycle's load factor is the smallest ``(T1 - T(I))/TT(I)`` or ``(T2 - T(I))/TT(I)`` above
   .000001 (single precision; lines 177-182); the joint that defines it toggles: a free joint
   locks, a locked one opens (lines 184-195), whichever limit it reached;
@@ -24,7 +25,18 @@ import numpy as np
 
 from pontoon.errors import CyclingError
 from pontoon.model.chain import chain_slots, joint_modes
+from dataclasses import dataclass
+
 from pontoon.path.loadpath import Event, Path, Step
+
+
+
+@dataclass
+class ChordStep(Step):
+    """A step of PONTOON's rules with ``chord``: the accumulated chord rotation T(I) per joint."""
+
+    chord: np.ndarray | None = None
+
 
 SINGLE_1E6 = float(np.float32(0.000001))
 SINGLE_1E5 = float(np.float32(0.00001))
@@ -105,7 +117,8 @@ def pontoon_path(model, max_cycles: int = 1000) -> Path:
                 path.events.append(Event(lam, j, f"{text} {'+' if sign > 0 else '-'}"))
         states = new
         model.commit(joint_modes(st, states, base)[0])
-        path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
+        path.steps.append(ChordStep(lam, states.copy(), phi.copy(), mu.copy(), vec.copy(),
+                                    T.copy()))
         if lam >= 1.0:
             return path
     raise CyclingError(f"PONTOON's rules: more than {max_cycles} cycles")
