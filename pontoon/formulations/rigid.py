@@ -19,7 +19,8 @@ where 1/k_j is the joint's compliance: infinite for a free hinge (the row reads 
 an elastic joint (eq 3.35 with a spring; program ELASTIC), 0 for a rigid or locked joint
 (eq 3.34, phi fixed; mu_j is then the Lagrange multiplier, the moment the stop carries).  In the
 order (w_0, mu_0, w_1, mu_1, ..., w_n, mu_n) the system is banded with 3 sub- and 3 super-
-diagonals, solved by scipy.linalg.solve_banded in O(n).
+diagonals, solved by scipy.linalg.solve_banded in O(n).  The system for every joint mode is
+``terms`` (pontoon.formulations.system); ``system``, ``solve`` and ``increment`` evaluate it.
 
 In a symmetric half structure the last module is the axis module: half of its length (heave
 stiffness A/2, half of its loads) with theta = 0; mu_n, reported, is the bending moment on the
@@ -30,9 +31,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import LinAlgError, solve_banded
+import scipy.sparse as sp
 
-from pontoon.errors import SingularSystemError
+from pontoon.formulations.system import (BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms,
+                                         Terms)
 from pontoon.model import Structure
 from pontoon.model.chain import chain_slots
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment
@@ -77,6 +79,7 @@ class RigidModules:
             self.B[-1] /= 2
             self.Fz[-1] /= 2
         self.scale = float(np.mean(self.a))
+        self._terms = None
         self._assemble()
 
     # -- assembly -----------------------------------------------------------------------------
@@ -105,45 +108,88 @@ class RigidModules:
     def system_size(self) -> int:
         return 2 * (self.n + 1)
 
+    def forced(self, mode: np.ndarray) -> np.ndarray:
+        """``mode`` with the free ends FREE (joint n stays as given in a symmetric half: the axis)."""
+        mode = np.asarray(mode).copy()
+        mode[0] = FREE
+        if not self.half:
+            mode[self.n] = FREE
+        return mode
+
+    def terms(self, compliance: np.ndarray) -> SystemTerms:
+        """The increment's system for every joint mode (pontoon.formulations.system), unknowns
+        ``(w_0, mu_0/sc, ..., w_n, mu_n/sc)`` with sc the mean arm: band (3, 3)."""
+        key = np.asarray(compliance, float).tobytes()
+        if self._terms is not None and self._terms[0] == key:
+            return self._terms[1]
+        n, sc, size = self.n, self.scale, self.system_size()
+        shape = (size, size)
+        m = np.arange(n)
+        iw = np.stack([2 * m, 2 * m + 2], 1)
+        parts = [Terms.of(iw[:, :, None], iw[:, None, :], self.kmod, shape)]
+        j = np.arange(n + 1)
+        imu = 2 * j + 1
+        for off, col in ((-1, 0), (0, 1), (1, 2)):
+            jj = j + off
+            ok = (jj >= 0) & (jj <= n) & (self.c[:, col] != 0)
+            v = self.c[ok, col] * sc
+            for r, c in ((imu[ok], 2 * jj[ok]), (2 * jj[ok], imu[ok])):
+                parts.append(Terms.of(r, c, v, shape, [(j[ok], BUILT_IN)]))
+        parts.append(Terms.of(imu, imu, -1.0, shape, [(j, IF_FREE)]))
+        parts.append(Terms.of(imu, imu, -np.asarray(compliance, float) * sc * sc, shape,
+                              [(j, IF_SPRING)]))
+        A = Terms.concat(parts)
+        b = Terms.vector(2 * j, self.f, size)
+        # maps: phi and mu per joint, the output vector (w, shear) as in fields()
+        pick = sp.csr_matrix
+        W = pick((np.ones(n + 1), (j, 2 * j)), shape=(n + 1, size))
+        MU = pick((np.full(n + 1, sc), (j, imu)), shape=(n + 1, size))
+        Z = 0.5 * (W[:-1] + W[1:])
+        TH = sp.diags(0.5 / self.a) @ (W[1:] - W[:-1])
+        if self.half:
+            TH = sp.diags(np.r_[np.ones(n - 1), 0.0]) @ TH
+        phi = sp.vstack([pick((1, size)), TH[:-1] - TH[1:], pick((1, size))])
+        R, R0 = -sp.diags(self.A) @ Z, self.Fz
+        E, E0 = -sp.diags(self.B) @ TH + MU[:-1] - MU[1:], self.Mt
+        ia = sp.diags(1 / self.a)
+        vl, vl0 = -0.5 * (R - ia @ E), -0.5 * (R0 - E0 / self.a)
+        vr, vr0 = -0.5 * (R + ia @ E), -0.5 * (R0 + E0 / self.a)
+        mu, mu0 = MU, np.zeros(n + 1)
+        if self.half:   # the axis module: vl = -R, vr = 0; mu_n by statics (axis_moment)
+            keep = sp.diags(np.r_[np.ones(n - 1), 0.0])
+            vl, vl0 = keep @ vl - (sp.eye(n, format="csr")[:, [n - 1]] @ R[n - 1]), vl0.copy()
+            vl0[-1] = -R0[-1]
+            vr, vr0 = keep @ vr, vr0.copy()
+            vr0[-1] = 0.0
+            L = self.structure.modules[-1].length
+            K = 2 * self.A[-1] / L
+            row = MU[n - 1] + (K * L * L / 8 - self.A[-1] * self.a[-1]) * Z[n - 1]
+            mu = sp.vstack([MU[:-1], row])
+            mu0[n] = self.Fz[-1] * self.a[-1] - self.structure.loads.uniform[-1] * L * L / 8
+        shear = sp.vstack([vl, vr])[np.ravel(np.stack([m, m + n], 1))]
+        shear0 = np.ravel(np.stack([vl0, vr0], 1))
+        out = sp.vstack([W, shear]).tocsr()
+        terms = SystemTerms(A, b, Terms.fixed(phi), Terms.fixed(np.zeros(n + 1)), Terms.fixed(mu),
+                            Terms.fixed(mu0), Terms.fixed(out), Terms.fixed(np.r_[np.zeros(n + 1),
+                                                                                  shear0]),
+                            band=(3, 3), name="rigid-module system")
+        self._terms = (key, terms)
+        return terms
+
+    def system(self, mode: np.ndarray, compliance: np.ndarray) -> LinearSystem:
+        """The LinearSystem of the increment with joint ``mode`` (pontoon.formulations.system)."""
+        return self.terms(compliance).evaluate(self.forced(mode))
+
     def solve(self, mode: np.ndarray, compliance: np.ndarray, target: np.ndarray,
               load_factor: float = 1.0) -> RigidSolution:
         """Solve for joint ``mode`` (FREE/SPRING/LOCKED per joint 0..n), ``compliance`` 1/k (used
         for SPRING) and ``target`` phi (used for LOCKED), with the loads times ``load_factor``."""
-        n, sc = self.n, self.scale
-        mode = np.asarray(mode).copy()
-        mode[0] = FREE
-        if not self.half:
-            mode[n] = FREE
-        size = self.system_size()
-        ab = np.zeros((7, size))
-        def put(i, j, v):  # noqa: E306 - scatter into LAPACK band storage
-            np.add.at(ab, (3 + i - j, j), v)
-        m = np.arange(n)
-        iw0, iw1 = 2 * m, 2 * m + 2
-        k = self.kmod
-        put(iw0, iw0, k[:, 0, 0]); put(iw0, iw1, k[:, 0, 1])
-        put(iw1, iw0, k[:, 1, 0]); put(iw1, iw1, k[:, 1, 1])
-        j = np.arange(n + 1)
-        imu = 2 * j + 1
-        active = mode != FREE
-        for off, col in ((-1, 0), (0, 1), (1, 2)):
-            jj = j + off
-            ok = active & (jj >= 0) & (jj <= n) & (self.c[:, col] != 0)
-            v = self.c[ok, col] * sc
-            put(imu[ok], 2 * jj[ok], v)
-            put(2 * jj[ok], imu[ok], v)
-        d = np.where(mode == FREE, 1.0, np.where(mode == SPRING, compliance, 0.0))
-        put(imu, imu, np.where(mode == FREE, -1.0, -d * sc * sc))
-        rhs = np.zeros(size)
-        rhs[2 * j] = self.f * load_factor
-        rhs[imu] = np.where(mode == LOCKED, target * sc, 0.0)
-        try:
-            x = solve_banded((3, 3), ab, rhs, check_finite=False)
-        except (LinAlgError, ValueError) as exc:
-            raise SingularSystemError(f"rigid-module system is singular: {exc}") from None
-        if not np.all(np.isfinite(x)):
-            raise SingularSystemError("rigid-module system is singular (non-finite solution)")
-        w, mu = x[0::2], x[1::2] * sc
+        mode = self.forced(mode)
+        system = self.system(mode, compliance)
+        rhs = system.rhs * load_factor
+        rhs[1::2] += np.where(mode == LOCKED, np.asarray(target) * self.scale, 0.0)
+        x = system.solve(rhs)
+        w, mu = x[0::2], x[1::2] * self.scale
         return self.fields(w, mu, load_factor)
 
     def kinematics(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -174,11 +220,10 @@ class RigidModules:
                              np.stack([mu[:-1], mu[1:]], 1))
 
     # -- the load-path interface (pontoon.path.loadpath.Formulation) ---------------------------------
-    def increment(self, mode: np.ndarray, compliance: np.ndarray):
-        """The response to the whole load with locked joints held (target 0)."""
-
-        sol = self.solve(mode, compliance, np.zeros(self.n + 1))
-        return Increment(sol.phi, sol.mu, np.concatenate([sol.w, sol.shear.ravel()]))
+    def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment:
+        """The response to the whole load with locked joints held (target 0): phi, mu and the
+        output vector (w, shear.ravel()) of ``system(mode, compliance)``."""
+        return self.system(mode, compliance).increment()
 
     def axis_moment(self, vl: float, z: float, load_factor: float, m_left: float) -> float:
         """Sagging moment on the axis of a symmetric half, by statics of the half module from its
