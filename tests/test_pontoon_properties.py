@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pontoon.model import Connection, Kind, Loads, Module, Structure, Water
+from pontoon.checks.end_state import check_end_state
 from pontoon.checks.qp import solve_qp
 from pontoon.formulations.rigid import RigidModules
 from pontoon.solver import solve
@@ -215,6 +216,7 @@ def test_load_path_end_equals_qp_minimiser(s):
     model = RigidModules(s)
     res = solve(s, "rigid-modules")
     qp = solve_qp(model).check(1e-8)
+    check_end_state(s, res, tol=1e-8).raise_if_failed()   # the independently assembled QP
     f = res.final
     np.testing.assert_allclose(qp.w, f.displacement, rtol=0, atol=1e-7 * _scale(f.displacement))
     np.testing.assert_allclose(qp.mu, f.moment, rtol=0, atol=1e-6 * _scale(f.moment) + 1e-9)
