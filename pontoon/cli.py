@@ -1,6 +1,6 @@
-"""The ``pontoon`` command line: a thin dispatcher to the sub-commands in ``pontoon.commands``.
+"""pontoon: static analysis of floating arrays of pontoons joined by hinged, elastic, rigid and hinged-rigid connections (the thesis "Articulations in floating arrays").
 
-Each sub-command lives in its own module ``pontoon/commands/<name>.py`` that defines
+The ``pontoon`` command line.  Each sub-command lives in its own module ``pontoon/commands/<name>.py`` that defines
 ``add_arguments(parser)`` and ``run(args) -> int``; it is imported only when it is used.
 """
 from __future__ import annotations
@@ -30,10 +30,13 @@ def _available() -> dict[str, object]:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``pontoon`` script."""
     modules = _available()
-    parser = argparse.ArgumentParser(prog="pontoon", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="pontoon", description=__doc__.splitlines()[0],
+        epilog="'pontoon COMMAND --help' describes each command; docs/user-guide.md all of them.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, module in modules.items():
-        p = sub.add_parser(name, help=COMMANDS[name], description=COMMANDS[name])
+        p = sub.add_parser(name, help=COMMANDS[name], description=COMMANDS[name],
+                           epilog=getattr(module, "EPILOG", None))
         module.add_arguments(p)
     args = parser.parse_args(argv)
     return int(modules[args.command].run(args) or 0)

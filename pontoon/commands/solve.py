@@ -1,16 +1,22 @@
 """``pontoon solve``: solve a case file, a PONTOON PONT.DAT, or the Fortran programs' input files.
 
-    pontoon solve CASE.toml            (format: golden/reference/case-format.toml)
+    pontoon solve CASE.toml            (every key: docs/user-guide.md; examples/)
     pontoon solve --pont-dat PONT.DAT
-    pontoon solve --fortran PARAMS LOADS --pontoons N --connection hinged|elastic|rigid|hinged-rigid [--ke KE]
+    pontoon solve --fortran PARAMS LOADS --pontoons N --connection hinged|elastic|rigid|hinged-rigid [--ke KE] [--ei EI]
 
-each with ``--formulation rigid-modules|beams``, ``--coefficients printed|derived``,
-``--json FILE`` and ``--report FILE`` (the Appendix H text format).  Output files are written
-whole or not at all: their folders are checked before solving, and both are written to
-temporary files first, then renamed.  Wrong input gives one line on stderr naming the field, the
-value and the rule, and exit status 2; nothing is written then.  A failure that is a bug (any
-other exception) gives one line and exit status 3; ``PONTOON_TRACEBACK=1`` shows its traceback.
-The --pontoons, --connection, --ke and --ei options belong to --fortran and are an error elsewhere.
+each with ``--formulation``, ``--coefficients``, ``--rules``; outputs ``--json FILE`` (with
+``--steps none|events|all``), ``--report FILE`` (the Appendix H text format), ``--plot FILE``
+(PNG), and ``--check``.  stdout gets a short summary (pontoon.io.summary), stderr the progress
+of a long solve (pontoon.io.progress) and the validity warnings (pontoon.checks.validity), which
+also go into the result's notes.
+
+Output files are written whole or not at all: their folders are checked before solving, and
+every file is written to a temporary file first, then renamed.  Options that do not apply are
+refused: the --fortran options elsewhere, ``--coefficients printed`` and ``--rules pontoon`` with
+rigid modules.  Exit status: 0 done; 2 wrong input (one line on stderr naming the field, the
+value and the rule; nothing is written); 3 a bug (one line; ``PONTOON_TRACEBACK=1`` shows its
+traceback; nothing is written); 4 ``--check`` found a failure (the files asked for are written,
+the failing check is printed).
 """
 from __future__ import annotations
 
@@ -21,34 +27,67 @@ import tempfile
 from pathlib import Path
 
 from pontoon.errors import CyclingError, SingularSystemError, ValidationError
+from pontoon.io.progress import MODES
+from pontoon.io.result_json import STEPS
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("case", nargs="?", help="the project's TOML case file")
+    parser.add_argument("case", nargs="?", metavar="CASE.toml",
+                        help="a case file (every key: docs/user-guide.md; examples/ has some)")
     src = parser.add_mutually_exclusive_group()
-    src.add_argument("--pont-dat", metavar="FILE", help="an input file of PONTOON (appendix G)")
+    src.add_argument("--pont-dat", metavar="FILE",
+                     help="an input file of the thesis's program PONTOON (appendix G)")
     src.add_argument("--fortran", nargs=2, metavar=("PARAMS", "LOADS"),
-                     help="the parameter and load files of the Fortran programs (appendices A-E)")
-    parser.add_argument("--pontoons", type=int, help="number of pontoons NP (with --fortran)")
-    parser.add_argument("--connection", choices=["hinged", "elastic", "rigid", "hinged-rigid"],
-                        help="connection type (with --fortran)")
-    parser.add_argument("--ke", type=float, help="rotational stiffness of an elastic connection")
-    parser.add_argument("--ei", type=float, help="bending stiffness EI (with --fortran and beams)")
-    parser.add_argument("--formulation", choices=["rigid-modules", "beams"])
-    parser.add_argument("--coefficients", choices=["printed", "derived"])
-    parser.add_argument("--rules", choices=["physical", "pontoon"], default="physical",
-                        help="event rules: physical (default) or PONTOON's own (beams only, for "
-                             "comparison with the program)")
-    parser.add_argument("--json", metavar="FILE", help="write the results as JSON")
-    parser.add_argument("--report", metavar="FILE", help="write the Appendix H text report")
+                     help="the parameter and load files of the thesis's Fortran programs "
+                          "(appendices A-E; legacy/cases/table1 has an example)")
+    fortran = parser.add_argument_group("with --fortran only")
+    fortran.add_argument("--pontoons", type=int, metavar="N", help="number of pontoons")
+    fortran.add_argument("--connection", choices=["hinged", "elastic", "rigid", "hinged-rigid"],
+                         help="the connection at every joint")
+    fortran.add_argument("--ke", type=float, metavar="K",
+                         help="rotational stiffness of an elastic connection (moment per radian)")
+    fortran.add_argument("--ei", type=float, metavar="EI",
+                         help="bending stiffness of every module (force x length^2), for beams")
+    model = parser.add_argument_group("model")
+    model.add_argument("--formulation", choices=["rigid-modules", "beams"],
+                       help="rigid modules on hydrostatic springs (chapter 3) or beams on an "
+                            "elastic foundation (chapter 4); default: the case file's [solve] "
+                            "formulation, else rigid-modules (beams for --pont-dat)")
+    model.add_argument("--coefficients", choices=["printed", "derived"],
+                       help="beam element coefficients: derived exactly (default) or as the "
+                            "thesis printed them (for comparison; beams only)")
+    model.add_argument("--rules", choices=["physical", "pontoon"], default="physical",
+                       help="event rules of the load path: physical (default: lock at the stop "
+                            "angle, unlock at zero moment) or PONTOON's own (beams only, for "
+                            "comparison with the program)")
+    out = parser.add_argument_group("output (stdout always gets a short summary)")
+    out.add_argument("--json", metavar="FILE",
+                     help="write the results as JSON (every field: docs/results.md)")
+    out.add_argument("--steps", choices=STEPS, default="events",
+                     help="load steps in the JSON: none, events (default: the joint states "
+                          "after each event) or all (also displacements, rotations, moments)")
+    out.add_argument("--no-steps", dest="steps", action="store_const", const="none",
+                     help="the same as --steps none")
+    out.add_argument("--report", metavar="FILE",
+                     help="write the thesis's Appendix H text report (PONTOON's format)")
+    out.add_argument("--plot", metavar="FILE.png",
+                     help="draw the deflected shape with the joint states and moments (PNG; "
+                          "needs matplotlib: pip install 'pontoon[plot]')")
+    out.add_argument("--check", action="store_true",
+                     help="check the end state: vertical equilibrium, the joint conditions and, "
+                          "for rigid modules, the independent QP with its KKT residuals; exit "
+                          "status 4 if a check fails")
+    out.add_argument("--progress", choices=MODES, default="auto",
+                     help="progress lines on stderr: auto (default: when a solve takes more "
+                          "than 2 s), always, never")
 
 
 def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
     """The output files asked for, checked before anything is solved or written: each must lie in
     an existing, writable folder, must not be a folder itself, must not be one of the inputs, and
     --json and --report must differ."""
-    named = [(opt, value) for opt, value in (("--json", args.json), ("--report", args.report))
-             if value is not None]
+    named = [(opt, value) for opt, value in (("--json", args.json), ("--report", args.report),
+                                             ("--plot", args.plot)) if value is not None]
     for opt, value in named:
         if not value.strip() or value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
             raise ValidationError(opt, value, "must name a file")
@@ -69,12 +108,20 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
         for source in inputs:
             if source.exists() and target.exists() and os.path.samefile(source, target):
                 raise ValidationError(opt, str(target), "must not be an input file")
-    if len(outputs) == 2 and (outputs[0][1].resolve() == outputs[1][1].resolve()):
-        raise ValidationError("--report", str(outputs[1][1]), "must differ from --json")
+    for k, (opt, target) in enumerate(outputs):
+        for first, other in outputs[:k]:
+            if target.resolve() == other.resolve():
+                raise ValidationError(opt, str(target), f"must differ from {first}")
+    if args.plot is not None:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise ValidationError("--plot", args.plot, "needs matplotlib: pip install "
+                                  "'pontoon[plot]'") from None
     return outputs
 
 
-def _write_all(files: list[tuple[str, Path, str]]) -> None:
+def _write_all(files: list[tuple[str, Path, str | bytes]]) -> None:
     """Write every ``(option, path, text)`` whole or none at all: each text goes to a temporary
     file beside its target first; only when all are written are they renamed into place (a
     failure of the last rename, after the first succeeded, is the one case left).  The files get
@@ -87,7 +134,7 @@ def _write_all(files: list[tuple[str, Path, str]]) -> None:
         for opt, target, text in files:
             fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
             temps.append((tmp, target))
-            with os.fdopen(fd, "w") as fh:
+            with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
                 fh.write(text)
             os.chmod(tmp, 0o666 & ~umask)
         for (tmp, target), (opt, _, _) in zip(temps, files):
@@ -102,6 +149,11 @@ def _write_all(files: list[tuple[str, Path, str]]) -> None:
 
 
 FORTRAN_ONLY = ("pontoons", "connection", "ke", "ei")
+
+EPILOG = ("Units are those of the input, consistent (SI: g = 9.81, m, N; the thesis: g = 1, m, "
+          "kgf). Exit status: 0 done; 2 wrong input (one line naming the field, the value and "
+          "the rule; nothing written); 3 an internal error (nothing written); 4 --check failed "
+          "(the files asked for are written).")
 
 
 def load(args: argparse.Namespace):
@@ -130,18 +182,70 @@ def load(args: argparse.Namespace):
         default = "rigid-modules"
     formulation = args.formulation or options.get("formulation", default)
     coefficients = args.coefficients or options.get("coefficients", "derived")
+    if formulation == "rigid-modules" and coefficients == "printed":
+        where = "--coefficients" if args.coefficients else "solve.coefficients"
+        raise ValidationError(where, "printed", "applies to the beam formulation only (rigid "
+                              "modules have no element coefficients)")
+    if formulation == "rigid-modules" and args.rules == "pontoon":
+        raise ValidationError("--rules", "pontoon", "applies to the beam formulation only "
+                              "(PONTOON's rules act on beam elements)")
     return structure, formulation, coefficients
 
 
-def run(args: argparse.Namespace) -> int:
-    from pontoon.io.report import report
+def _solve(structure, formulation: str, coefficients: str, rules: str, progress):
+    """pontoon.solver.solve with the progress callback where the solver takes one."""
+    import inspect
     from pontoon.solver import solve
+    kwargs = {"rules": rules}
+    if "progress" in inspect.signature(solve).parameters:
+        kwargs["progress"] = progress
+    return solve(structure, formulation, coefficients, **kwargs)
+
+
+def _checks(structure, result, rules: str) -> tuple[list[str], bool]:
+    """--check: the lines to print and whether every check passed (pontoon.checks)."""
+    from pontoon.checks.solution import joint_conditions, vertical_equilibrium
+    checks = [vertical_equilibrium(structure, result)]
+    lines = []
+    if rules == "pontoon":
+        lines.append("check joint conditions: not checked (PONTOON's rules lock on chord "
+                     "rotations, so its joints need not sit at their stops)")
+    else:
+        checks.append(joint_conditions(structure, result))
+    if result.formulation == "rigid-modules":
+        from pontoon.checks.end_state import check_end_state
+        qp = check_end_state(structure, result)
+        lines.append(qp.summary().replace("end-state check", "check end state against the "
+                                          "independent QP:", 1))
+        ok = qp.ok
+    else:
+        lines.append("check end state against the QP: not applicable (beams: the element "
+                     "shapes change with the joint states, so no fixed energy is minimised)")
+        ok = True
+    lines = ["check " + c.line() for c in checks] + lines
+    return lines, ok and all(c.ok for c in checks)
+
+
+def run(args: argparse.Namespace) -> int:
+    from pontoon.checks.validity import validity_warnings
+    from pontoon.io.progress import Progress
+    from pontoon.io.report import report
+    from pontoon.io.summary import summary
     try:
         outputs = _check_outputs(args)
         structure, formulation, coefficients = load(args)
-        result = solve(structure, formulation, coefficients, rules=args.rules)
+        progress = Progress(args.progress)
+        progress.start(f"{structure.n} modules ({formulation})")
+        result = _solve(structure, formulation, coefficients, args.rules, progress)
+        progress.done(len(result.events), result.solves)
+        warnings = validity_warnings(structure, result)
+        result.notes.extend(warnings)
+        check_lines, checks_ok = _checks(structure, result, args.rules) if args.check else ([], True)
         from pontoon.io.result_json import to_json
-        texts = {"--json": lambda: to_json(result), "--report": lambda: report(structure, result)}
+        from pontoon.io.plots import chain_png
+        texts = {"--json": lambda: to_json(result, steps=args.steps),
+                 "--report": lambda: report(structure, result),
+                 "--plot": lambda: chain_png(structure, result)}
         _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
     except (ValidationError, SingularSystemError, CyclingError) as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
@@ -156,12 +260,15 @@ def run(args: argparse.Namespace) -> int:
         print(f"pontoon solve: internal error: {type(exc).__name__}: {exc} (nothing was written; "
               "set PONTOON_TRACEBACK=1 for the traceback)", file=sys.stderr)
         return 3
-    print(f"{formulation} ({result.coefficients}): {structure.n} modules, "
-          f"{len(result.events)} events, {result.solves} solves")
-    for e in result.events:
-        print(f"  load factor {e.load_factor:.10f}  joint {e.joint + 1:4d}  {e.change}")
-    f = result.final
-    locked = [f"{j + 1}{'+' if s > 0 else '-'}" for j, s in enumerate(f.states) if s != 0]
-    print(f"  end state: locked joints {', '.join(locked) or 'none'}; "
-          f"max displacement {abs(f.displacement).max():.6g}")
+    for w in warnings:
+        print(f"pontoon solve: {w}", file=sys.stderr)
+    sys.stdout.write(summary(structure, result, args.rules))
+    for line in check_lines:
+        print(line)
+    for opt, target in outputs:
+        print(f"wrote {target} ({opt[2:]})")
+    if not checks_ok:
+        print("pontoon solve: a check failed (exit status 4; the files asked for are written)",
+              file=sys.stderr)
+        return 4
     return 0

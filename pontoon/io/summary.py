@@ -1,0 +1,81 @@
+"""The summary that ``pontoon solve`` prints on stdout: a few lines a person reads, whatever the
+size of the structure (the JSON holds everything; docs/results.md).
+
+Units: pontoon keeps the input's units.  The summary names them when the water says which
+system they are in (g = 9.81: SI, lengths in m and forces in N; g = 1: the thesis's kgf units,
+lengths in m and forces in kgf), and says "length units of the input" otherwise.
+"""
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+
+from pontoon.model.results import Result
+from pontoon.model.states import JOINT_STATES
+from pontoon.model.structure import Structure
+
+#: the events are listed one per line up to this many; beyond it only the first and last few
+EVENT_LINES = 12
+
+
+def units(structure: Structure) -> tuple[str, str]:
+    """(length unit, force unit) as far as the water tells them."""
+    g = structure.water.g
+    if abs(g - 9.81) < 0.01:
+        return "m", "N"
+    if g == 1:
+        return "m", "kgf"
+    return "length units", "force units"
+
+
+def _event(e) -> str:
+    return f"  load factor {e.load_factor:.6f}  joint {e.joint + 1:d}  {e.change}"
+
+
+def summary(structure: Structure, result: Result, rules: str = "physical") -> str:
+    """The summary text (lines end with newlines)."""
+    f = result.final
+    length, force = units(structure)
+    coef = result.coefficients
+    lines = [f"{result.formulation}, coefficients {coef}"
+             + (" (rigid modules have no element coefficients)" if coef == "n/a" else "")
+             + (", PONTOON's event rules" if rules == "pontoon" else "")
+             + f": {structure.n} modules, {structure.n + 1} joints"
+             + (" (a symmetric half)" if structure.symmetric_half else "")]
+    factors = len({round(float(e.load_factor), 12) for e in result.events})
+    lines.append(f"load path: {len(result.events)} events at {factors} load factors, "
+                 f"{result.solves} linear solves")
+    events = result.events
+    if len(events) <= EVENT_LINES:
+        lines += [_event(e) for e in events]
+    else:
+        k = EVENT_LINES // 2
+        lines += [_event(e) for e in events[:k]]
+        lines.append(f"  ... {len(events) - 2 * k} more events (all of them: --json) ...")
+        lines += [_event(e) for e in events[-k:]]
+    labels = f.labels()
+    counts = Counter(labels)
+    order = [s for s in JOINT_STATES if s in counts] + sorted(set(counts) - set(JOINT_STATES))
+    lines.append("end state (load factor 1): "
+                 + ", ".join(f"{counts[s]} {s}" for s in order))
+    w = np.asarray(f.displacement, float)
+    j = int(np.argmax(np.abs(w)))
+    direction = "down" if w[j] >= 0 else "up"
+    lines.append(f"largest displacement: {abs(w[j]):.6g} {length} {direction}, at joint {j + 1}"
+                 f" ({labels[j]})")
+    mu = np.asarray(f.moment, float)
+    k = int(np.argmax(np.abs(mu)))
+    if mu[k] == 0:
+        lines.append("largest joint moment: 0 (every joint is free)")
+    else:
+        lines.append(f"largest joint moment: {abs(mu[k]):.6g} {force} {length} "
+                     f"{'sagging' if mu[k] > 0 else 'hogging'}, at joint {k + 1} "
+                     f"({labels[k]})")
+    warnings = [n for n in result.notes if n.startswith("warning:")]
+    lines += [f"note: {n}" for n in result.notes if not n.startswith("warning:")]
+    if warnings:
+        lines.append(f"{len(warnings)} validity warning{'s' if len(warnings) > 1 else ''} (on "
+                     "stderr and in the JSON notes): the answer lies outside the model's "
+                     "validity (docs/method.md, Validity)")
+    return "\n".join(lines) + "\n"
