@@ -281,3 +281,36 @@ def pontoon_position(number: int, n: int) -> tuple[int, int]:
     if number < 1:
         raise ValueError(f"pontoon {number}: numbers start at 1")
     return (number - 1) % n + 1, (number - 1) // n + 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m legacy.mat_methods N M PONTOON KG``: each method's heaves (mm) and mirror
+    residuals for KG kg at the centre of pontoon PONTOON (figure 5.33 numbering) of an N x M mat
+    of Table 4 pontoons (L1 = 0.01 m, as legacy/cases/table1)."""
+    import sys
+
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        n, m, number = (int(v) for v in args[:3])
+        kg = float(args[3])
+        i, j = pontoon_position(number, n)
+        if j > m:
+            raise ValueError(f"pontoon {number} is not on a {n} x {m} mat")
+    except (ValueError, IndexError) as e:
+        print(f"usage: python -m legacy.mat_methods N M PONTOON KG ({e})", file=sys.stderr)
+        return 2
+    pt = Pontoon(0.6, 0.28, 0.2, 0.03, 0.01)
+    force = np.zeros((m, n))
+    force[j - 1, i - 1] = kg
+    for method in METHODS:
+        s = solve(method, pt, n, m, force)
+        sym = mirrors(s.z, s.theta, s.phi)
+        print(f"method ({method}): mirror residuals along {sym['along']:.3g}, across "
+              f"{sym['across']:.3g}, turn {sym['turn']:.3g}; heave z (mm), row j = 1..{m}:")
+        for row in s.z:
+            print("   " + " ".join(f"{1000 * v:9.3f}" for v in row))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

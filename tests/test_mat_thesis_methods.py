@@ -167,6 +167,24 @@ def test_on_the_experiments_loads_each_method_keeps_only_its_own_symmetry():
             assert (off < KEPT) == (keeps.get(method) == kept), (number, method, off)
 
 
+def _hinge_residuals(s, pt):
+    along = s.z[:, :-1] + pt.cx * (s.theta[:, :-1] + s.theta[:, 1:]) - s.z[:, 1:]   # eq 3.47
+    across = s.z[:-1] + pt.cy * (s.phi[:-1] + s.phi[1:]) - s.z[1:]                 # eq 3.48
+    return float(np.max(np.abs(along))), float(np.max(np.abs(across)))
+
+
+def test_which_hinges_hold():
+    """(a) keeps every hinge between rows and none of the rows' own, (b) the reverse, (c)
+    neither family whole (docs/mat-methods.md sections 2-4); the correct answer keeps all."""
+    n, m, pt = 5, 3, TABLE4
+    s = {x: mm.solve(x, pt, n, m, centre_load(n, m)) for x in mm.METHODS}
+    scale = float(np.max(np.abs(reference(pt, n, m, centre_load(n, m))[0])))
+    (a_row, a_col), (b_row, b_col), (c_row, c_col) = (_hinge_residuals(s[x], pt) for x in mm.METHODS)
+    assert a_col < 1e-14 * scale < 1e-3 * scale < a_row
+    assert b_row < 1e-14 * scale < 1e-3 * scale < b_col
+    assert c_row > 1e-3 * scale and c_col > 1e-3 * scale
+
+
 def test_gauss_without_pivoting_is_the_pivoted_solve():
     for method in mm.METHODS:
         s = mm.solve(method, TABLE4, 5, 3, centre_load(5, 3))
