@@ -134,8 +134,10 @@ CASE_ERRORS = [
      "must not be negative"),
     ("zero water density", ("density = 1000.0", "density = 0.0"), "water.density = 0.0",
      "must be positive"),
-    ("weight density overflows", ("density = 1000.0\ng = 9.81", "density = 1e300\ng = 1e300"),
-     "water.density*water.g = inf", "must be a positive finite weight density"),
+    ("weight density beyond the range of inputs", ("density = 1000.0\ng = 9.81", "density = 1e300\ng = 1e300"),
+     "water.density = 1e+300", "must be 0 or between 1e-30 and 1e+30 in magnitude"),
+    ("weight density overflows", ("density = 1000.0\ng = 9.81", "density = 1e30\ng = 1e30"),
+     "water.density*water.g = 1.0000000000000001e+60", "must lie between 1e-30 and 1e+30"),
     ("interior joint index out of range", ("[loads]", "[[joints]]\nindex = 4\nkind = \"rigid\"\n\n[loads]"),
      "joints[1].index = 4", "must be an interior joint 2..3"),
     ("joint given twice", ("[loads]", "[[joints]]\nindex = 2\nkind = \"rigid\"\n\n"
@@ -379,8 +381,8 @@ def test_missing_fortran_file(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv,what", [
-    (["--pontoons", "1.5"], "argument --pontoons: invalid int value: '1.5'"),
-    (["--pontoons", "9", "--connection", "welded"], "argument --connection: invalid choice"),
+    (["--pontoons", "1.5"], "--pontoons = '1.5': must be a whole number"),
+    (["--pontoons", "9", "--connection", "welded"], "--connection = 'welded': must be one of"),
 ], ids=["--pontoons 1.5", "--connection welded"])
 def test_option_values_argparse_rejects(capsys, argv, what):
     with pytest.raises(SystemExit) as exc:
@@ -546,27 +548,21 @@ def test_unexpected_failure_is_one_line_and_writes_nothing(tmp_path, capsys, mon
 
 # --- systems with no unique answer ------------------------------------------------------------
 
-@pytest.mark.parametrize("edit,formulation", [
-    # rho g = 1e-320 passes as positive, but the pitch stiffness rho g L b d GM_L (eq 3.4) is a
-    # denormal and the solve overflows: the system is singular in float64
-    (("density = 1000.0\ng = 9.81", "density = 1e-320\ng = 1.0"), "rigid-modules"),
-    # a rotational spring of 5e-324 (the smallest double): its compliance 1/k is infinite
+@pytest.mark.parametrize("edit,field", [
+    # rho g = 1e-320 passed as positive, and the pitch stiffness rho g L b d GM_L (eq 3.4) was a
+    # denormal that made the solve overflow; now the input is refused as out of range
+    (("density = 1000.0\ng = 9.81", "density = 1e-320\ng = 1.0"), "water.density = 1e-320"),
+    # a rotational spring of 5e-324 (the smallest double): its compliance 1/k was infinite
     (('kind = "hinged-rigid"\nlock_positive = 0.01\nlock_negative = 0.01',
-      'kind = "elastic"\nstiffness = 5e-324'), "beams"),
-], ids=["denormal water", "denormal spring in beams"])
-def test_singular_system_is_reported_not_returned(tmp_path, capsys, edit, formulation):
+      'kind = "elastic"\nstiffness = 5e-324'), "connection.stiffness = 5e-324"),
+    (("density = 1000.0\ng = 9.81", "density = 5e-324\ng = 1.0"), "water.density = 5e-324"),
+], ids=["denormal water", "denormal spring", "water that underflows"])
+def test_denormal_inputs_are_refused_as_out_of_range(tmp_path, capsys, edit, field):
     text = _edit(_edit(CASE, *edit), "draft = 0.03", "draft = 0.03\nEI = 1.0e4")
     out = tmp_path / "never.json"
-    rc, err = _solve([_case(tmp_path, text), "--formulation", formulation, "--json", out], capsys)
-    assert rc == 2 and "system is singular" in err
+    rc, err = _solve([_case(tmp_path, text), "--formulation", "beams", "--json", out], capsys)
+    assert rc == 2 and field in err and "must be 0 or between 1e-30 and 1e+30 in magnitude" in err
     assert not out.exists()
-
-
-def test_foundation_that_underflows_to_zero_is_rejected_by_validation(tmp_path, capsys):
-    text = _edit(CASE, "density = 1000.0\ng = 9.81", "density = 5e-324\ng = 1.0")
-    rc, err = _solve([_case(tmp_path, text)], capsys)
-    assert rc == 2 and "module (foundation modulus density*g*breadth) = 0.0" in err
-    assert "must be positive and finite" in err
 
 
 # --- the installed command: exit status and stderr of a real process --------------------------
@@ -617,9 +613,9 @@ def _api_cases():
          "module.EI = inf", "must be finite"),
         ("negative lock angle given as -inf", lambda: Connection.hinged_rigid(float("inf"), -float("inf")),
          "connection.lock_negative = -inf", "must be a positive magnitude"),
-        ("length whose square overflows", lambda: Structure.uniform(Module(1e200, 1.0, 1.0, 0.5), 2, hinge,
-                                                                      Loads(2)),
-         "module.length = 1e+200", "metacentric height GM_L = inf that is not finite"),
+        ("length beyond the range of inputs", lambda: Structure.uniform(Module(1e200, 1.0, 1.0, 0.5), 2,
+                                                                          hinge, Loads(2)),
+         "module.length = 1e+200", "must be 0 or between 1e-30 and 1e+30 in magnitude"),
         ("fractional n", lambda: Structure.uniform(m, 2.5, hinge, Loads(2)), "structure.n = 2.5",
          "must be a positive whole number"),
     ]

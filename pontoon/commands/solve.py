@@ -26,6 +26,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from pontoon.commands.options import count, real
 from pontoon.errors import CyclingError, SingularSystemError, ValidationError
 from pontoon.io.progress import MODES
 from pontoon.io.result_json import STEPS
@@ -41,12 +42,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                      help="the parameter and load files of the thesis's Fortran programs "
                           "(appendices A-E; legacy/cases/table1 has an example)")
     fortran = parser.add_argument_group("with --fortran only")
-    fortran.add_argument("--pontoons", type=int, metavar="N", help="number of pontoons")
+    fortran.add_argument("--pontoons", type=count, metavar="N", help="number of pontoons")
     fortran.add_argument("--connection", choices=["hinged", "elastic", "rigid", "hinged-rigid"],
                          help="the connection at every joint")
-    fortran.add_argument("--ke", type=float, metavar="K",
+    fortran.add_argument("--ke", type=real, metavar="K",
                          help="rotational stiffness of an elastic connection (moment per radian)")
-    fortran.add_argument("--ei", type=float, metavar="EI",
+    fortran.add_argument("--ei", type=real, metavar="EI",
                          help="bending stiffness of every module (force x length^2), for beams")
     model = parser.add_argument_group("model")
     model.add_argument("--formulation", choices=["rigid-modules", "beams"],

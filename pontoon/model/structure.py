@@ -35,9 +35,10 @@ class Water:
         positive("water.density", self.density)
         positive("water.g", self.g)
         w = float(self.density) * float(self.g)
-        if not (math.isfinite(w) and w > 0):
-            raise ValidationError("water.density*water.g", w, "must be a positive finite weight "
-                                  "density (the product over- or underflows)")
+        if not SMALLEST <= w <= LARGEST:
+            raise ValidationError("water.density*water.g", w, f"must lie between {SMALLEST:g} and "
+                                  f"{LARGEST:g}, as every input does (the weight density; "
+                                  "pontoon/model/limits.py)")
 
     @property
     def weight_density(self) -> float:
