@@ -105,5 +105,5 @@ def number(field: str, token: str) -> float:
     x = float(text.replace("D", "E").replace("d", "e"))
     if not math.isfinite(x):
         raise ValidationError(field, token, "must be finite: it overflows double precision "
-                              "(largest 1.8e308)")
+                              "(the largest double is 1.797e308)")
     return x

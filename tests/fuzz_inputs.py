@@ -30,7 +30,7 @@ from pathlib import Path
 from hypothesis import strategies as st
 
 TIME_LIMIT = 10.0
-ERROR_LINE = re.compile(r"pontoon solve: error: (?P<field>\S.*?) = (?P<value>.+?): (?P<rule>\S.*)\n")
+ERROR_LINE = re.compile(r"pontoon(?: solve)?: error: (?P<field>\S.*?) = (?P<value>.+?): (?P<rule>\S.*)\n")
 
 # --- values: ordinary, edge and wrong -----------------------------------------------------------
 
@@ -42,15 +42,22 @@ EDGE_TOKENS = ["/", ",", "abc", "\u0661\u0665", "0_0.6", "1e400", "1E+", "1D2", 
                "nan", "Infinity", "1,2", "1 2", "\x1a", "; comment"]
 
 
+def chance(p: float) -> st.SearchStrategy[bool]:
+    """True with probability about ``p`` (hypothesis favours the first of sampled_from's
+    elements, so a plain float draw below p would be True far more often than p)."""
+    k = max(1, round(100 * p))
+    return st.sampled_from([False] * (100 - k) + [True] * k)
+
+
 def reals(low: float, high: float) -> st.SearchStrategy[float]:
     """Log-uniform-ish positive reals between low and high, as short decimals."""
     return st.floats(math.log10(low), math.log10(high)).map(lambda e: float(f"{10 ** e:.4g}"))
 
 
 @st.composite
-def numbers(draw, low: float, high: float, edge: float = 0.05) -> str:
+def numbers(draw, low: float, high: float, edge: float = 0.03) -> str:
     """A number for a text format: mostly valid, sometimes one of the edge spellings."""
-    if draw(st.floats(0, 1)) < edge:
+    if draw(chance(edge)):
         return draw(st.sampled_from(EDGE_NUMBERS))
     return repr(draw(reals(low, high)))
 
@@ -62,14 +69,15 @@ def sizes(draw) -> int:
     """Mostly small chains; a few long ones, up to 10**4 modules."""
     return draw(st.one_of(st.integers(1, 12), st.integers(13, 200),
                           st.sampled_from([1000, 3000, 10_000]))
-                if draw(st.floats(0, 1)) < 0.1 else st.integers(1, 12))
+                if draw(chance(0.1)) else st.integers(1, 12))
 
 
 @st.composite
 def module_table(draw, beams: bool) -> dict[str, str]:
-    length = draw(reals(0.1, 50))
     height = draw(reals(0.05, 5))
-    draft = height * draw(st.floats(0.05, 0.95))
+    draft = float(f"{height * draw(st.floats(0.05, 0.95)):.4g}")
+    # stable in pitch (eq 3.5): GM_L = d/2 + L^2/(12 d) - D/2 > 0 when L^2 > 6 d D
+    length = draw(reals(1.05 * (6 * draft * height) ** 0.5, 100))
     table = {"length": repr(length), "breadth": repr(draw(reals(0.05, 20))),
              "height": repr(height), "draft": f"{draft:.4g}"}
     if beams or draw(st.booleans()):
@@ -100,11 +108,11 @@ def _toml(sections: list[tuple[str, dict[str, str]]]) -> str:
 
 
 @st.composite
-def loads_table(draw, n: int, edge: float = 0.05) -> dict[str, str]:
+def loads_table(draw, n: int, edge: float = 0.03) -> dict[str, str]:
     table = {}
     for name, count in (("centre_forces", n), ("uniform", n), ("joint_forces", n + 1),
                         ("centre_moments", n), ("joint_moments", n + 1)):
-        if draw(st.floats(0, 1)) < (0.7 if name == "centre_forces" else 0.2):
+        if draw(chance(0.7 if name == "centre_forces" else 0.2)):
             k = draw(st.integers(1, min(count, 4)))
             keys = draw(st.lists(st.integers(1, count), min_size=k, max_size=k, unique=True))
             table[name] = "{ " + ", ".join(f'"{i}" = {draw(numbers(1, 1e4, edge))}'
@@ -118,18 +126,18 @@ def case_files(draw) -> tuple[str, int, bool]:
     n = draw(sizes())
     beams = draw(st.booleans())
     sections = [("[water]", {"density": draw(numbers(1, 2000, 0.02)), "g": draw(numbers(1, 10, 0.02))})]
-    if draw(st.floats(0, 1)) < 0.8 or n > 50:
+    if draw(chance(0.8)) or n > 50:
         sections.append(("[module]", draw(module_table(beams))))
         sections.append(("[structure]", {"modules": str(n)} | (
-            {"gap": draw(numbers(1e-3, 0.1))} if draw(st.floats(0, 1)) < 0.2 else {}) | (
-            {"symmetric_half": "true"} if draw(st.floats(0, 1)) < 0.2 else {})))
+            {"gap": draw(numbers(1e-3, 0.1))} if draw(chance(0.2)) else {}) | (
+            {"symmetric_half": "true"} if draw(chance(0.2)) else {})))
     else:
         sections += [("[[modules]]", draw(module_table(beams))) for _ in range(n)]
     sections.append(("[connection]", draw(connection_table())))
     for j in draw(st.lists(st.integers(2, max(2, n)), max_size=3, unique=True)) if n > 1 else []:
         sections.append(("[[joints]]", {"index": str(j)} | draw(connection_table())))
     sections.append(("[loads]", draw(loads_table(n))))
-    if draw(st.floats(0, 1)) < 0.2:
+    if draw(chance(0.2)):
         sections.append(("[solve]", {"formulation": '"beams"' if beams else '"rigid-modules"'}))
     return _toml(sections), n, beams
 
@@ -169,12 +177,13 @@ def pont_dats(draw) -> tuple[str, int]:
 def fortran_inputs(draw) -> tuple[str, str, list[str], int]:
     """(PARAMS text, LOADS text, the --fortran options, NP)."""
     npont = draw(sizes())
-    L, B, D = draw(reals(0.2, 5)), draw(reals(0.1, 5)), draw(reals(0.1, 2))
-    T = D * draw(st.floats(0.05, 0.9))
+    B, D = draw(reals(0.1, 5)), draw(reals(0.1, 2))
+    T = float(f"{D * draw(st.floats(0.05, 0.9)):.4g}")
+    L = draw(reals(1.05 * (6 * T * D) ** 0.5, 20))         # stable in pitch (eq 3.5)
     d2 = T * draw(st.floats(0.05, 0.9))
     params = [repr(L), repr(B), repr(D), f"{T:.4g}", f"{T:.4g}", f"{d2:.4g}",
               draw(numbers(1e-3, 0.05, 0.02)), repr(D), "9.81", "1000."]
-    loads = [draw(numbers(1, 100, 0.02)) if draw(st.floats(0, 1)) < 0.3 else "0."
+    loads = [draw(numbers(1, 100, 0.02)) if draw(chance(0.3)) else "0."
              for _ in range(2 * npont)]
     connection = draw(st.sampled_from(["hinged", "elastic", "rigid", "hinged-rigid"]))
     options = ["--pontoons", str(npont), "--connection", connection]
@@ -223,12 +232,12 @@ TEXT_TOKENS = EDGE_NUMBERS + EDGE_TOKENS
 @st.composite
 def solve_options(draw, beams_possible: bool = True) -> list[str]:
     opts = []
-    if draw(st.floats(0, 1)) < 0.4:
+    if draw(chance(0.4)):
         opts += ["--formulation", draw(st.sampled_from(["rigid-modules", "beams"] if beams_possible
                                                         else ["rigid-modules"]))]
-    if draw(st.floats(0, 1)) < 0.2:
+    if draw(chance(0.2)):
         opts += ["--coefficients", draw(st.sampled_from(["printed", "derived"]))]
-    if draw(st.floats(0, 1)) < 0.1:
+    if draw(chance(0.1)):
         opts += ["--rules", draw(st.sampled_from(["physical", "pontoon"]))]
     return opts
 
@@ -241,7 +250,7 @@ def output_options(draw, n: int) -> list[tuple[str, str]]:
     outs = []
     if n <= 200:
         for opt in ("--json", "--report"):
-            if draw(st.floats(0, 1)) < 0.4:
+            if draw(chance(0.4)):
                 outs.append((opt, draw(st.sampled_from([f"out{opt[2:]}.txt", f"missing/{opt}.txt",
                                                         f"sub/{opt[2:]}.txt"]))))
     return outs
@@ -282,6 +291,20 @@ def run_in_process(argv: list[str], cwd: Path) -> Run:
                [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in caught])
 
 
+def run_process(argv: list[str], cwd: Path) -> Run:
+    """``python -m pontoon.cli solve ARGV`` as a real process (warnings shown, as a user sees
+    them: a warning is then text on stderr, which the invariant refuses)."""
+    import os
+    import subprocess
+    import sys
+    t0 = time.perf_counter()
+    env = dict(os.environ, PYTHONWARNINGS="always")
+    proc = subprocess.run([sys.executable, "-m", "pontoon.cli", "solve", *argv], cwd=cwd,
+                          capture_output=True, text=True, timeout=600, env=env)
+    found = [line for line in proc.stderr.splitlines() if "Warning:" in line]
+    return Run(argv, proc.returncode, proc.stdout, proc.stderr, time.perf_counter() - t0, found)
+
+
 def check_run(run: Run, folder: Path, inputs: set[str], outputs: list[tuple[str, str]],
               n: int) -> list[str]:
     """The violations of the invariant by ``run`` (empty when it holds)."""
@@ -294,7 +317,11 @@ def check_run(run: Run, folder: Path, inputs: set[str], outputs: list[tuple[str,
         bad.append(f"took {run.seconds:.1f} s for {n} modules")
     present = {str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file()} - inputs
     if run.rc == 0:
-        if run.err:
+        # stderr may hold only the validity warnings of the model (pontoon.checks.validity:
+        # "pontoon solve: module 3 ..."), which are part of a valid answer
+        other = [line for line in run.err.splitlines() if not line.startswith("pontoon solve: ")
+                 or "error" in line]
+        if other:
             bad.append(f"exit 0 with stderr {run.err[:200]!r}")
         if not run.out:
             bad.append("exit 0 and nothing printed")

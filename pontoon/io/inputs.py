@@ -231,6 +231,8 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
         raise ValidationError("LOADS", len(f), f"must hold 2*NP = {2 * pontoons} values for "
                               f"--pontoons {pontoons} (force and moment per pontoon)")
     f = f * p["G"]
+    for i, v in enumerate(f):           # the programs multiply each load by G (appendix A)
+        finite(f"LOADS F({i + 1}) * PARAMS G", v)
     kind = Kind.parse(connection, "--connection")
     if ke is not None and kind != Kind.ELASTIC:
         raise ValidationError("--ke", ke, "applies only to --connection elastic")

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pontoon.errors import ValidationError
+from pontoon.errors import LARGEST, ValidationError, finite
 from pontoon.model import Connection, Loads, Module, Structure, Water
 from pontoon.model.limits import check_modules
 
@@ -59,7 +59,7 @@ class _Lines:
         if not math.isfinite(x):
             raise ValidationError(self.where(item), m.group(1), "must be a finite number (it "
                                   "overflows double precision)")
-        return x
+        return finite(self.where(item), x)         # and within the range of every input
 
     def whole(self, item: str) -> int:
         x = self.number(item)
@@ -114,12 +114,10 @@ def read_pont_dat(text: str) -> Structure:
     m6, m7, m8, m9, m10 = (_code(r, name, x) for name, x in zip(names, fields))
     r.line("load codes comment")                  # '; Load-Codes: ...' (appendix G line 18)
     P = np.zeros(N - 1)
-    p_item = [""] * (N - 1)
     if m9 == 1:
-        P[:], p_item = r.number("P"), ["P"] * (N - 1)
+        P[:] = r.number("P")
     if m10 == 1:
-        p_item = [f"P({i + 1})" for i in range(N - 1)]
-        P = np.array([r.number(item) for item in p_item])
+        P = np.array([r.number(f"P({i + 1})") for i in range(N - 1)])
     AF = np.array([r.number(f"F({i + 1})") for i in range(N)]) if m7 == 1 else np.zeros(N)
     M = np.array([r.number(f"M({i + 1})") for i in range(N)]) if m8 == 1 else np.zeros(N)
     n = N - 1
@@ -139,9 +137,9 @@ def read_pont_dat(text: str) -> Structure:
         # a moment on the axis acts on a rotation held at 0 (PONTOON: the unreduced last row,
         # QUIRK 2): it has no effect, and it is dropped
         cf[-1], jf[-1], jm[-1] = 2 * AF[-1], 0.0, 0.0   # the axis joint: half the centre load
-        if not math.isfinite(cf[-1]):
-            raise ValidationError(r.where(f"F({N})"), AF[-1], "twice this axis load (the whole "
-                                  "centre load) overflows")
+        if abs(cf[-1]) > LARGEST:
+            raise ValidationError(r.where(f"F({N})"), AF[-1], f"twice this axis load (the whole "
+                                  f"centre load) must not exceed {LARGEST:g}")
     if m0 == 3:
         conn = Connection.rigid()
     else:
