@@ -153,7 +153,21 @@ class UndefinedValue(RuntimeError):
     """A READ met a null value or a slash, so the variable keeps what it held before, and the
     port was not told what that was (``old=None``).  In the compiled originals the scalars of
     the main program live on the stack (gfortran 12 -O0), so that value is whatever memory
-    held: not reproducible; pass ``old=`` where the original's value is known."""
+    held: not reproducible (measured: HINGE given '/' for NP goes on and exits 0 with whatever
+    NP held); pass ``old=`` where the original's value is known.  The port stops there instead:
+    ``python -m legacy.<program>`` reports it as gfortran reports its errors (where, then what)
+    with exit status 2 (issue 12, finding 9)."""
+
+    def __init__(self, message: str, unit: int | str | None = None, file: str | None = None,
+                 line: int | None = None, source: str | None = None):
+        super().__init__(message)
+        self.message, self.unit, self.file, self.line, self.source = message, unit, file, line, source
+
+    def report(self) -> str:
+        """The error in gfortran's layout, saying that it is the port that stops."""
+        return FortranError.report(self).replace(  # type: ignore[arg-type]
+            "Fortran runtime error: ", "Port stopped (the original would go on with an "
+            "undefined value): ", 1)
 
 
 class NonTermination(RuntimeError):
@@ -223,7 +237,8 @@ def _round_bits(fr: Fraction, bits: int) -> Fraction:
     return _round_grid(fr, Fraction(2) ** (e - bits + 1))
 
 
-_NUMBER = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:(?:[eEdDqQ]([+-]?\d+))|([+-]\d+))?$")
+# ASCII digits only: Python's \d also matches other scripts' digits, which gfortran refuses
+_NUMBER = re.compile(r"^([+-]?)([0-9]*)(?:\.([0-9]*))?(?:(?:[eEdDqQ]([+-]?[0-9]+))|([+-][0-9]+))?$")
 
 
 def _parse_real_text(text: str, flush_subnormal: bool) -> np.float32 | None:
@@ -759,7 +774,7 @@ class InputUnit:
                 if text == "":
                     items: list[str | None] = [None]
                 else:
-                    m = re.fullmatch(r"(\d+)\*(.*)", text)
+                    m = re.fullmatch(r"([0-9]+)\*(.*)", text)
                     if m:
                         r = int(m.group(1))
                         if r == 0:
@@ -788,7 +803,7 @@ class InputUnit:
                 raise FortranError(f"Bad real number in item {item} of list input", self.unit, self.name)
             return v
         if kind == INTEGER:
-            if not re.fullmatch(r"[+-]?\d+", text):
+            if not re.fullmatch(r"[+-]?[0-9]+", text):
                 raise FortranError(f"Bad integer for item {item} in list input", self.unit, self.name)
             n = int(text)
             if not INT_MIN <= n <= INT_MAX:
@@ -802,7 +817,8 @@ class InputUnit:
         (v,) = self.read_list([REAL], [old])
         if v is None:
             raise UndefinedValue(f"READ({self.unit},*) on {self.name!r} met a null value or a slash: "
-                                 "the variable keeps its previous, undefined, value")
+                                 "the variable keeps its previous, undefined, value", self.unit,
+                                 self.name)
         return v
 
     def read_integer(self, old: int | None = None) -> int:
@@ -811,7 +827,8 @@ class InputUnit:
         (v,) = self.read_list([INTEGER], [old])
         if v is None:
             raise UndefinedValue(f"READ({self.unit},*) on {self.name!r} met a null value or a slash: "
-                                 "the variable keeps its previous, undefined, value")
+                                 "the variable keeps its previous, undefined, value", self.unit,
+                                 self.name)
         return v
 
 
@@ -879,7 +896,7 @@ class FortranProgram:
         except (AttributeError, ValueError):  # pragma: no cover
             pass
 
-    def _located(self, err: FortranError, line: int | None) -> FortranError:
+    def _located(self, err, line: int | None):
         err.line = line
         err.source = self.source
         return err
@@ -925,22 +942,28 @@ class FortranProgram:
              line: int | None = None) -> list:
         """``READ(unit,*) v1, ...``: kinds are REAL / INTEGER; see :meth:`InputUnit.read_list`."""
         try:
-            return self._input(unit).read_list(kinds, old)
+            values = self._input(unit).read_list(kinds, old)
         except FortranError as err:
             raise self._located(err, line)
+        if old is None and None in values:
+            raise self._located(UndefinedValue(
+                f"READ({unit},*) met a null value or a slash before item {values.index(None) + 1}"
+                ": the variable keeps its previous, undefined, value", unit,
+                self._input(unit).name), line)
+        return values
 
     def read_real(self, unit: int | str, old: np.float32 | None = None, line: int | None = None) -> np.float32:
         """``READ(unit,*) X`` for one REAL; see :meth:`InputUnit.read_real`."""
         try:
             return self._input(unit).read_real(old)
-        except FortranError as err:
+        except (FortranError, UndefinedValue) as err:
             raise self._located(err, line)
 
     def read_integer(self, unit: int | str, old: int | None = None, line: int | None = None) -> int:
         """``READ(unit,*) N`` for one INTEGER; see :meth:`InputUnit.read_integer`."""
         try:
             return self._input(unit).read_integer(old)
-        except FortranError as err:
+        except (FortranError, UndefinedValue) as err:
             raise self._located(err, line)
 
     # -- WRITE / PRINT
@@ -987,7 +1010,7 @@ class FortranProgram:
         try:
             with prog, np.errstate(all="ignore"):
                 body(prog)
-        except FortranError as err:
+        except (FortranError, UndefinedValue) as err:
             stderr, rc = err.report(), 2
         files = {p.name: p.read_bytes() for p in Path(folder).iterdir() if p.is_file()}
         return ProgramResult(out.getvalue(), stderr, rc, files)
@@ -1000,7 +1023,7 @@ class FortranProgram:
         try:
             with prog, np.errstate(all="ignore"):
                 body(prog)
-        except FortranError as err:
+        except (FortranError, UndefinedValue) as err:
             sys.stdout.flush()
             sys.stderr.write(err.report())
             return 2

@@ -56,6 +56,9 @@ def main(argv: list[str] | None = None) -> int:
         band = "1-12" if n <= 12 else "13-200" if n <= 200 else "1000-10000"
         if result.seconds > slowest.get(band, (0.0, 0))[0]:
             slowest[band] = (result.seconds, n)
+        if result.seconds > 2:
+            print(f"slow: {result.seconds:.1f} s CPU, {n} modules, rc {result.rc}: "
+                  f"{' '.join(full)[:200]}", flush=True)
         if bad:
             tally["violations"] += 1
             text = f"{bad} for pontoon solve {' '.join(full)}\n" + "\n".join(

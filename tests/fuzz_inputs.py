@@ -10,7 +10,9 @@ Fortran programs' PARAMS/LOADS files (appendix A), together with the command-lin
 - exit 2 with one line on stderr, ``pontoon solve: error: FIELD = VALUE: RULE``, and no output
   file, not even a temporary one;
 - never: another exit status, a traceback, a warning, a file left half, or more than
-  :data:`TIME_LIMIT` seconds for a structure of up to 10**4 modules.
+  :data:`TIME_LIMIT` seconds for a structure of up to 10**4 modules.  The time is the CPU time
+  of the run (``time.process_time``; for a real process its children's CPU time): the machines
+  this runs on are shared, and their wall-clock time measures the other users as much as pontoon.
 
 Used by tests/test_fuzz_inputs.py (a few hundred examples under CI) and by
 scripts/fuzz_inputs.py (10 000, recorded in docs/fuzz.md).
@@ -67,9 +69,9 @@ def numbers(draw, low: float, high: float, edge: float = 0.03) -> str:
 @st.composite
 def sizes(draw) -> int:
     """Mostly small chains; a few long ones, up to 10**4 modules."""
-    return draw(st.one_of(st.integers(1, 12), st.integers(13, 200),
-                          st.sampled_from([1000, 3000, 10_000]))
-                if draw(chance(0.1)) else st.integers(1, 12))
+    if draw(chance(0.9)):
+        return draw(st.integers(1, 12))
+    return draw(st.integers(13, 200) if draw(chance(0.9)) else st.sampled_from([1000, 3000, 10_000]))
 
 
 @st.composite
@@ -275,7 +277,7 @@ def run_in_process(argv: list[str], cwd: Path) -> Run:
     from pontoon.cli import main
     out, err = io.StringIO(), io.StringIO()
     old = os.getcwd()
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         os.chdir(cwd)
@@ -287,7 +289,7 @@ def run_in_process(argv: list[str], cwd: Path) -> Run:
                     rc = exc.code if isinstance(exc.code, int) else 1
         finally:
             os.chdir(old)
-    return Run(argv, rc, out.getvalue(), err.getvalue(), time.perf_counter() - t0,
+    return Run(argv, rc, out.getvalue(), err.getvalue(), time.process_time() - t0,
                [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in caught])
 
 
@@ -297,12 +299,15 @@ def run_process(argv: list[str], cwd: Path) -> Run:
     import os
     import subprocess
     import sys
-    t0 = time.perf_counter()
+    import resource
+    t0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     env = dict(os.environ, PYTHONWARNINGS="always")
     proc = subprocess.run([sys.executable, "-m", "pontoon.cli", "solve", *argv], cwd=cwd,
                           capture_output=True, text=True, timeout=600, env=env)
     found = [line for line in proc.stderr.splitlines() if "Warning:" in line]
-    return Run(argv, proc.returncode, proc.stdout, proc.stderr, time.perf_counter() - t0, found)
+    t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (t1.ru_utime - t0.ru_utime) + (t1.ru_stime - t0.ru_stime)
+    return Run(argv, proc.returncode, proc.stdout, proc.stderr, cpu, found)
 
 
 def check_run(run: Run, folder: Path, inputs: set[str], outputs: list[tuple[str, str]],
@@ -314,7 +319,7 @@ def check_run(run: Run, folder: Path, inputs: set[str], outputs: list[tuple[str,
     if "Traceback" in run.err or "Traceback" in run.out:
         bad.append("traceback")
     if n <= 10_000 and run.seconds > TIME_LIMIT:
-        bad.append(f"took {run.seconds:.1f} s for {n} modules")
+        bad.append(f"took {run.seconds:.1f} s of CPU for {n} modules")
     present = {str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file()} - inputs
     if run.rc == 0:
         # stderr may hold only the validity warnings of the model (pontoon.checks.validity:

@@ -248,8 +248,15 @@ def run(args: argparse.Namespace) -> int:
                  "--report": lambda: report(structure, result),
                  "--plot": lambda: chain_png(structure, result)}
         _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
-    except (ValidationError, SingularSystemError, CyclingError) as exc:
+    except ValidationError as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
+        return 2
+    except (SingularSystemError, CyclingError) as exc:
+        # no one input field is at fault: name the choice that met it (issue 12: every error
+        # names a field, a value and a rule)
+        where = (f"--rules = {args.rules!r}" if isinstance(exc, CyclingError) else
+                 f"--formulation = {formulation!r}")
+        print(f"pontoon solve: error: {where}: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
         print(f"pontoon solve: error: {exc.filename or ''}: {exc.strerror or exc}",
