@@ -14,6 +14,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -133,6 +134,37 @@ def pontoon_source(masks: str = "printed") -> str:
     return "\r\n".join(out)
 
 
+_PCBASIC_READY = False
+_PCBASIC_INIT = threading.Lock()
+
+
+def prepare_pcbasic(timeout: float = 120.0) -> None:
+    """Let pcbasic create its state folders (``~/.local/share/pcbasic-2.0`` with its bundled
+    programs, ``~/.config/pcbasic-2.0/PCBASIC.INI``) once, before any run, by one run of it
+    under an exclusive lock.  pcbasic 2.0.8 creates them with an unguarded "if not exists:
+    makedirs" (pcbasic/config.py, Settings.__init__), so that the first runs on a fresh machine,
+    started at once (tests/test_basic_originals.py runs three in threads), race and one fails
+    with FileExistsError (issue 12, finding 11).  The lock is a thread lock within this process
+    and ``fcntl.flock`` on a file in the temporary folder across processes."""
+    global _PCBASIC_READY
+    if _PCBASIC_READY:
+        return
+    with _PCBASIC_INIT:
+        if _PCBASIC_READY:
+            return
+        import fcntl
+        lock = Path(tempfile.gettempdir()) / f"pontoon-pcbasic-init-{os.getuid()}.lock"
+        with open(lock, "a") as fh:
+            fcntl.flock(fh, fcntl.LOCK_EX)
+            try:
+                with tempfile.TemporaryDirectory(prefix="oracle-pcbasic-init-") as tmp:
+                    subprocess.run([tool_path("pcbasic"), "--interface=none", "--quit=True"],
+                                   cwd=tmp, input=b"", capture_output=True, timeout=timeout)
+            finally:
+                fcntl.flock(fh, fcntl.LOCK_UN)
+        _PCBASIC_READY = True
+
+
 def run_basic(program: str, inputs: dict[str, str | bytes], stdin: str = "", timeout: float = 120.0,
               source: str | None = None) -> OracleRun:
     """Run ``legacy/sources/<program>.BAS`` under pcbasic, headless, in a fresh folder.
@@ -144,6 +176,7 @@ def run_basic(program: str, inputs: dict[str, str | bytes], stdin: str = "", tim
     """
     if program not in BASIC_PROGRAMS:
         raise ValueError(f"program: {program!r} is not one of {BASIC_PROGRAMS}")
+    prepare_pcbasic()
     path = SOURCES / f"{program}.BAS"
     inputs = dict(inputs)
     inputs[path.name] = path.read_bytes() if source is None else source.encode("ascii")

@@ -32,7 +32,7 @@ class ValidationError(ValueError):
     def __init__(self, field: str, value: Any, rule: str):
         self.field, self.value, self.rule = field, value, rule
         text = repr(value.item() if isinstance(value, np.generic) else value)  # 1.0, not np.float64(1.0)
-        if isinstance(value, int) and not isinstance(value, bool) and len(text) > 20:
+        if isinstance(value, int) and not isinstance(value, bool) and len(text) > 15:
             digits = text.lstrip("-")          # a huge count: 1.845e+19, not its 20 digits
             text = f"{'-' if value < 0 else ''}{digits[0]}.{digits[1:4]}e+{len(digits) - 1}"
         if len(text) > 120:     # a long list or table: its start, and how long it is

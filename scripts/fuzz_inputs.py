@@ -66,27 +66,35 @@ def main(argv: list[str] | None = None) -> int:
             violations.append(text)
             if len(violations) <= args.show:
                 print(text, flush=True)
-        done = sum(v for k, v in tally.items() if k != "violations")
+        done = sum(v for k, v in tally.items() if isinstance(k, tuple))
         if done % 100 == 0:
             print(f"{done} examples, {tally['violations']} violations, "
                   f"{time.time() - start:.0f} s", flush=True)
+        if args.record and done % 250 == 0 and done < args.examples:   # a killed run leaves
+            record(args.record, args, summary(tally, slowest, start, f"partial: {done} of "
+                                               f"{args.examples} so far"), violations)
 
     import random
     random.seed(args.seed)
     sweep()
-    total = sum(v for k, v in tally.items() if k != "violations")
-    elapsed = time.time() - start
-    lines = [f"examples: {total}", f"violations: {tally['violations']}",
-             f"time: {elapsed:.0f} s on {platform.node()} ({platform.python_version()})"]
-    for kind in ("toml", "pont.dat", "fortran"):
-        codes = {rc: c for (k, rc), c in tally.items() if k == kind}
-        lines.append(f"{kind}: " + ", ".join(f"exit {rc}: {c}" for rc, c in sorted(codes.items())))
-    for band, (sec, n) in sorted(slowest.items()):
-        lines.append(f"slowest run with {band} modules: {sec:.2f} s ({n} modules)")
+    lines = summary(tally, slowest, start, "complete")
     print("\n".join(lines))
     if args.record:
         record(args.record, args, lines, violations)
     return 1 if violations else 0
+
+
+def summary(tally, slowest, start: float, state: str) -> list[str]:
+    total = sum(v for k, v in tally.items() if isinstance(k, tuple))
+    lines = [f"run: {state}", f"examples: {total}", f"violations: {tally['violations']}",
+             f"wall time: {time.time() - start:.0f} s on {platform.node()} (Python "
+             f"{platform.python_version()}; a machine shared with other jobs)"]
+    for kind in ("toml", "pont.dat", "fortran"):
+        codes = {key[1]: c for key, c in tally.items() if isinstance(key, tuple) and key[0] == kind}
+        lines.append(f"{kind}: " + ", ".join(f"exit {rc}: {c}" for rc, c in sorted(codes.items())))
+    for band, (sec, n) in sorted(slowest.items()):
+        lines.append(f"slowest run with {band} modules: {sec:.2f} s of CPU ({n} modules)")
+    return lines
 
 
 def record(path: Path, args, lines: list[str], violations: list[str]) -> None:

@@ -14,11 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
-from pontoon.errors import LARGEST, ValidationError, finite
+from pontoon.errors import LARGEST, SMALLEST, ValidationError, finite
 from pontoon.model import Connection, Loads, Module, Structure, Water
 from pontoon.model.limits import check_modules
 
 _NUMBER = re.compile(r"^\s*([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eEdD][+-]?[0-9]+)?)")
+
+
+_CODES = ("M0", "N", "M2", "M3")
 
 
 class _Lines:
@@ -59,6 +62,8 @@ class _Lines:
         if not math.isfinite(x):
             raise ValidationError(self.where(item), m.group(1), "must be a finite number (it "
                                   "overflows double precision)")
+        if item in _CODES:          # counts and codes have their own rules
+            return x
         return finite(self.where(item), x)         # and within the range of every input
 
     def whole(self, item: str) -> int:
@@ -127,9 +132,10 @@ def read_pont_dat(text: str) -> Structure:
         if not kk[i] > 0:
             raise ValidationError(r.where(k_item), kk[i], "foundation modulus must be positive")
         ei = ee * ai[i]
-        if not (math.isfinite(ei) and ei > 0):
-            raise ValidationError(r.where("E", i_item), ei, "E*I must be positive and finite "
-                                  "(the product of E and I overflows or is not positive)")
+        if not SMALLEST <= ei <= LARGEST:
+            raise ValidationError(r.where("E", i_item), ei, f"E*I must be positive, between "
+                                  f"{SMALLEST:g} and {LARGEST:g} as every input (pontoon/model/"
+                                  "limits.py)")
         modules.append(Module(L, kk[i], 1.0, 1.0, EI=ei))
     half = m0 == 1
     jf, jm, cf = AF.copy(), M.copy(), np.zeros(n)

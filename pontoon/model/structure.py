@@ -32,8 +32,10 @@ class Water:
     g: float = 9.81
 
     def __post_init__(self) -> None:
-        positive("water.density", self.density)
-        positive("water.g", self.g)
+        # stored as the floats they were checked as (an int of 2**64 would make numpy arrays of
+        # Python objects)
+        object.__setattr__(self, "density", positive("water.density", self.density))
+        object.__setattr__(self, "g", positive("water.g", self.g))
         w = float(self.density) * float(self.g)
         if not SMALLEST <= w <= LARGEST:
             raise ValidationError("water.density*water.g", w, f"must lie between {SMALLEST:g} and "
@@ -75,17 +77,14 @@ class Module:
     EI: float | None = None
 
     def __post_init__(self) -> None:
-        positive("module.length", self.length)
-        positive("module.breadth", self.breadth)
-        positive("module.height", self.height)
-        positive("module.draft", self.draft)
+        for name in ("length", "breadth", "height", "draft"):     # stored as checked: floats
+            object.__setattr__(self, name, positive(f"module.{name}", getattr(self, name)))
         if self.draft > self.height:
             raise ValidationError("module.draft", self.draft,
                                   f"must not exceed module.height = {self.height}")
-        if self.mass is not None:
-            positive("module.mass", self.mass)
-        if self.EI is not None:
-            positive("module.EI", self.EI)
+        for name in ("mass", "EI"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, positive(f"module.{name}", getattr(self, name)))
 
     def hydrostatics(self, water: Water) -> Hydrostatics:
         """Eqs 3.3-3.5 for this module in ``water``; checks the mass and the metacentric height."""
@@ -153,7 +152,8 @@ class Connection:
         if self.kind == Kind.ELASTIC:
             if self.stiffness is None:
                 raise ValidationError("connection.stiffness", None, "is required for an elastic joint")
-            non_negative("connection.stiffness", self.stiffness)
+            object.__setattr__(self, "stiffness", non_negative("connection.stiffness",
+                                                               self.stiffness))
         if self.kind == Kind.HINGED_RIGID:
             for name in ("lock_positive", "lock_negative"):
                 value = getattr(self, name)
@@ -165,6 +165,7 @@ class Connection:
                 if not x > 0:
                     raise ValidationError(f"connection.{name}", value,
                                           "must be a positive magnitude (the lock angle)")
+                object.__setattr__(self, name, float(x))
 
     @classmethod
     def hinged(cls) -> "Connection":
@@ -286,7 +287,7 @@ class Structure:
                             for j, c in enumerate(self.connections)]
         if self.loads.n != n:
             raise ValidationError("loads.n", self.loads.n, f"must equal the number of modules {n}")
-        non_negative("structure.gap", self.gap)
+        self.gap = non_negative("structure.gap", self.gap)
         if not isinstance(self.symmetric_half, (bool, np.bool_)):
             raise ValidationError("structure.symmetric_half", self.symmetric_half,
                                   "must be true or false")

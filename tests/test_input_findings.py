@@ -1,0 +1,257 @@
+"""Issue 12's findings 2-5, 9-11, each with the input the issue describes (finding 1:
+tests/test_output_dir.py; finding 6: tests/test_locked_beam_rule.py; 7 and 8 belong to the
+output engineer).  Each test was seen to fail before its fix."""
+from __future__ import annotations
+
+import os
+import shutil
+import stat
+import subprocess
+import sys
+import warnings
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pontoon.cli import main
+from pontoon.errors import ValidationError
+from pontoon.model import Connection, Loads, Module, Structure
+from pontoon.model.limits import MAX_MODULES, check_modules
+
+ROOT = Path(__file__).resolve().parents[1]
+T1 = ROOT / "legacy" / "cases" / "table1"
+from test_cli_errors import CASE, DAT, _edit  # noqa: E402
+
+
+def _solve(argv, capsys) -> tuple[int, str]:
+    rc = main(["solve", *map(str, argv), "--progress", "never"])
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    return rc, err
+
+
+def _case(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    return path
+
+
+JOINTS = """
+[[joints]]
+index = 2
+kind = "rigid"
+
+[[joints]]
+index = 5
+kind = "rigid"
+
+[[joints]]
+index = 9
+kind = "elastic"
+stiffness = 50.0
+"""
+
+
+# --- finding 2: a missing key is named, and a joint by its number --------------------------
+
+def test_missing_draft_is_named_not_an_internal_error(tmp_path, capsys):
+    rc, err = _solve([_case(tmp_path, _edit(CASE, "draft = 0.03\n", ""))], capsys)
+    assert rc == 2
+    assert "module.draft = (missing): is required (a module table gives length, breadth, " \
+           "height, draft)" in err
+
+
+@pytest.mark.parametrize("key,kind", [("stiffness = 50.0\n", "elastic")])
+def test_missing_joint_key_names_the_joint_by_its_number(tmp_path, capsys, key, kind):
+    """Before: 'joints[3]' (the third entry) and 'connection.stiffness = None'."""
+    text = _edit(CASE, "modules = 3", "modules = 12").replace("[loads]", JOINTS + "\n[loads]")
+    assert _solve([_case(tmp_path, text)], capsys)[0] == 0
+    rc, err = _solve([_case(tmp_path, _edit(text, key, ""))], capsys)
+    assert rc == 2 and f"joint 9.stiffness = (missing): is required for kind = '{kind}'" in err
+
+
+def test_missing_lock_angle_is_named(tmp_path, capsys):
+    rc, err = _solve([_case(tmp_path, _edit(_edit(CASE, "lock_positive = 0.01\n", ""),
+                                            "lock_negative = 0.01\n", ""))], capsys)
+    assert rc == 2 and "connection.lock_positive = (missing): is required" in err
+
+
+# --- finding 3: counts are bounded, with the memory a larger structure needs ---------------
+
+@pytest.mark.parametrize("count,shown", [("18446744073709551616", "1.844e+19"),
+                                         ("2147483648", "2147483648"), ("1000001", "1000001")])
+def test_module_count_beyond_the_limit_is_refused_with_its_memory(tmp_path, capsys, count, shown):
+    rc, err = _solve([_case(tmp_path, _edit(CASE, "modules = 3", f"modules = {count}"))], capsys)
+    assert rc == 2 and f"structure.modules = {shown}: is more than the largest structure " \
+                       f"pontoon accepts, {MAX_MODULES:,} modules" in err
+    assert "of memory" in err or "more memory than any computer has" in err
+
+
+@pytest.mark.parametrize("value,rule", [("1e400", "must be a finite number"),
+                                        ("1e308", "is more than the largest structure"),
+                                        ("1e9", "is more than the largest structure")])
+def test_pont_dat_joint_count_is_bounded(tmp_path, capsys, value, rule):
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text(_edit(DAT, " 9            ; Number", f" {value}  ; Number"))
+    rc, err = _solve(["--pont-dat", dat], capsys)
+    assert rc == 2 and "PONT.DAT line 2 (N) = " in err and rule in err
+
+
+def test_the_python_api_applies_the_same_limit():
+    with pytest.raises(ValidationError, match="is more than the largest structure"):
+        Loads(MAX_MODULES + 1)
+    with pytest.raises(ValidationError, match="is more than the largest structure"):
+        Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), 2**31, Connection.hinged(), Loads(3))
+    assert check_modules("n", MAX_MODULES) == MAX_MODULES
+
+
+def test_the_fortran_pontoon_count_is_bounded(capsys):
+    rc, err = _solve(["--fortran", T1 / "T1PARAM", T1 / "T1LOAD", "--pontoons", 2**40,
+                      "--connection", "hinged"], capsys)
+    assert rc == 2 and "--pontoons = 1099511627776: is more than the largest structure" in err
+
+
+# --- finding 4: --report when only some modules give EI ------------------------------------
+
+def test_report_when_only_some_modules_give_ei(tmp_path, capsys):
+    text = CASE.replace("[module]", "[[modules]]").replace("[structure]\nmodules = 3\n", "")
+    first = text.split("[[modules]]")[1].split("\n\n")[0]
+    text = text.replace("[[modules]]" + first, "[[modules]]" + first + "\nEI = 1.0e4\n\n"
+                        "[[modules]]" + first + "\n\n[[modules]]" + first, 1)
+    out = tmp_path / "r.txt"
+    rc, err = _solve([_case(tmp_path, text), "--report", out], capsys)
+    assert rc == 0, err
+    lines = out.read_text().splitlines()
+    assert "EI(1)= 10000" in lines and "EI(2)= none" in lines
+
+
+# --- finding 5: no RuntimeWarning; overflowing inputs named as such ------------------------
+
+BEAM = _edit(CASE, "draft = 0.03", "draft = 0.03\nEI = 1.0e4")
+
+
+@pytest.mark.parametrize("edit,field", [
+    (('kind = "hinged-rigid"\nlock_positive = 0.01\nlock_negative = 0.01',
+      'kind = "elastic"\nstiffness = 1e-300'), "connection.stiffness = 1e-300"),
+    (("modules = 3", "modules = 3\ngap = 1e300"), "structure.gap = 1e+300"),
+    (("lock_positive = 0.01", "lock_positive = 5e-324"), "connection.lock_positive = 5e-324"),
+    (("lock_positive = 0.01", "lock_positive = 1.7e308"), "connection.lock_positive = 1.7e+308"),
+    (("{ 2 = 100.0 }", "{ 2 = 1e308 }"), "loads.centre_forces[2] = 1e+308"),
+], ids=["stiffness 1e-300", "gap 1e300", "lock 5e-324", "lock 1.7e308", "load 1e308"])
+@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+def test_extreme_inputs_are_refused_without_a_warning(tmp_path, capsys, edit, field, formulation):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rc, err = _solve([_case(tmp_path, _edit(BEAM, *edit)), "--formulation", formulation],
+                         capsys)
+    assert rc == 2 and field in err and "must be 0 or between 1e-30 and 1e+30" in err
+    assert "singular" not in err
+
+
+def test_inputs_at_the_ends_of_the_range_solve_without_a_warning(tmp_path, capsys):
+    """1e-30 and 1e30 are accepted: the range's products stay inside double precision."""
+    for edit in [("{ 2 = 100.0 }", "{ 2 = 1e30 }"), ("lock_positive = 0.01", "lock_positive = 1e-30"),
+                 ("lock_positive = 0.01", "lock_positive = 1e30"),
+                 ("modules = 3", "modules = 3\ngap = 1e-30")]:
+        for formulation in ("rigid-modules", "beams"):
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")
+                rc, err = _solve([_case(tmp_path, _edit(BEAM, *edit)), "--formulation",
+                                  formulation], capsys)
+            assert rc == 0, (edit, formulation, err)
+
+
+def test_range_rule_applies_to_numpy_load_arrays():
+    with pytest.raises(ValidationError, match=r"loads.uniform\[2\] = 1e-300: must be 0 or between"):
+        Loads(3, uniform=np.array([0.0, 1e-300, 0.0]))
+
+
+# --- finding 10: strict numbers; PONT.DAT errors name the line and the item -----------------
+
+@pytest.mark.parametrize("key", ['"1_0"', '"\u0663"', '" 2"', '"+2"'])
+def test_toml_load_keys_are_ascii_module_numbers(tmp_path, capsys, key):
+    text = _edit(_edit(CASE, "modules = 3", "modules = 12"), "{ 2 = 100.0 }", f"{{ {key} = 100.0 }}")
+    rc, err = _solve([_case(tmp_path, text)], capsys)
+    assert rc == 2 and "keys must be 1-based module numbers written in the digits 0-9" in err
+
+
+@pytest.mark.parametrize("token", ["0_0.6", "\u0661\u0665", "1_0"])
+def test_fortran_files_refuse_what_gfortran_refuses(tmp_path, capsys, token):
+    params = (T1 / "T1PARAM").read_text().replace("0.6", token, 1)
+    (tmp_path / "P").write_text(params)
+    rc, err = _solve(["--fortran", tmp_path / "P", T1 / "T1LOAD", "--pontoons", 9,
+                      "--connection", "hinged"], capsys)
+    assert rc == 2 and f"PARAMS L = '{token}': must be a real number" in err
+
+
+@pytest.mark.parametrize("option", [["--pontoons", "1_0"], ["--pontoons", "\u0661\u0665"],
+                                    ["--pontoons", "9", "--ke", "1_0"]])
+def test_command_line_numbers_are_strict(capsys, option):
+    with pytest.raises(SystemExit) as exc:
+        main(["solve", "--fortran", str(T1 / "T1PARAM"), str(T1 / "T1LOAD"), *option,
+              "--connection", "elastic"])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and err.count("\n") == 1
+    assert f"{option[-2]} = '{option[-1]}': must be a" in err
+
+
+@pytest.mark.parametrize("old,new,where", [
+    (" 12000\n", " 1e400\n", "PONT.DAT line 7 (K) = '1e400'"),
+    (" 12000\n", " 1e-300\n", "PONT.DAT line 7 (K) = 1e-300"),
+    (" 12           ; Member", " 1e-200       ; Member", "PONT.DAT line 10 (L) = 1e-200"),
+    (" 0\n 12000\n", " 0\n 1e308\n", "PONT.DAT line 20 (P(8)) = 1e+308"),
+])
+def test_pont_dat_errors_name_the_line_and_item(tmp_path, capsys, old, new, where):
+    """Before: 'loads.uniform[3] = inf' and 'module.height' for a file that has neither."""
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text(_edit(DAT, old, new))
+    rc, err = _solve(["--pont-dat", dat], capsys)
+    assert rc == 2 and where in err
+    assert "module." not in err and "loads." not in err
+
+
+# --- finding 9: the Fortran ports stop with a clear error on '/' and ',' --------------------
+
+@pytest.mark.parametrize("answer", ["/", ","])
+def test_fortran_port_stops_cleanly_on_a_slash_or_comma(tmp_path, answer):
+    for f in T1.iterdir():
+        shutil.copy(f, tmp_path)
+    proc = subprocess.run([sys.executable, "-m", "legacy.hinge"], cwd=tmp_path,
+                          input=f"T1PARAM\n{answer}\nT1LOAD\n", capture_output=True, text=True,
+                          timeout=60, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert proc.stderr.startswith("At line 25 of file HINGE.f (unit = 5, file = 'stdin')\n"
+                                  "Port stopped (the original would go on with an undefined "
+                                  "value): READ(5,*)")
+
+
+# --- finding 1, the other command: pontoon audit writes files with the usual mode ----------
+
+def test_audit_writes_files_with_the_usual_mode(tmp_path, capsys):
+    old = os.umask(0o022)
+    try:
+        assert main(["audit", "--no-effect", "--md", str(tmp_path / "e.md")]) == 0
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "e.md").stat().st_mode) == 0o644
+
+
+# --- finding 11: three pcbasic runs at once on a fresh machine ------------------------------
+
+@pytest.mark.parametrize("start", range(3))
+def test_three_pcbasic_runs_at_once_from_a_fresh_home(tmp_path, monkeypatch, run_basic, start):
+    """Each start has its own empty HOME, as a fresh machine has; before the fix one of three
+    runs failed with FileExistsError in about 1 of 8 such starts."""
+    from legacy import oracle
+    monkeypatch.setenv("HOME", str(tmp_path))
+    for name in ("XDG_DATA_HOME", "XDG_CONFIG_HOME"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setattr(oracle, "_PCBASIC_READY", False)
+    dat = DAT
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        runs = list(pool.map(lambda _: run_basic("PONTOON", {"PONT.DAT": dat}), range(3)))
+    assert [r.returncode for r in runs] == [0, 0, 0], [r.stderr[-300:] for r in runs]
+    assert all("FileExistsError" not in r.stderr for r in runs)
+    assert (tmp_path / ".local" / "share" / "pcbasic-2.0").is_dir()
