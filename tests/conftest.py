@@ -19,6 +19,9 @@ settings.register_profile("ci", max_examples=200, deadline=None, derandomize=Tru
                           print_blob=True, suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("dev", max_examples=25, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
+# scripts/mutation_test.py: few examples, the same every run (a mutant's verdict is reproducible)
+settings.register_profile("mutation", max_examples=15, deadline=None, derandomize=True,
+                          suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "dev"))
 
 ROOT = Path(__file__).resolve().parents[1]

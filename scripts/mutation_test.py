@@ -1,0 +1,281 @@
+"""Sampled mutation testing of pontoon/ and symbolic/: does the test suite notice a wrong line?
+
+    nice python scripts/mutation_test.py --package pontoon --package symbolic --sample 60 --seed 15
+
+Every mutation site of the package's sources is listed from their syntax trees (``ast``):
+
+* ``binop``: an arithmetic operator swapped (+ -, * /, ** *, // /), also in ``+=`` and the like;
+* ``compare``: a comparison moved across its boundary or negated (< <=, > >=, == !=, in / not in,
+  is / is not);
+* ``constant``: a number changed (an int n to n+1, a float x to 1.5 x, 0.0 to 1.0) or True/False
+  swapped;
+* ``boolop``: ``and`` / ``or`` swapped; ``unary``: a minus sign or a ``not`` removed;
+* ``delete``: a statement (assignment, expression, return, raise, ``if`` block) replaced by ``pass``.
+
+Docstrings, other strings and lines marked ``# pragma: no mutate`` are left alone.  A sample of
+``--sample`` sites per package is drawn with ``random.Random(seed)`` from the sorted list, so a
+seed and a commit name a sample.  The tree is copied to a temporary folder once (no .git, no
+caches, ``PYTHONDONTWRITEBYTECODE``); each mutant is written there, the tests that
+scripts/mutation.toml maps to its file run with ``pytest -x`` under the hypothesis profile
+``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored.  A mutant is
+*killed* when the tests fail or time out, *survives* when they pass.  The unmutated selection must
+pass first (baseline).  Results go line by line to ``--out`` (JSON lines: a rerun with the same
+file skips mutants already there); the summary lists the survivors, which docs/verification.md
+classifies (equivalent, or the test that now kills it).
+"""
+from __future__ import annotations
+
+import argparse
+import ast
+import fnmatch
+import json
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "scripts" / "mutation.toml"
+
+BINOPS = {ast.Add: ("+", "-"), ast.Sub: ("-", "+"), ast.Mult: ("*", "/"), ast.Div: ("/", "*"),
+          ast.Pow: ("**", "*"), ast.FloorDiv: ("//", "/"), ast.Mod: ("%", "//")}
+COMPARES = {ast.Lt: ("<", "<="), ast.LtE: ("<=", "<"), ast.Gt: (">", ">="), ast.GtE: (">=", ">"),
+            ast.Eq: ("==", "!="), ast.NotEq: ("!=", "=="), ast.In: ("in", "not in"),
+            ast.NotIn: ("not in", "in"), ast.Is: ("is", "is not"), ast.IsNot: ("is not", "is")}
+DELETABLE = (ast.Assign, ast.AugAssign, ast.AnnAssign, ast.Expr, ast.Return, ast.Raise, ast.If)
+
+
+@dataclass
+class Mutant:
+    """One change: in ``path`` (relative to the root), bytes ``start``..``end`` of the source
+    become ``new``; ``kind``, ``line`` and ``what`` describe it."""
+
+    path: str
+    line: int
+    kind: str
+    start: int
+    end: int
+    new: str
+    what: str
+
+    @property
+    def key(self) -> str:
+        return f"{self.path}:{self.line}:{self.start}:{self.kind}:{self.what}"
+
+
+def _offsets(src: bytes) -> list[int]:
+    out, pos = [0], 0
+    for line in src.split(b"\n"):
+        pos += len(line) + 1
+        out.append(pos)
+    return out
+
+
+def _docstrings(tree: ast.AST) -> set[int]:
+    ids = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+                    and isinstance(body[0].value.value, str):
+                ids.add(id(body[0]))
+    return ids
+
+
+def sites(path: Path, rel: str) -> list[Mutant]:
+    """Every mutation site of one source file (see the module docstring)."""
+    src = path.read_bytes()
+    tree = ast.parse(src)
+    off = _offsets(src)
+    lines = src.split(b"\n")
+    pos = lambda ln, col: off[ln - 1] + col          # noqa: E731 - ast columns are UTF-8 bytes
+    skip_lines = {i + 1 for i, t in enumerate(lines) if b"pragma: no mutate" in t}
+    docs = _docstrings(tree)
+    in_fstring = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.JoinedStr):
+            in_fstring.update(id(n) for n in ast.walk(node))
+    out: list[Mutant] = []
+
+    def between(a: ast.AST, b: ast.AST, token: str, new: str, kind: str, line: int) -> None:
+        lo, hi = pos(a.end_lineno, a.end_col_offset), pos(b.lineno, b.col_offset)
+        seg = src[lo:hi].decode()
+        i = seg.find(token)
+        if i < 0 or line in skip_lines:
+            return
+        s = lo + len(seg[:i].encode())
+        out.append(Mutant(rel, line, kind, s, s + len(token.encode()), new, f"{token} -> {new}"))
+
+    for node in ast.walk(tree):
+        line = getattr(node, "lineno", 0)
+        if line in skip_lines:
+            continue
+        if isinstance(node, ast.BinOp) and type(node.op) in BINOPS:
+            between(node.left, node.right, *BINOPS[type(node.op)], "binop", line)
+        elif isinstance(node, ast.AugAssign) and type(node.op) in BINOPS:
+            t, n = BINOPS[type(node.op)]
+            between(node.target, node.value, t + "=", n + "=", "binop", line)
+        elif isinstance(node, ast.Compare) and type(node.ops[0]) in COMPARES:
+            between(node.left, node.comparators[0], *COMPARES[type(node.ops[0])], "compare", line)
+        elif isinstance(node, ast.BoolOp):
+            t, n = ("and", "or") if isinstance(node.op, ast.And) else ("or", "and")
+            between(node.values[0], node.values[1], t, n, "boolop", line)
+        elif isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.Not)):
+            s, e = pos(node.lineno, node.col_offset), pos(node.operand.lineno, node.operand.col_offset)
+            text = src[s:e].decode()
+            out.append(Mutant(rel, line, "unary", s, e, "", f"{text.strip()} removed"))
+        elif isinstance(node, ast.Constant) and id(node) not in in_fstring:
+            v = node.value
+            if isinstance(v, bool):
+                new = repr(not v)
+            elif isinstance(v, int):
+                new = repr(v + 1)
+            elif isinstance(v, float):
+                new = repr(1.0 if v == 0 else v * 1.5)
+            else:
+                continue
+            s, e = pos(node.lineno, node.col_offset), pos(node.end_lineno, node.end_col_offset)
+            out.append(Mutant(rel, line, "constant", s, e, new, f"{src[s:e].decode()} -> {new}"))
+        if isinstance(node, DELETABLE) and id(node) not in docs:
+            s, e = pos(node.lineno, node.col_offset), pos(node.end_lineno, node.end_col_offset)
+            first = src[s:e].decode().splitlines()[0]
+            if first.startswith(("from __future__", "__all__")):
+                continue
+            out.append(Mutant(rel, line, "delete", s, e, "pass", f"deleted: {first[:60]}"))
+    return out
+
+
+def apply(src: bytes, m: Mutant) -> bytes:
+    return src[:m.start] + m.new.encode() + src[m.end:]
+
+
+def load_config(path: Path = CONFIG) -> dict:
+    with open(path, "rb") as fh:
+        return tomllib.load(fh)
+
+
+def tests_for(rel: str, config: dict) -> list[str]:
+    """The test files that scripts/mutation.toml maps to source file ``rel`` (first match)."""
+    for entry in config["map"]:
+        if any(fnmatch.fnmatch(rel, pat) for pat in entry["source"]):
+            return list(entry["tests"])
+    raise SystemExit(f"scripts/mutation.toml maps no tests to {rel}")
+
+
+def sources(package: str, config: dict) -> list[str]:
+    skip = config.get("exclude", [])
+    out = []
+    for p in sorted((ROOT / package).rglob("*.py")):
+        rel = p.relative_to(ROOT).as_posix()
+        if not any(fnmatch.fnmatch(rel, pat) for pat in skip):
+            out.append(rel)
+    return out
+
+
+def run_tests(tree: Path, tests: list[str], timeout: float) -> tuple[str, float]:
+    env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
+               HYPOTHESIS_PROFILE="mutation")
+    env.pop("CI", None)
+    t0 = time.monotonic()
+    try:
+        proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+                               "-p", "no:randomly", *tests], cwd=tree, env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=timeout)
+        status = "survived" if proc.returncode == 0 else ("killed" if proc.returncode == 1
+                                                         else f"error {proc.returncode}")
+    except subprocess.TimeoutExpired:
+        status = "timeout"
+    return status, time.monotonic() - t0
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--package", action="append", choices=["pontoon", "symbolic"], required=True)
+    ap.add_argument("--sample", type=int, default=60, help="mutants per package (default 60)")
+    ap.add_argument("--seed", type=int, default=15)
+    ap.add_argument("--out", type=Path, default=Path("mutation-results.jsonl"),
+                    help="JSON lines, one per mutant (appended; done mutants are skipped)")
+    ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    args = ap.parse_args(argv)
+    config = load_config()
+    timeout_factor = float(config.get("timeout_factor", 4.0))
+    plan: list[tuple[str, Mutant]] = []
+    for package in args.package:
+        every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)]
+        every.sort(key=lambda m: (m.path, m.start, m.kind, m.what))
+        sample = random.Random(args.seed).sample(every, min(args.sample, len(every)))
+        print(f"{package}: {len(every)} mutation sites, {len(sample)} sampled (seed {args.seed})")
+        plan += [(package, m) for m in sample]
+    if args.list:
+        for package, m in plan:
+            print(f"{package}  {m.path}:{m.line}  {m.kind}  {m.what}")
+        return 0
+    done = {}
+    if args.out.exists():
+        for line in args.out.read_text().splitlines():
+            rec = json.loads(line)
+            done[rec["key"]] = rec
+    with tempfile.TemporaryDirectory(prefix="pontoon-mutants-") as tmp:
+        tree = Path(tmp) / "tree"
+        shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
+            ".git", "__pycache__", ".hypothesis", ".benchmarks", "*.pyc", "mutation-results*"))
+        baseline: dict[tuple, float] = {}
+        with open(args.out, "a") as log:
+            for i, (package, m) in enumerate(plan, 1):
+                if m.key in done:
+                    continue
+                tests = tuple(tests_for(m.path, config))
+                if tests not in baseline:
+                    status, secs = run_tests(tree, list(tests), timeout=3600)
+                    if status != "survived":
+                        print(f"baseline FAILED ({status}) for {' '.join(tests)}", file=sys.stderr)
+                        return 1
+                    baseline[tests] = secs
+                    print(f"baseline {secs:.0f} s: {' '.join(tests)}")
+                target = tree / m.path
+                original = target.read_bytes()
+                mutated = apply(original, m)
+                try:
+                    compile(mutated, m.path, "exec")
+                except SyntaxError:
+                    status, secs = "invalid", 0.0
+                else:
+                    target.write_bytes(mutated)
+                    try:
+                        status, secs = run_tests(tree, list(tests),
+                                                 timeout=max(60.0, timeout_factor * baseline[tests]))
+                    finally:
+                        target.write_bytes(original)
+                text = mutated.split(b"\n")[m.line - 1].decode(errors="replace").strip()
+                rec = dict(asdict(m), key=m.key, package=package, status=status,
+                           seconds=round(secs, 1), tests=list(tests), mutated_line=text)
+                log.write(json.dumps(rec) + "\n")
+                log.flush()
+                done[m.key] = rec
+                print(f"[{i}/{len(plan)}] {status:8s} {secs:5.0f} s  {m.path}:{m.line} {m.kind}: "
+                      f"{m.what}", flush=True)
+    return summarize([done[m.key] for _, m in plan if m.key in done])
+
+
+def summarize(records: list[dict]) -> int:
+    """Print the score per package (invalid mutants excluded) and every survivor."""
+    for package in sorted({r["package"] for r in records}):
+        rs = [r for r in records if r["package"] == package and r["status"] != "invalid"]
+        killed = sum(r["status"] != "survived" for r in rs)
+        print(f"{package}: {killed} of {len(rs)} mutants killed "
+              f"({100 * killed / max(len(rs), 1):.0f} % before removing equivalent ones)")
+        for r in rs:
+            if r["status"] == "survived":
+                print(f"  survived  {r['path']}:{r['line']}  {r['kind']}: {r['what']}   | "
+                      f"{r['mutated_line']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
