@@ -1,0 +1,112 @@
+"""The "Mat arrays" section of ``pontoon reproduce``: it runs, its tables, figures and counts are
+there, and what it states holds (the thesis's methods lose the symmetries section 3.4.5 names,
+the 4 x 15 mat is the 15-unit chain, the interpolated load steps are the solver's)."""
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+from golden import chapter_5_mat as g5
+from pontoon.reproduction import mat_cases as mc
+
+
+@pytest.fixture(scope="module")
+def section():
+    from pontoon.reproduction.sections import mat_arrays
+
+    return mat_arrays.build()
+
+
+def test_section_is_registered_and_runs(section):
+    from pontoon.reproduction.sections import SECTIONS
+
+    assert "mat_arrays" in SECTIONS
+    assert section.summary["available"] is True
+    assert section.summary["cases"] == 8
+
+
+def test_one_table_and_one_figure_per_experiment_with_every_load(section):
+    tables = {t.name: t for t in section.tables}
+    figures = {f.name: f for f in section.figures}
+    for case, printed in zip(mc.experiment_cases(), g5.CASES):
+        t = tables[f"mat_{case.key}"]
+        assert t.columns[:2] == ["load kg", "locked rotations"] and len(t.columns) == 2 + 15
+        assert [r[0] for r in t.rows] == list(case.loads_kg)
+        assert t.rows[0][0] == float(printed.load_min) and t.rows[-1][0] == float(printed.load_max)
+        assert printed.figures[0] in t.caption and printed.figures[1] in t.caption
+        assert f"mat_{case.key}" in figures
+        if case.connection == "hinged":
+            assert all(r[1] == 0 for r in t.rows)
+        else:   # the hinged-rigid mat locks rotations as the load grows
+            assert t.rows[-1][1] > 0 and section.summary[f"{case.key}_events"] > 0
+    assert {"mat_methods_heave", "mat_4x15_vs_chain"} <= set(figures)
+    assert len(section.figures) == 10 and len(section.tables) == 10
+
+
+def test_figures_are_readable_pngs(section):
+    from PIL import Image
+
+    for f in section.figures:
+        with Image.open(io.BytesIO(f.png)) as im:
+            assert im.format == "PNG" and im.size[0] > 600 and im.size[1] > 200
+
+
+def test_the_loaded_pontoon_moves_most_and_the_clean_answer_keeps_the_load_s_mirrors(section):
+    assert section.summary["loaded_pontoon_moves_most"] == 8
+    assert section.summary["clean_mirror_residual"] < 1e-10
+
+
+def test_methods_table_names_the_symmetry_each_loses(section):
+    rows = {(r[0], r[2]): r for r in next(t for t in section.tables if t.name == "mat_methods").rows}
+    along, across = 3, 4
+    assert rows[8, "clean"][along] < 1e-10 and rows[8, "clean"][across] < 1e-10
+    assert rows[8, "a"][along] > 1e-3 and rows[8, "a"][across] < 1e-10
+    assert rows[8, "b"][across] > 1e-3 and rows[8, "b"][along] < 1e-10
+    assert rows[8, "c"][along] > 1e-3 and rows[8, "c"][across] > 1e-3
+    for p in (6, 7):
+        assert rows[p, "a"][across] < 1e-10 < 1e-3 < rows[p, "b"][across]
+    assert rows[3, "b"][along] < 1e-10 < 1e-3 < rows[3, "a"][along]
+    for p in (8, 6, 7, 3):
+        assert rows[p, "clean"][6] == 0.0
+        for m in "abc":
+            assert rows[p, m][6] > 1.0      # every method is off by more than 1 mm
+    assert section.summary["method_b_max_relative_error"] > 1.0
+
+
+def test_4x15_mat_is_the_15_unit_chain(section):
+    t = next(t for t in section.tables if t.name == "mat_4x15_vs_chain")
+    assert [r[0] for r in t.rows] == list(range(1, 16))
+    assert section.summary["mat_4x15_max_abs_diff_m"] < 1e-9
+    for unit, chain_events, mat_events, *_ in t.rows:
+        assert chain_events > 0 and mat_events == 4 * chain_events
+
+
+def test_interpolated_loads_are_the_solver_s_own_answers():
+    """The section solves one load path to the largest load and interpolates between events;
+    a path solved to each intermediate load gives the same state."""
+    from pontoon.reproduction.sections.mat_arrays import response
+    from pontoon.solver import solve
+
+    top, loads = 30.0, (1.0, 7.0, 13.0, 22.0, 30.0)
+    result = solve(mc.experiment_mat("hinged-rigid", 8, top))
+    got = response(result, loads, top)
+    for kg, ((z, t, p), locked) in zip(loads, got):
+        final = solve(mc.experiment_mat("hinged-rigid", 8, kg)).final
+        scale = np.max(np.abs(final.heave))
+        assert np.max(np.abs(z.ravel() - final.heave)) < 1e-10 * scale
+        assert np.max(np.abs(t.ravel() - final.pitch)) < 1e-9 * np.max(np.abs(final.pitch))
+        assert np.max(np.abs(p.ravel() - final.roll)) < 1e-9 * max(np.max(np.abs(final.roll)), 1e-12)
+        assert locked == int(np.count_nonzero(final.states))
+
+
+def test_case_data_refuses_what_is_not_on_the_mat():
+    with pytest.raises(ValueError, match="pontoons 1..15"):
+        mc.position(16)
+    with pytest.raises(ValueError, match="units 1..15"):
+        mc.chain_15(0)
+    with pytest.raises(ValueError, match="0 < lo <= hi"):
+        mc.load_steps(3, 2)
+    assert mc.load_steps(1, 30) == (1.0,) + tuple(float(v) for v in range(2, 31, 2))
+    assert [mc.position(p) for p in (6, 7, 8, 3)] == [(1, 0), (1, 1), (1, 2), (0, 2)]
