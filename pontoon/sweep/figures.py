@@ -109,14 +109,15 @@ def mirror_differences(shapes: list[np.ndarray]) -> list[np.ndarray]:
 def mirror_figure(x, shapes, title: str, unit: str = "m", scale: float = 1000.0,
                   scale_unit: str = "mm") -> bytes:
     """The mirror asymmetry of shapes under loads at mirror-image positions 1..n: one curve per
-    pair k < n+1-k (the other half is its negative mirrored), in ``scale_unit``."""
+    pair k <= n+1-k (the other half is its negative mirrored), in ``scale_unit``."""
     n = len(shapes)
     diffs = mirror_differences(shapes)
-    pairs = [k for k in range(n) if k < n - 1 - k]
+    pairs = [k for k in range(n) if k <= n - 1 - k]
     fig, (a,) = _figure(10, 4.8)
     for k, st in zip(pairs, styles(len(pairs))):
-        a.plot(x, diffs[k] * scale, label=f"unit {k + 1} - mirror of unit {n - k}", markersize=5,
-               **st)
+        label = (f"unit {k + 1} - mirror of unit {n - k}" if k < n - 1 - k else
+                 f"unit {k + 1} - its own mirror image")
+        a.plot(x, diffs[k] * scale, label=label, markersize=5, **st)
     a.axhline(0, color="0.3", lw=0.8)
     a.set_xlabel(f"position along the structure ({unit})")
     a.set_ylabel(f"difference ({scale_unit})")

@@ -153,7 +153,9 @@ def _indices(name: str, value, count: int, what: str, low: int = 1) -> tuple[int
                               "or a table {from = ..., to = ...}")
     out = []
     for i, v in enumerate(value):
-        k = _whole(f"{name}[{i + 1}]", v, 1)
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise ValidationError(f"{name}[{i + 1}]", v, f"must be a whole {what} number")
+        k = v
         if not low <= k <= count:
             raise ValidationError(f"{name}[{i + 1}]", v, f"{what} {k} is off the structure "
                                   f"({what}s {low}..{count})")

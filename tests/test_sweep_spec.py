@@ -1,0 +1,158 @@
+"""`pontoon sweep` specs: a bad spec is refused with one line (field, value, rule) and exit 2
+before any case runs (the --out folder is not even created); the cases a spec stands for
+(grid enumeration, seeded lock-angle draws within their tolerance)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pontoon.cli import main
+from pontoon.sweep import cases, load_spec
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLE1 = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
+HALF = ROOT / "golden" / "reference" / "cases" / "appendix_h_beams_derived.toml"
+MIXED = ROOT / "golden" / "reference" / "cases" / "mixed_rigid_modules.toml"
+
+GOOD = f"""[base]
+case = "{TABLE1}"
+[load]
+kind = "centre_force"
+positions = [1, 5, 9]
+magnitudes = [147.15]
+[locks]
+distribution = "normal"
+tolerance = 0.001
+samples = 4
+"""
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    p = tmp_path / "spec.toml"
+    p.write_text(text)
+    return p
+
+
+def refused(tmp_path, capsys, text: str) -> str:
+    out = tmp_path / "out"
+    assert main(["sweep", str(write(tmp_path, text)), "--out", str(out), "--in-process"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("pontoon sweep: error: "), err
+    assert "Traceback" not in err
+    assert not out.exists(), "a refused spec must not create its output folder"
+    return err
+
+
+BAD = [
+    (GOOD.replace('"normal"', '"lognormal"'), "locks.distribution = 'lognormal': must be one of"),
+    (GOOD.replace("[1, 5, 9]", "[1, 5, 10]"), "load.positions[3] = 10: module 10 is off the structure"),
+    (GOOD.replace("[1, 5, 9]", "[0, 5]"), "load.positions[1] = 0: module 0 is off"),
+    (GOOD.replace('kind = "centre_force"', 'kind = "joint_force"').replace("[1, 5, 9]", "[11]"),
+     "joint 11 is off the structure (joints 1..10)"),
+    (GOOD.replace("tolerance = 0.001", "tolerance = -0.001"), "locks.tolerance = -0.001: must not be negative"),
+    (GOOD.replace("tolerance = 0.001", "tolerance = 0.005"), "lock angle must stay positive"),
+    (GOOD.replace('"normal"', '"uniform"').replace("tolerance = 0.001", "tolerance = 0.012"),
+     "could draw a lock_positive angle of"),
+    (GOOD.replace("samples = 4", "samples = 0"), "locks.samples = 0: must be a whole number >= 1"),
+    (GOOD.replace("samples = 4", "sample = 4"), "locks.sample = 4: is not a known key"),
+    (GOOD.replace('kind = "centre_force"', 'kind = "tank"'), "load.kind = 'tank': must be one of"),
+    (GOOD.replace("magnitudes = [147.15]", "magnitudes = []"), "load.magnitudes = []: must be a non-empty list"),
+    (GOOD.replace("magnitudes = [147.15]", 'magnitudes = ["heavy"]'), "load.magnitudes[1] = 'heavy': must be a real number"),
+    (GOOD + "[sweep]\nmode = \"random\"\n", "sweep.cases = None: is required"),
+    (GOOD + "[sweep]\nmode = \"sobol\"\n", "sweep.mode = 'sobol': must be one of"),
+    (GOOD + "[sweep]\ncases = 10\n", "sweep.cases = 10: applies only to mode = \"random\""),
+    (GOOD.replace("samples = 4", "joints = [1]"), "locks.joints[1] = 1: joint 1 is off"),
+    (GOOD.replace(str(TABLE1), str(HALF)), "is a symmetric half"),
+    (GOOD.replace(str(TABLE1), str(TABLE1) + ".missing"), "does not exist"),
+    (GOOD.replace("[base]", "[bas]"), "base = None: a [base] table"),
+    (GOOD.replace("magnitudes = [147.15]", "magnitude_range = [0, 100]"),
+     "load.magnitude_range = [0, 100]: applies only to sweep.mode = \"random\""),
+    ("[base\n", "is not valid TOML"),
+]
+
+
+@pytest.mark.parametrize("text, message", BAD, ids=[m[:40] for _, m in BAD])
+def test_bad_spec_is_refused_before_any_case_runs(tmp_path, capsys, text, message):
+    assert message in refused(tmp_path, capsys, text)
+
+
+def test_a_joint_that_is_not_hinged_rigid_cannot_have_a_lock_tolerance(tmp_path, capsys):
+    text = GOOD.replace(str(TABLE1), str(MIXED)).replace("samples = 4", "samples = 4\njoints = \"all\"")
+    spec_joints = load_spec(write(tmp_path, text)).locks.joints
+    other = next(j for j in range(2, 10) if j not in spec_joints)
+    err = refused(tmp_path, capsys, text.replace('joints = "all"', f"joints = [{other}]"))
+    assert f"locks.joints[1] = {other}: is not a hinged-rigid joint" in err
+
+
+def test_a_folder_that_is_not_a_sweeps_is_refused_and_left_alone(tmp_path, capsys):
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("keep me")
+    assert main(["sweep", str(write(tmp_path, GOOD)), "--out", str(out), "--in-process"]) == 2
+    assert "is a non-empty folder that is not a sweep's" in capsys.readouterr().err
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+    assert (out / "notes.txt").read_text() == "keep me"
+
+
+def test_grid_enumerates_positions_magnitudes_and_lock_samples(tmp_path):
+    spec = load_spec(write(tmp_path, GOOD.replace("[147.15]", "[100.0, 200.0]")))
+    assert spec.total == 3 * 2 * 4
+    got = [(c.position, c.magnitude, c.sample) for c in (cases.case(spec, i) for i in range(24))]
+    want = [(p, m, s) for p in (1, 5, 9) for m in (100.0, 200.0) for s in range(4)]
+    assert got == want
+    # every load case meets the same lock samples
+    a, b = cases.case(spec, 1), cases.case(spec, 1 + 4 * 3)
+    assert np.array_equal(a.lock_positive, b.lock_positive, equal_nan=True)
+
+
+def test_lock_draws_are_seeded_and_stay_within_their_truncation(tmp_path):
+    text = GOOD.replace("samples = 4", "samples = 1") + "[sweep]\nseed = 7\n"
+    text = text.replace("[locks]", "[locks]\ntruncate = 2").replace("samples = 1", "")
+    spec = load_spec(write(tmp_path, text.replace("[sweep]\nseed = 7", "[sweep]\nmode = \"random\"\ncases = 400\nseed = 7")))
+    nominal = 0.011765
+    draws = np.array([cases.case(spec, i).lock_positive[1:-1] for i in range(400)])
+    e = draws - nominal
+    assert np.abs(e).max() <= 2 * 0.001 + 1e-15
+    # a normal of sd 0.001 truncated at 2 sd has sd 0.000880 (mean 0); 3200 draws: +-3% at 3 sigma
+    assert abs(e.std() / 0.000880 - 1) < 0.05
+    assert abs(e.mean()) < 4 * 0.000880 / np.sqrt(e.size)
+    again = load_spec(write(tmp_path, text.replace("[sweep]\nseed = 7", "[sweep]\nmode = \"random\"\ncases = 400\nseed = 7")))
+    assert np.array_equal(cases.case(again, 17).lock_negative, cases.case(spec, 17).lock_negative,
+                          equal_nan=True)
+
+
+def test_uniform_relative_tolerance_spans_its_interval(tmp_path):
+    text = GOOD.replace('"normal"', '"uniform"').replace("tolerance = 0.001",
+                                                         "tolerance = 0.1\nrelative = true")
+    text = text.replace("samples = 4", "samples = 300\nsides = \"same\"")
+    spec = load_spec(write(tmp_path, text))
+    draws = np.array([cases.case(spec, s).lock_positive[1:-1] for s in range(300)])
+    neg = np.array([cases.case(spec, s).lock_negative[1:-1] for s in range(300)])
+    assert np.array_equal(draws, neg)          # sides = "same": one draw for both stops
+    r = draws / 0.011765 - 1
+    assert r.min() >= -0.1 and r.max() <= 0.1
+    assert r.min() < -0.09 and r.max() > 0.09  # 2400 uniform draws reach both ends
+
+
+EXAMPLES = ROOT / "docs" / "sweep-examples"
+
+
+def test_example_specs_load_with_their_documented_sizes():
+    ml = load_spec(EXAMPLES / "moving_load_15_units.toml")
+    assert (ml.total, ml.formulation, ml.coefficients, ml.base.n) == (15, "beams", "derived", 15)
+    tol = load_spec(EXAMPLES / "table1_tolerance.toml")
+    assert (tol.total, tol.mode, tol.base.n, tol.locks.joints) == (1000, "random", 9,
+                                                                   tuple(range(2, 10)))
+
+
+def test_example_15_unit_case_is_the_reproduce_sections_structure():
+    from pontoon.reproduction.sections.moving_load import clean_sweep_spec
+
+    ours, example = clean_sweep_spec(), load_spec(EXAMPLES / "moving_load_15_units.toml")
+    for k in (0, 7, 14):
+        a = cases.structure(ours, cases.case(ours, k))
+        b = cases.structure(example, cases.case(example, k))
+        assert a.modules == b.modules and a.connections == b.connections and a.water == b.water
+        assert np.array_equal(a.loads.uniform, b.loads.uniform)
