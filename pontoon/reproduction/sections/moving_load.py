@@ -142,13 +142,14 @@ def build() -> Section:
             "The legacy PONTOON port's deflected shape with the load on unit k minus the mirror "
             "image of its shape with the load on unit 16-k, in mm (zero for a mirror-symmetric "
             f"program; the clean solver's sweep gives at most {clean_mirror:.1e} m)"))
-        end_ratio = [rows[0][2] / max(r[2] for r in rows[1:-1]),
-                     rows[-1][2] / max(r[2] for r in rows[1:-1])]
-        s.text.append(f"With the load on an end unit the end sinks {rows[0][2]:.4f} m (unit 1) and "
-                      f"{rows[-1][2]:.4f} m (unit 15), {min(end_ratio):.2f} to "
-                      f"{max(end_ratio):.2f} times the largest deflection under any interior unit "
-                      f"({max(r[2] for r in rows[1:-1]):.4f} m); the clean solver's sweep gives "
-                      f"{rows[0][5]:.4f} m for both ends.")
+        interior = [r[2] for r in rows[1:-1]]
+        ends = (rows[0][2], rows[-1][2])
+        end_ratio = [min(ends) / max(interior), max(ends) / min(interior)]
+        s.text.append(f"With the load on an end unit the end sinks {ends[0]:.4f} m (unit 1) and "
+                      f"{ends[1]:.4f} m (unit 15): {end_ratio[0]:.2f} to {end_ratio[1]:.2f} times "
+                      f"the largest deflection under an interior unit ({min(interior):.4f} to "
+                      f"{max(interior):.4f} m, units 2-14). The clean solver's sweep gives "
+                      f"{rows[0][5]:.4f} m at both ends.")
         s.text.append(f"The original is not mirror-symmetric: the load on unit u and on unit "
                       f"{UNITS + 1}-u give deflected shapes that differ by up to {mirror:.4f} m "
                       "(mirrored; the difference plot shows each pair). The cause "
