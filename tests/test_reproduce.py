@@ -41,6 +41,9 @@ def test_summary_counts_of_the_other_sections(report):
     # solver with derived coefficients is, to round-off of the largest deflection (~1 m)
     assert summary["moving_load"]["mirror_residual_m"] > 1e-3
     assert summary["clean_solver"]["moving_load_mirror_residual_m"] < 1e-9
+    # the same 15 positions run by pontoon sweep (pontoon.sweep) agree with that
+    assert summary["moving_load"]["sweep_cases"] == 15
+    assert summary["moving_load"]["sweep_mirror_residual_m"] < 1e-9
     assert summary["clean_solver"]["chapter3_unlocks"] >= 1
 
 

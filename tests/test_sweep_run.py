@@ -88,6 +88,16 @@ def test_each_row_is_the_solver_answer_for_its_case(reference):
         assert ref[i]["position"] == c.position and ref[i]["magnitude"] == c.magnitude
 
 
+def test_extremes_over_the_load_path_include_its_start_and_end(reference):
+    """The path starts unloaded (w = 0) and ends at the final state: min <= 0, final <= max."""
+    _, ref = reference
+    for r in ref:
+        lo, hi, w = (np.array(r[k]) for k in ("displacement_min", "displacement_max", "displacement"))
+        assert (lo <= 0).all() and (hi >= 0).all(), r["case"]
+        assert (lo <= w).all() and (w <= hi).all(), r["case"]
+        assert r["max_displacement"] == hi.max()
+
+
 def test_moving_load_is_where_the_row_says(reference):
     """Under a downward load on module p the largest displacement is at one of module p's
     joints or beyond it toward the nearer free end (section 4.1.10.2: the loaded end sinks)."""
