@@ -12,9 +12,12 @@ from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_modes
 from pontoon.path.loadpath import Path, load_path
 from pontoon.model import Structure
-from pontoon.model.results import Result, State
+from pontoon.model.results import MatResult, MatState, Result, State
+from pontoon.formulations.mat_statics import connector_forces
+from pontoon.formulations.rigid_mat import RigidMat
 from pontoon.formulations.rigid import RigidModules
 from pontoon.model.states import FREE
+from pontoon.model.mat import Mat
 
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
@@ -37,9 +40,13 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
           rules: str = "physical") -> Result:
     """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
+    A pontoon.model.mat.Mat gives a pontoon.model.results.MatResult (rigid modules only).
+
     ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
     (pontoon.path.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
     with the program, not for design."""
+    if isinstance(structure, Mat):
+        return solve_mat(structure, formulation, keep_steps, max_events, rules)
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
@@ -89,3 +96,36 @@ def state_of(model, step) -> State:
     sol = model.unpack(step.vector, step.mu, step.phi)
     return State(step.load_factor, step.states, sol.y, sol.slope, step.phi, step.mu,
                  sol.forces[:, [0, 2]], sol.forces[:, [1, 3]], model.half)
+
+
+def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = True,
+              max_events: int | None = None, rules: str = "physical") -> MatResult:
+    """The load path of a mat of rigid modules (pontoon.formulations.rigid_mat); at every
+    reported state the connector moments are the minimum-norm choice with the displacements
+    (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate."""
+    if formulation != "rigid-modules":
+        raise ValidationError("formulation", formulation,
+                              "a mat is solved with 'rigid-modules' (the beam formulation is for chains)")
+    if rules != "physical":
+        raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
+    model = RigidMat(mat)
+    path = load_path(model, keep_steps=keep_steps, max_events=max_events)
+    steps = [mat_state(model, s) for s in path.steps]
+    e = mat.edges
+    notes = list(mat.notes)
+    if steps[-1].indeterminate:
+        notes.append(f"{int((~steps[-1].determined).sum())} connector moments are statically "
+                     "indeterminate (locked loops): the minimum-norm choice is reported; "
+                     "resultants across cuts are unique")
+    return MatResult(formulation, path.events, steps, path.solves, mat.row, mat.column,
+                     e.a, e.b, e.direction, notes)
+
+
+def mat_state(model: RigidMat, step) -> MatState:
+    """The MatState of one load-path step, its moments the minimum-norm choice."""
+    sol = model.unpack(step.vector, step.mu)
+    u = step.vector[:3 * model.n]
+    mode, comp = model.slots.modes(step.states)
+    moment, shear, determined, _ = connector_forces(model, u, mode, comp, step.load_factor)
+    return MatState(step.load_factor, step.states, sol.heave, sol.pitch, sol.roll, sol.rotation,
+                    moment, shear, determined)

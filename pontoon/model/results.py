@@ -67,3 +67,48 @@ class Result:
     @property
     def final(self) -> State:
         return self.steps[-1]
+
+
+@dataclass
+class MatState:
+    """A mat at one load factor: ``states`` (JointState per slot: bending of connector e at 2e,
+    twist at 2e+1), module ``heave``, ``pitch``, ``roll`` (n), per slot the relative
+    ``rotation`` and ``moment``, per connector the ``shear`` (the downward force that module a's
+    side passes to b).  ``determined``: per slot, whether its moment is fixed by statics (False
+    where locked loops leave it indeterminate: then ``moment`` is the minimum-norm choice)."""
+
+    load_factor: float
+    states: np.ndarray
+    heave: np.ndarray
+    pitch: np.ndarray
+    roll: np.ndarray
+    rotation: np.ndarray
+    moment: np.ndarray
+    shear: np.ndarray
+    determined: np.ndarray | None = None
+
+    @property
+    def indeterminate(self) -> bool:
+        return self.determined is not None and not bool(np.all(self.determined))
+
+
+@dataclass
+class MatResult:
+    """A mat solve: ``events`` (Event.joint is the slot), ``steps`` (MatState after each event,
+    the last at load factor 1), ``solves``, the layout (module ``row``, ``column``; connector
+    ``a``, ``b``, ``direction`` 0 row / 1 column) and ``notes``."""
+
+    formulation: str
+    events: list[Event]
+    steps: list[MatState]
+    solves: int
+    row: np.ndarray
+    column: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    direction: np.ndarray
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def final(self) -> MatState:
+        return self.steps[-1]

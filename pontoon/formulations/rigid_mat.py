@@ -1,0 +1,170 @@
+"""Rigid modules on any layout (thesis chapter 3, section 3.4 done right): mats and chains.
+
+Unknowns: per module m the heave z, pitch theta = dz/dx and roll phi = dz/dy (index 3m+k), with
+the diagonal stiffness K = diag(A, B, C) of eqs 3.40-3.46 and the loads (F, M_1, M_2) at the
+centres.  Every connector e between a and b holds its two edge points together (eqs 3.47,
+3.48 with the signs of this model): along a row (a left of b)
+
+    (z_a + alpha_a theta_a) - (z_b - alpha_b theta_b) = 0,    alpha = (L + L1)/2,
+
+across the rows (a in front of b) the same with phi and alpha = (b + L1)/2.  Its two rotation
+slots are the relative rotations (docs/method.md):
+
+    bending 2e:  theta_a - theta_b  (row)   or  phi_a - phi_b    (column),
+    twist 2e+1:  phi_a - phi_b      (row)   or  theta_a - theta_b (column),
+
+positive when the mat sags across the edge (bending) as for a chain joint.  A slot is FREE
+(moment 0), a SPRING (moment k * rotation) or LOCKED (rotation held; its moment is the
+multiplier).  The equilibrium K u + G^T lam = f with the active rows G u - D lam = 0 is solved
+by its Schur complement (pontoon.formulations.schur): no nonsingular KKT matrix is needed, and
+where locked loops make the moments indeterminate the minimum-norm multipliers are returned.
+
+Rotation rows are scaled by the mean arm ``scale`` so that all rows are lengths; the minimum
+norm is that of (shear forces, moments / scale).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from pontoon.formulations.schur import SchurSolve, min_norm_multipliers
+from pontoon.model.mat import BENDING, ROW, TWIST, Mat
+from pontoon.model.states import FREE, LOCKED, SPRING, Increment, Slots
+from pontoon.model.structure import Kind
+
+
+@dataclass
+class MatSolution:
+    """One linear response: module ``heave``, ``pitch``, ``roll`` (n); per slot (2E: bending of
+    connector e at 2e, twist at 2e+1) the relative ``rotation`` and ``moment``; per connector
+    the ``shear`` (the downward force that module a's side passes to module b)."""
+
+    heave: np.ndarray
+    pitch: np.ndarray
+    roll: np.ndarray
+    rotation: np.ndarray
+    moment: np.ndarray
+    shear: np.ndarray
+
+
+def mat_slots(mat: Mat) -> Slots:
+    """Two slots per connector (bending, twist), each governed by the connector's kind."""
+    e = mat.edges
+    kind = np.repeat(e.kind, 2)
+    stiff = e.stiffness.ravel()
+    mode = np.full(2 * e.size, FREE)
+    compliance = np.zeros(2 * e.size)
+    mode[kind == Kind.RIGID] = LOCKED
+    spring = (kind == Kind.ELASTIC) & (stiff > 0)
+    mode[spring] = SPRING
+    compliance[spring] = 1.0 / stiff[spring]
+    hr = kind == Kind.HINGED_RIGID
+    up = np.where(hr, e.lock_positive.ravel(), np.inf)
+    lo = np.where(hr, e.lock_negative.ravel(), np.inf)
+    return Slots(mode, compliance, hr, up, lo)
+
+
+class RigidMat:
+    """The chapter 3 model of ``mat``, assembled once; ``solve`` for any slot modes."""
+
+    def __init__(self, mat: Mat):
+        self.mat = self.structure = mat
+        self.n, self.E = mat.n, mat.edges.size
+        self.slots = mat_slots(mat)
+        A, B, C = mat.hydrostatics()
+        self.kdiag = np.stack([A, B, C], 1).ravel()
+        F, M1, M2 = mat.loads.generalized(mat.length, mat.breadth)
+        self.f = np.stack([F, M1, M2], 1).ravel()
+        self.arms = mat.arms()
+        self.scale = float(self.arms.mean()) if self.E else 1.0
+        self.heave_rows, self.slot_rows = self._rows()
+
+    def _rows(self) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """G for the heave constraints (E x 3n) and the slot rotations (2E x 3n, unscaled)."""
+        e, E, n3 = self.mat.edges, self.E, 3 * self.n
+        along = np.where(e.direction == ROW, 1, 2)      # theta for a row, phi across
+        across = 3 - along
+        r = np.arange(E)
+        aa, ab = self.arms[:, 0], self.arms[:, 1]
+        heave = sp.coo_matrix((np.concatenate([np.ones(E), aa, -np.ones(E), ab]),
+                               (np.tile(r, 4), np.concatenate([3 * e.a, 3 * e.a + along,
+                                                               3 * e.b, 3 * e.b + along]))),
+                              shape=(E, n3)).tocsr()
+        rows = np.concatenate([2 * r + BENDING] * 2 + [2 * r + TWIST] * 2)
+        cols = np.concatenate([3 * e.a + along, 3 * e.b + along, 3 * e.a + across, 3 * e.b + across])
+        vals = np.concatenate([np.ones(E), -np.ones(E), np.ones(E), -np.ones(E)])
+        slots = sp.coo_matrix((vals, (rows, cols)), shape=(2 * E, n3)).tocsr()
+        return heave, slots
+
+    def constraints(self, mode: np.ndarray, compliance: np.ndarray):
+        """(G, D, active slots) of the active rows: every heave row, then the slots not FREE
+        (scaled by ``scale``); D = compliance * scale^2 for SPRING slots, 0 otherwise."""
+        mode = np.asarray(mode)
+        active = np.flatnonzero(mode != FREE)
+        sc = self.scale
+        G = sp.vstack([self.heave_rows, self.slot_rows[active] * sc], format="csr")
+        d = np.zeros(self.E + len(active))
+        d[self.E:] = np.where(mode[active] == SPRING, np.asarray(compliance)[active] * sc * sc, 0.0)
+        return G, d, active
+
+    def factor(self, mode: np.ndarray, compliance: np.ndarray):
+        G, d, active = self.constraints(mode, compliance)
+        return G, active, SchurSolve.factor(G, 1.0 / self.kdiag, d)
+
+    def solve(self, mode: np.ndarray, compliance: np.ndarray, load_factor: float = 1.0) -> MatSolution:
+        """The response to ``load_factor`` times the loads with the slots in ``mode``
+        (locked slots held at zero rotation)."""
+        G, active, schur = self.factor(mode, compliance)
+        f = self.f * load_factor
+        kinv = 1.0 / self.kdiag
+        lam = schur.solve(G @ (kinv * f))
+        u = kinv * (f - G.T @ lam)
+        if schur.nullity:            # dependent rows: the minimum-norm multipliers for this u
+            moment, shear, _ = self.forces(u, mode, compliance, load_factor)
+            lam = np.concatenate([shear, moment[active] / self.scale])
+        return self.fields(u, lam, active)
+
+    def forces(self, u: np.ndarray, mode: np.ndarray, compliance: np.ndarray,
+               load_factor: float = 1.0, probes: int = 0):
+        """(moment per slot, shear per connector, null-space probes) in equilibrium with the
+        displacements ``u``: springs carry k * rotation, the heave and locked rows the
+        minimum-norm multipliers with G^T lam = f - K u - (spring moments)
+        (pontoon.formulations.schur.min_norm_multipliers); ``probes`` rows of null-space
+        vectors over (shears, locked slots in order)."""
+        mode = np.asarray(mode)
+        moment = np.zeros(2 * self.E)
+        spring = mode == SPRING
+        moment[spring] = (self.slot_rows @ u)[spring] / np.asarray(compliance)[spring]
+        r = self.f * load_factor - self.kdiag * u - self.slot_rows.T @ moment
+        G, d, active = self.constraints(np.where(spring, FREE, mode), compliance)
+        kinv = 1.0 / self.kdiag
+        schur = SchurSolve.factor(G, kinv, d)
+        if schur.nullity:
+            lam, null = min_norm_multipliers(G, r, probes)
+        else:                           # independent rows: the one solution
+            lam, null = schur.solve(G @ (kinv * r)), np.zeros((0, G.shape[0]))
+        moment[active] = lam[self.E:] * self.scale
+        return moment, lam[:self.E].copy(), null
+
+    def fields(self, u: np.ndarray, lam: np.ndarray, active: np.ndarray) -> MatSolution:
+        """Module motions, slot rotations and moments, connector shears from ``u`` and ``lam``."""
+        moment = np.zeros(2 * self.E)
+        moment[active] = lam[self.E:] * self.scale
+        rotation = self.slot_rows @ u
+        return MatSolution(u[0::3], u[1::3], u[2::3], rotation, moment, lam[:self.E].copy())
+
+    # -- the load-path interface (pontoon.path.loadpath.Formulation) ----------------------------
+    def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment:
+        """The response to the whole load with locked slots held: phi, mu per slot; the vector
+        is (u, shear)."""
+        s = self.solve(mode, compliance)
+        u = np.stack([s.heave, s.pitch, s.roll], 1).ravel()
+        return Increment(s.rotation, s.moment, np.concatenate([u, s.shear]))
+
+    def unpack(self, vector: np.ndarray, mu: np.ndarray) -> MatSolution:
+        """The accumulated solution from an accumulated ``vector`` (u, shear) and ``mu``."""
+        u = vector[:3 * self.n]
+        return MatSolution(u[0::3], u[1::3], u[2::3], self.slot_rows @ u, np.asarray(mu).copy(),
+                           vector[3 * self.n:].copy())
