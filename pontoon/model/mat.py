@@ -226,6 +226,7 @@ class Mat:
                 raise ValidationError(name, v, "must be a whole number >= 1")
         if not isinstance(module, Module):
             raise ValidationError("mat.module", module, "must be a Module")
+        module.hydrostatics(water or Water())        # its mass floats it at its draft
         rc = MatConnection.of(row_connection or MatConnection(), "mat.row_connection")
         cc = MatConnection.of(column_connection or MatConnection(), "mat.column_connection")
         n = rows * columns
