@@ -358,3 +358,32 @@ def test_bad_arguments_are_refused_with_the_rule():
         mm.pontoon_position(0, 5)
     assert [mm.pontoon_position(k, 5) for k in (3, 6, 7, 8)] == [(3, 1), (1, 2), (2, 2), (3, 2)]
     assert mm.pontoon_number(3, 2, 5) == 8
+
+
+# ------------------------------------------------------------------ against the clean solver
+
+
+@pytest.mark.parametrize("n,m,number", [(5, 3, 8), (5, 3, 6), (5, 3, 3), (4, 2, 2), (3, 4, 5)])
+def test_reference_is_pontoon_s_mat_solver_and_every_method_differs_from_it(n, m, number):
+    """The correct answer: pontoon.solver.solve on the hinged Mat (the mat engineer's sparse
+    saddle-point solve) equals this file's dense Lagrange solve; methods a, b, c do not."""
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.structure import Kind, Module, Water
+    from pontoon.solver import solve
+
+    pt = TABLE4
+    i, j = mm.pontoon_position(number, n)
+    f = np.zeros((m, n))
+    f[j - 1, i - 1] = 12.0
+    hinge = MatConnection(Kind.HINGED)
+    mat = Mat.grid(m, n, Module(pt.L, pt.b, pt.D, pt.d), hinge, hinge,
+                   loads=MatLoads(m * n, force=f.ravel() * pt.g), water=Water(pt.rho, pt.g), gap=pt.L1)
+    final = solve(mat).final
+    clean = [v.reshape(m, n) for v in (final.heave, final.pitch, final.roll)]
+    ref = reference(pt, n, m, f)
+    scale = float(np.max(np.abs(ref[0])))
+    assert max(float(np.max(np.abs(c - r))) for c, r in zip(clean, ref)) < 1e-10 * scale
+    for method in mm.METHODS:
+        s = mm.solve(method, pt, n, m, f)
+        assert float(np.max(np.abs(s.z - clean[0]))) > 1e-3 * scale
