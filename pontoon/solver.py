@@ -34,12 +34,13 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
           keep_steps: bool = True, max_events: int | None = None,
-          rules: str = "physical") -> Result:
+          rules: str = "physical", progress=None) -> Result:
     """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
     ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
     (pontoon.path.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
-    with the program, not for design."""
+    with the program, not for design.  ``progress(events, load_factor)``, if given, is called
+    as the load path advances (pontoon.path.loadpath.Progress)."""
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
@@ -53,7 +54,7 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events)
+    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     return to_result(model, path, formulation, coefficients)
 
 

@@ -34,13 +34,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import LinAlgError, solve_banded
 
 from pontoon.formulations.elements import DERIVED, X, Coefficients, Ends, element_load, element_stiffness, shape_polys
 from pontoon.errors import SingularSystemError, ValidationError
 from pontoon.model import Structure
 from pontoon.model.chain import chain_slots
 from pontoon.formulations.printed import PrintedHistory
+from pontoon.formulations.system import BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms, Terms
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment
 
 BW = 7
@@ -111,6 +111,9 @@ class BeamModules:
         #: PONTOON's rule (lines 111-112): a joint moment acts only where the end is built in
         self.moments_at_locked_only = False
         self.history = PrintedHistory(self.EI, self.K, self.L, self.q) if self.printed else None
+        self._version = 0          # printed history commits (the terms depend on them)
+        self._tables = self._terms = None
+        self.cs = None
 
     def element_ends(self, mode: np.ndarray) -> np.ndarray:
         fixed = mode != FREE
@@ -147,101 +150,200 @@ class BeamModules:
             rr[sel] = self.coef.slope(Ends(int(code)), 1.0) * D[sel]
         return rl, rr
 
-    def solve(self, mode: np.ndarray, compliance: np.ndarray, target: np.ndarray,
-              load_factor: float = 1.0) -> BeamSolution:
-        n = self.n
+    def forced(self, mode: np.ndarray) -> np.ndarray:
+        """``mode`` with the free ends FREE (joint n stays as given in a symmetric half: the axis)."""
         mode = np.asarray(mode).copy()
         mode[0] = FREE
         if not self.half:
-            mode[n] = FREE
-        ends = self.element_ends(mode)
-        printed_ends = ends.copy()
-        if self.sym:   # the centre module, both ends in the state of joint n-1 (symmetry)
-            ends[-1] = Ends.PINNED_PINNED if mode[n - 1] == FREE else Ends.FIXED_FIXED
-        k, p = self.element_arrays(ends)
-        jm = self.Mj * load_factor
-        rl, rr = self.end_slope_rows(ends)
-        # joint moments: half to each element end at the joint (all of it at an end joint)
-        p = p * load_factor
-        ml, mr = rl, rr        # the rows that take joint moments (rl, rr stay the slope rows)
-        if self.moments_at_locked_only:
-            ml = rl * (ends >= 2)[:, None]
-            mr = rr * (ends % 2 == 1)[:, None]
-        p += (jm[:-1] * np.where(np.arange(n) == 0, 1.0, 0.5))[:, None] * ml
-        p += (jm[1:] * np.where(np.arange(1, n + 1) == n, 1.0, 0.5))[:, None] * mr
-        size = 4 * (n + 1)
+            mode[self.n] = FREE
+        return mode
+
+    def code_tables(self):
+        """Per end code c (Ends 0..3): element stiffness k[c] (n,4,4), global-matrix stiffness
+        kg[c] (the printed history's for printed coefficients), load vector p[c] (n,4, load
+        factor 1, joint moments included) and end-slope rows rl[c], rr[c] (n,4)."""
+        n = self.n
+        key = (self.moments_at_locked_only, self._version)
+        if self._tables is not None and self._tables[0] == key:
+            return self._tables[1]
+        k, kg, p, rl, rr = (np.zeros((4, n, 4, 4)), np.zeros((4, n, 4, 4)), np.zeros((4, n, 4)),
+                            np.zeros((4, n, 4)), np.zeros((4, n, 4)))
+        share0 = np.where(np.arange(n) == 0, 1.0, 0.5)
+        share1 = np.where(np.arange(1, n + 1) == n, 1.0, 0.5)
+        for c in range(4):
+            ends = np.full(n, c)
+            k[c], p[c] = self.element_arrays(ends)
+            rl[c], rr[c] = self.end_slope_rows(ends)
+            ml, mr = rl[c], rr[c]       # the rows that take joint moments (rl, rr: slope rows)
+            if self.moments_at_locked_only:   # PONTOON lines 111-112
+                ml, mr = ml * (c >= 2), mr * (c % 2 == 1)
+            p[c] += (self.Mj[:-1] * share0)[:, None] * ml
+            p[c] += (self.Mj[1:] * share1)[:, None] * mr
+            kg[c] = k[c]
+            if self.printed:  # PONTOON's global matrix: pinned-pinned plus its differences
+                kg[c] = (element_stiffness(self.coef, Ends.PINNED_PINNED, self.EI, self.K, self.L)
+                         + self.history.changes(ends)[0])
+        tables = (k, kg, p, rl, rr)
+        self._tables = (key, tables)
+        return tables
+
+    def terms(self, compliance: np.ndarray, scale: float | None = None) -> SystemTerms:
+        """The increment's system for every joint mode (pontoon.formulations.system); unknowns
+        per joint (y, r^L, r^R, mu/c), band (7, 7).  ``scale`` (of the rows r = 0 of a rotation
+        that is not a DOF, and of mu): by default the largest heave stiffness of any element end
+        code, one scaling for every mode.  With printed coefficients the element matrices are
+        those of the committed history (the terms change at every commit)."""
+        k, kg, p, rl, rr = self.code_tables()
+        if scale is None:
+            scale = float(np.max(np.abs(k[:, :, [0, 2], [0, 2]])))
+        key = (np.asarray(compliance, float).tobytes(), self.moments_at_locked_only, self._version,
+               scale)
+        if self._terms is not None and self._terms[0] == key:
+            return self._terms[1]
+        n, size = self.n, 4 * (self.n + 1)
+        shape = (size, size)
+        lscale = float(np.mean(self.L))
+        cs = scale * lscale
         m = np.arange(n)
         dof = np.stack([4 * m, 4 * m + 2, 4 * m + 4, 4 * m + 5], 1)   # y_m, r^R_m, y_m+1, r^L_m+1
-        ab = np.zeros((2 * BW + 1, size))
-        ii = np.repeat(dof, 4, axis=1).ravel()
-        jj = np.tile(dof, (1, 4)).ravel()
-        kg = k
-        if self.printed:  # PONTOON's global matrix: pinned-pinned plus its differences
-            kg = element_stiffness(self.coef, Ends.PINNED_PINNED, self.EI, self.K, self.L)
-            kg = kg + self.history.changes(printed_ends)[0]
-        rhs = np.zeros(size)
         last = n - 1 if self.sym else n          # elements assembled as they are
-        sel = slice(0, 16 * last)
-        np.add.at(ab, (BW + ii[sel] - jj[sel], jj[sel]), kg[:last].reshape(-1))
-        np.add.at(rhs, dof[:last].ravel(), p[:last].ravel())
-        if self.sym:   # half of the centre module with y_j = y_i and y_j' = -y_i' (symmetry)
-            T = np.array([[1.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, -1.0]])
-            kr, pr = 0.5 * T.T @ kg[-1] @ T, 0.5 * T.T @ p[-1]
-            d2 = dof[-1, :2]
-            for a in range(2):
-                rhs[d2[a]] += pr[a]
-                for b in range(2):
-                    ab[BW + d2[a] - d2[b], d2[b]] += kr[a, b]
-        rhs[4 * np.arange(n + 1)] += self.P * load_factor
-        scale = float(np.max(np.abs(k[:, [0, 2], [0, 2]])))
-        lscale = float(np.mean(self.L))
-        # a rotation that is not a DOF: r = 0
-        lfix = np.concatenate([[False], ends % 2 == 1])           # r^L_j exists
-        rfix = np.concatenate([ends >= 2, [False]])                # r^R_j exists
-        if self.sym:   # joint n: y_n and r^L_n follow by symmetry (dummy rows)
-            lfix[n] = False
-            ab[BW, 4 * n] += scale
-        for exists, off in ((lfix, 1), (rfix, 2)):
-            idx = 4 * np.flatnonzero(~exists) + off
-            ab[BW, idx] += scale * lscale**2
-        # joint rows: (r^L - r^R) - mu / k = target, with mu = c * unknown (scaling)
+        A, b, phi, out, out0, mu, mu0 = [], [], [], [], [], [], []
+        nout = 3 * (n + 1) + 4 * n
+        def yrow(j):
+            return j
+
+        def slrow(j, side):
+            return n + 1 + 2 * j + side
+
+        def frow(e, i):
+            return 3 * (n + 1) + 4 * e + i
+        fsign = np.array([1.0, 1.0, -1.0, -1.0])
+        # the sym centre element: its DOFs y_n, r^L_n follow from y_{n-1}, r^R_{n-1}
+        sub = {4 * n: (4 * n - 4, 1.0), 4 * n + 1: (4 * n - 2, -1.0)} if self.sym else {}
+
+        def subst(cols, vals):
+            cols, vals = np.array(cols), np.array(vals, float)
+            for c, (c2, f) in sub.items():
+                hit = cols == c
+                cols[hit], vals[hit] = c2, vals[hit] * f
+            return cols, vals
+        for code in range(4):
+            e = m[:last]
+            cond = [(e, BUILT_IN if code >= 2 else IF_FREE),
+                    (e + 1, BUILT_IN if code % 2 else IF_FREE)]
+            dd = dof[e]
+            A.append(Terms.of(dd[:, :, None], dd[:, None, :], kg[code, e], shape, cond))
+            b.append(Terms.of(dd, 0, p[code, e], (size, 1), cond))
+            lj, rj = e[e + 1 <= n - 1], e[e >= 1]      # phi_j = r^L_j - r^R_j, j = 1..n-1
+            phi.append(Terms.of(lj[:, None] + 1, dof[lj], rr[code, lj], (n + 1, size),
+                                [(lj, cond[0][1]), (lj + 1, cond[1][1])]))
+            phi.append(Terms.of(rj[:, None], dof[rj], -rl[code, rj], (n + 1, size),
+                                [(rj, cond[0][1]), (rj + 1, cond[1][1])]))
+            out.append(Terms.of(slrow(e + 1, 0)[:, None], dd, rr[code, e], (nout, size), cond))
+            out.append(Terms.of(slrow(e, 1)[:, None], dd, rl[code, e], (nout, size), cond))
+            fr = frow(e[:, None], np.arange(4)[None, :])
+            out.append(Terms.of(fr[:, :, None], dd[:, None, :], fsign[:, None] * k[code, e],
+                                (nout, size), cond))
+            out0.append(Terms.of(fr, 0, -fsign * p[code, e], (nout, 1), cond))
+            if self.sym and code in (0, 3):   # half of the centre element, reduced by symmetry
+                e1 = n - 1
+                cond1 = [(e1, BUILT_IN if code == 3 else IF_FREE)]
+                d1 = dof[e1]
+                rr_, cc_ = np.repeat(d1, 4), np.tile(d1, 4)
+                rr2, v = subst(rr_, 0.5 * kg[code, e1].ravel())
+                cc2, v = subst(cc_, v)
+                A.append(Terms.of(rr2, cc2, v, shape, cond1))
+                r2, v = subst(d1, 0.5 * p[code, e1])
+                b.append(Terms.of(r2, 0, v, (size, 1), cond1))
+                c2, v = subst(d1, -rl[code, e1])
+                phi.append(Terms.of(e1, c2, v, (n + 1, size), cond1))
+                c2, v = subst(d1, rl[code, e1])
+                out.append(Terms.of(slrow(e1, 1), c2, v, (nout, size), cond1))
+                for i in range(2):
+                    c2, v = subst(d1, fsign[i] * k[code, e1, i])
+                    out.append(Terms.of(frow(e1, i), c2, v, (nout, size), cond1))
+                    out0.append(Terms.of(frow(e1, i), 0, -fsign[i] * p[code, e1, i], (nout, 1),
+                                         cond1))
+                # the axis (joint n): deflection from the shape, slope 0, moment by statics
+                L = self.L[-1]
+                D = np.array([1.0, L, 1.0, L])
+                c2, v = subst(d1, self.coef.shape(Ends(code), 0.5) * D)
+                out.append(Terms.of(yrow(n), c2, v, (nout, size), cond1))
+                arm = np.array([(q * (0.5 - X)).integ()(0.5) - (q * (0.5 - X)).integ()(0.0)
+                                for q in shape_polys(Ends(code))])
+                row = k[code, e1, 1] - k[code, e1, 0] * L / 2 + self.K[-1] * L**2 * arm * D
+                const = -p[code, e1, 1] + p[code, e1, 0] * L / 2 - self.q[-1] * L**2 / 8
+                c2, v = subst(d1, row)
+                for target, t0 in ((mu, mu0), (out, out0)):
+                    r = n if target is mu else frow(e1, 3)
+                    shp = (n + 1, size) if target is mu else (nout, size)
+                    target.append(Terms.of(r, c2, v, shp, cond1))
+                    t0.append(Terms.of(r, 0, const, (shp[0], 1), cond1))
         j = np.arange(n + 1)
+        b.append(Terms.vector(4 * j, self.P, size))
+        # a rotation that is not a DOF: r = 0 (r^L_0 and r^R_n never are)
+        lslot = np.arange(1, n + 1)[: n - 1 if self.sym else n]
+        rslot = np.arange(0, n)
+        dummy = scale * lscale**2
+        A.append(Terms.of([1, 4 * n + 2], [1, 4 * n + 2], dummy, shape))
+        A.append(Terms.of(4 * lslot + 1, 4 * lslot + 1, dummy, shape, [(lslot, IF_FREE)]))
+        A.append(Terms.of(4 * rslot + 2, 4 * rslot + 2, dummy, shape, [(rslot, IF_FREE)]))
+        if self.sym:   # joint n: y_n and r^L_n follow by symmetry (dummy rows)
+            A.append(Terms.of([4 * n, 4 * n + 1], [4 * n, 4 * n + 1], [scale, dummy], shape))
+        # joint rows: (r^L - r^R) - mu / k = target, with mu = cs * unknown (scaling)
         imu = 4 * j + 3
-        c = scale * lscale
-        active = mode != FREE
+        for sl_, off, sign in ((lslot, 1, 1.0), (rslot, 2, -1.0)):
+            for r, c in ((imu[sl_], 4 * sl_ + off), (4 * sl_ + off, imu[sl_])):
+                A.append(Terms.of(r, c, sign * cs, shape, [(sl_, BUILT_IN)]))
+        act = j[:n] if self.sym else j
+        A.append(Terms.of(imu[act], imu[act], -np.asarray(compliance, float)[act] * cs * cs, shape,
+                          [(act, IF_SPRING)]))
+        A.append(Terms.of(imu[act], imu[act], -1.0, shape, [(act, IF_FREE)]))
         if self.sym:
-            active[n] = False
-        for exists, off, sign in ((lfix, 1, 1.0), (rfix, 2, -1.0)):
-            sel = active & exists
-            ab[BW + imu[sel] - (4 * j[sel] + off), 4 * j[sel] + off] += sign * c
-            ab[BW + (4 * j[sel] + off) - imu[sel], imu[sel]] += sign * c
-        d = np.where(mode == SPRING, compliance, 0.0)
-        ab[BW, imu] = np.where(active, -d * c * c, -1.0)
-        rhs[imu] = np.where(mode == LOCKED, target * c, 0.0)
-        try:
-            x = solve_banded((BW, BW), ab, rhs, check_finite=False)
-        except (LinAlgError, ValueError) as exc:
-            raise SingularSystemError(f"beam system is singular: {exc}") from None
-        if not np.all(np.isfinite(x)):
-            raise SingularSystemError("beam system is singular (non-finite solution)")
-        if self.sym:
-            x[4 * n], x[4 * n + 1] = x[4 * n - 4], -x[4 * n - 2]
-        delta = x[dof]
-        mu = x[imu] * c
-        if self.sym:
-            mu[n] = mu[n - 1]
-        y = x[4 * j]
-        sl = np.zeros((n + 1, 2))
-        sl[1:, 0] = np.einsum("mi,mi->m", rr, delta)
-        sl[:-1, 1] = np.einsum("mi,mi->m", rl, delta)
-        phi = np.zeros(n + 1)
-        phi[1:n] = sl[1:n, 0] - sl[1:n, 1]
-        f = np.einsum("mij,mj->mi", k, delta) - p
-        forces = np.stack([f[:, 0], f[:, 1], -f[:, 2], -f[:, 3]], 1)
-        if self.sym:   # joint n reported on the axis: the centre of the centre module
-            y[n], sl[n, 0], mu[n] = self._axis(ends[-1], delta[-1], f[-1], load_factor)
-            forces[-1, 2:] = 0.0, mu[n]
-        return BeamSolution(y, sl, phi, mu, forces)
+            A.append(Terms.of(imu[n], imu[n], -1.0, shape))
+        mu.append(Terms.of(act, imu[act], cs, (n + 1, size)))
+        out.append(Terms.of(yrow(j[:n] if self.sym else j), 4 * (j[:n] if self.sym else j), 1.0,
+                            (nout, size)))
+        empty = [Terms.of([], [], [], (n + 1, 1))]
+        terms = SystemTerms(Terms.concat(A), Terms.concat(b), Terms.concat(phi),
+                            Terms.concat(empty), Terms.concat(mu), Terms.concat(mu0 + empty),
+                            Terms.concat(out), Terms.concat(out0), band=(BW, BW),
+                            name="beam system")
+        self.cs = cs
+        self._terms = (key, terms)
+        return terms
+
+    def system(self, mode: np.ndarray, compliance: np.ndarray) -> LinearSystem:
+        """The LinearSystem of the increment with joint ``mode`` (pontoon.formulations.system).
+
+        With printed coefficients the history's element matrices keep small terms on a rotation
+        that is not a DOF (PONTOON's decimals: unlocking does not exactly undo locking), so the
+        scale of its row r = 0 matters: it is the largest heave stiffness of the elements as
+        they are now (mode-dependent), as this formulation always scaled it."""
+        mode = self.forced(mode)
+        scale = None
+        if self.printed:
+            ends = self.element_ends(mode)
+            if self.sym:
+                ends[-1] = Ends.PINNED_PINNED if mode[self.n - 1] == FREE else Ends.FIXED_FIXED
+            k = self.code_tables()[0][ends, np.arange(self.n)]
+            scale = float(np.max(np.abs(k[:, [0, 2], [0, 2]])))
+        return self.terms(compliance, scale).evaluate(mode)
+
+    def solve(self, mode: np.ndarray, compliance: np.ndarray, target: np.ndarray,
+              load_factor: float = 1.0) -> BeamSolution:
+        """Solve for joint ``mode``, ``compliance`` (SPRING) and ``target`` phi (LOCKED), with the
+        loads times ``load_factor``."""
+        n = self.n
+        mode = self.forced(mode)
+        system = self.system(mode, compliance)
+        rhs = system.rhs * load_factor
+        rhs[3::4] += np.where(mode == LOCKED, np.asarray(target) * self.cs, 0.0)
+        x = system.solve(rhs)
+        inc = Increment(system.phi_map @ x + load_factor * system.phi0,
+                        system.mu_map @ x + load_factor * system.mu0,
+                        system.out_map @ x + load_factor * system.out0)
+        return self.unpack(inc.vector, inc.mu, inc.phi)
 
     def _axis(self, ends: Ends, delta: np.ndarray, f: np.ndarray, load_factor: float):
         """Deflection, slope (0) and sagging moment at the centre of the centre module, the
@@ -264,12 +366,12 @@ class BeamModules:
             if not self.half:
                 mode[self.n] = FREE
             self.history.commit(self.element_ends(mode))
+            self._version += 1
 
-    def increment(self, mode: np.ndarray, compliance: np.ndarray):
-
-        sol = self.solve(mode, compliance, np.zeros(self.n + 1))
-        return Increment(sol.phi, sol.mu,
-                         np.concatenate([sol.y, sol.slope.ravel(), sol.forces.ravel()]))
+    def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment:
+        """The response to the whole load with locked joints held (target 0): phi, mu and the
+        output vector (y, slope.ravel(), forces.ravel()) of ``system(mode, compliance)``."""
+        return self.system(mode, compliance).increment()
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray, phi: np.ndarray) -> BeamSolution:
         n = self.n

@@ -89,11 +89,17 @@ class Terms:
     @classmethod
     def of(cls, rows, cols, values, shape: tuple[int, int], conditions=()) -> "Terms":
         """Terms from array-likes (broadcast together); ``conditions`` a sequence of
-        ``(slot, mask)`` pairs of scalars or arrays, all of them required."""
-        arrays = np.broadcast_arrays(np.asarray(rows, int), np.asarray(cols, int),
-                                     np.asarray(values, float),
-                                     *[np.asarray(x, int) for c in conditions for x in c])
-        r, c, v = (a.ravel() for a in arrays[:3])
+        ``(slot, mask)`` pairs of scalars or arrays, all of them required; a condition array
+        broadcasts along the leading axes (one slot per element of a (m, 4, 4) block array)."""
+        r, c, v = np.broadcast_arrays(np.asarray(rows, int), np.asarray(cols, int),
+                                      np.asarray(values, float))
+        cond = []
+        for x in (x for pair in conditions for x in pair):   # broadcast along the leading axes
+            x = np.asarray(x, int)
+            x = x.reshape(x.shape + (1,) * (r.ndim - x.ndim))
+            cond.append(np.broadcast_to(x, r.shape).ravel())
+        r, c, v = r.ravel(), c.ravel(), v.ravel()
+        arrays = [None, None, None] + cond
         k = len(conditions)
         slot = np.stack([a.ravel() for a in arrays[3::2]], 1) if k else np.full((len(r), 1), -1)
         mask = np.stack([a.ravel() for a in arrays[4::2]], 1) if k else np.full((len(r), 1), ALWAYS)

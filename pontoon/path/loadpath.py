@@ -15,14 +15,23 @@ so a hinge never keeps a moment.  At an event every joint whose step ends within
 to the load factor) of the smallest one is critical (ties: symmetric joints).  The new states of the
 critical joints are chosen so that the next rates are consistent (a newly locked joint's moment
 grows into its stop, a newly opened joint turns away from it, a joint at a stop that stays free
-turns inward) by deterministic pivoting (see ``_resolve``).  A path that revisits
+turns inward) by deterministic pivoting (see ``resolve``).  A path that revisits
 (lambda, states), takes more zero-length steps than there are joints, or exceeds its event
 budget stops with CyclingError.
+
+The rules are functions that both load paths call: this full path (one solve of the whole
+structure per increment) and the fast path (pontoon.path.fast: local updates).  The per-slot
+rules ``slot_step``, ``is_tied`` and ``contradicts`` are scalar arithmetic that numba compiles,
+once for arrays here (``event_steps``) and once inside the fast path's kernel: keep them scalar
+(no numpy calls, no Python objects).  ``arrive``, ``resolve``, ``record_events`` and ``Cycling``
+work on the critical slots only, for both paths.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
-from typing import Callable, Protocol
+from functools import lru_cache
+from typing import Callable, Hashable, Protocol
 
 import numpy as np
 
@@ -30,6 +39,13 @@ from pontoon.errors import CyclingError
 from pontoon.model.states import Event, Increment, JointState, Slots
 
 TIE = 1e-8
+#: a rate below REL_RATE times the largest rate of its kind is zero (no event from it)
+REL_RATE = 1e-12
+#: a critical joint's new state is contradicted by a rate beyond TOL_FACTOR times that threshold
+TOL_FACTOR = 1e3
+
+#: progress(events so far, load factor): called by both paths as the load grows
+Progress = Callable[[int, float], None]
 
 
 class Formulation(Protocol):
@@ -64,125 +80,132 @@ class Path:
         return self.steps[-1]
 
 
-def load_path(model: Formulation, keep_steps: bool = True,
-              max_events: int | None = None) -> Path:
-    """Follow the load from 0 to 1 through every lock and unlock; see the module docstring."""
-    slots = model.slots
-    hr, up, lo = slots.hinged_rigid, slots.lock_positive, slots.lock_negative
-    size = slots.size
-    states = np.zeros(size, dtype=int)
-    lam = 0.0
-    phi = np.zeros(size)
-    mu = np.zeros(size)
-    vec = None
-    path = Path()
-    budget = max_events if max_events is not None else 20 * (size) + 100
-    seen: set = set()
-    zero_steps = 0
-    held = np.zeros(size, bool)
+# -- the per-slot rules (scalar; compiled by numba for both paths) ------------------------------
+def slot_step(hinged_rigid: bool, state: int, held: bool, phi: float, mu: float, dphi: float,
+              dmu: float, up: float, lo: float, sp: float, sm: float) -> float:
+    """Step of the load factor from the current state to this slot's next event (inf: none).
 
-    def solve(s: np.ndarray) -> Increment:
-        path.solves += 1
-        mode, comp = slots.modes(s)
-        return model.increment(mode, comp)
-
-    commit = getattr(model, "commit", None)
-
-    def accept(s: np.ndarray) -> None:
-        if commit is not None:
-            commit(slots.modes(s)[0])
-
-    accept(states)
-    inc = solve(states)
-    while True:
-        if vec is None:
-            vec = np.zeros_like(inc.vector)
-        steps = np.full(size, np.inf)
-        sp = np.abs(inc.phi[hr]).max(initial=0.0) * 1e-12 + 1e-300
-        sm = np.abs(inc.mu[hr]).max(initial=0.0) * 1e-12 + 1e-300
-        free = hr & (states == JointState.FREE)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            grow = free & (inc.phi > sp)
-            steps[grow] = (up[grow] - phi[grow]) / inc.phi[grow]
-            fall = free & (inc.phi < -sp)
-            steps[fall] = (-lo[fall] - phi[fall]) / inc.phi[fall]
-            side = states * np.sign(mu)            # +1: the stop pushes, -1: it pulls (held)
-            pos = hr & (states == JointState.LOCKED_POSITIVE) & (inc.mu < -sm) & (~held | (side > 0))
-            steps[pos] = -mu[pos] / inc.mu[pos]
-            neg = hr & (states == JointState.LOCKED_NEGATIVE) & (inc.mu > sm) & (~held | (side > 0))
-            steps[neg] = -mu[neg] / inc.mu[neg]
-            back = held & (side < 0) & (states * inc.mu > sm)   # a held moment returns to 0
-            steps[back] = -mu[back] / inc.mu[back]
-        steps = np.maximum(steps, 0.0)
-        dmin = steps.min(initial=np.inf)
-        if lam + dmin >= 1.0 or not np.isfinite(dmin):
-            d = 1.0 - lam
-            phi, mu, vec = phi + d * inc.phi, mu + d * inc.mu, vec + d * inc.vector
-            path.steps.append(Step(1.0, states.copy(), phi, mu, vec))
-            return path
-        phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
-        lam += dmin
-        crit = [int(j) for j in np.flatnonzero((steps <= dmin + TIE * lam + 1e-14) | held)]
-        at: dict[int, int] = {}
-        for j in crit:
-            if states[j] == 0:          # FREE
-                target = up[j] if inc.phi[j] > 0 else -lo[j]
-                phi[j] = target
-                at[j] = 1 if target > 0 else -1
-            else:
-                if steps[j] <= dmin + TIE * lam + 1e-14:
-                    mu[j] = 0.0
-                at[j] = int(states[j])
-        new_states, inc, now_held = _resolve(states, crit, at, held, solve, sp, sm)
-        for j in crit:
-            if new_states[j] != states[j]:
-                sign = "+" if at[j] > 0 else "-"
-                change = "lock" if new_states[j] != 0 else "unlock"
-                path.events.append(Event(lam, j, f"{change} {sign}" + (" (held)" if j in now_held
-                                                                       else "")))
-        held = np.zeros(size, bool)
-        held[list(now_held)] = True
-        states = new_states
-        accept(states)
-        zero_steps = zero_steps + 1 if dmin <= 1e-14 else 0
-        key = (round(lam, 12), tuple(states))
-        if key in seen or zero_steps > size or len(path.events) > budget:
-            raise CyclingError(f"the load path cycles at load factor {lam:.12g} after "
-                               f"{len(path.events)} events (states revisit or no progress)")
-        seen.add(key)
-        if keep_steps:
-            path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
+    ``phi``, ``mu``: the slot's accumulated rotation and moment; ``dphi``, ``dmu``: their rates
+    (the increment); ``up``, ``lo``: its stops; ``sp``, ``sm``: rates below these are zero.  A
+    free joint locks at a stop it turns towards; a locked joint unlocks when its moment, turning
+    against the stop, reaches 0; a held joint (whose stop pulls, see ``resolve``) is released
+    when its pulling moment returns to 0.  Never negative."""
+    if not hinged_rigid:
+        return math.inf
+    step = math.inf
+    if state == 0:
+        if dphi > sp:
+            step = (up - phi) / dphi
+        elif dphi < -sp:
+            step = (-lo - phi) / dphi
+    else:
+        sign = 1.0 if mu > 0 else (-1.0 if mu < 0 else 0.0)
+        side = state * sign                      # +1: the stop pushes, -1: it pulls (held)
+        if held and side < 0:
+            if state * dmu > sm:                 # a held moment returns to 0
+                step = -mu / dmu
+        elif not held or side > 0:
+            if (state == 1 and dmu < -sm) or (state == -1 and dmu > sm):
+                step = -mu / dmu
+    return max(step, 0.0)
 
 
-def _violations(new: np.ndarray, crit: list[int], at: dict[int, int], inc: Increment,
-                tol_phi: float, tol_mu: float, held: np.ndarray) -> list[int]:
-    """Critical joints whose new state the rates of ``inc`` contradict (held locks excepted);
-    a newly locked joint's moment must grow into its stop, a free joint at a stop
-    must turn inward."""
-    c = np.asarray(crit, dtype=int)
-    st = new[c]
-    side = np.fromiter((at[j] for j in crit), dtype=float, count=len(crit))
-    bad = (((st == 1) & (inc.mu[c] < -tol_mu)) | ((st == -1) & (inc.mu[c] > tol_mu))
-           | ((st == 0) & (side * inc.phi[c] > tol_phi)))
-    bad &= ~(held[c] & (st != 0))
+def is_tied(step: float, dmin: float, load_factor: float) -> bool:
+    """Whether a slot whose step is ``step`` takes part in the event at the smallest step
+    ``dmin`` that ends at ``load_factor`` (ties within TIE relative)."""
+    return step <= dmin + TIE * load_factor + 1e-14
+
+
+def contradicts(new_state: int, side: int, held: bool, dphi: float, dmu: float,
+                tol_phi: float, tol_mu: float) -> bool:
+    """Whether the rates (``dphi``, ``dmu``) after an event contradict a critical slot's new
+    state: a locked joint's moment must grow into its stop (``side``: the stop it reached), a
+    free joint at a stop must turn inward; a held lock is never contradicted."""
+    if held and new_state != 0:
+        return False
+    if new_state == 1:
+        return dmu < -tol_mu
+    if new_state == -1:
+        return dmu > tol_mu
+    return side * dphi > tol_phi
+
+
+@lru_cache(maxsize=None)
+def _ufuncs():
+    """``slot_step`` and ``contradicts`` compiled as numpy ufuncs (on first use; cached on disk)."""
+    import numba
+    steps = numba.vectorize(["f8(b1, i8, b1, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+    bad = numba.vectorize(["b1(i8, i8, b1, f8, f8, f8, f8)"], cache=True)
+    return steps(slot_step), bad(contradicts)
+
+
+def rate_thresholds(dphi: np.ndarray, dmu: np.ndarray) -> tuple[float, float]:
+    """(sp, sm): a rotation or moment rate below REL_RATE times the largest one of the hinged-rigid
+    slots is treated as zero."""
+    sp = np.abs(dphi).max(initial=0.0) * REL_RATE + 1e-300
+    sm = np.abs(dmu).max(initial=0.0) * REL_RATE + 1e-300
+    return float(sp), float(sm)
+
+
+def event_steps(slots: Slots, states: np.ndarray, held: np.ndarray, phi: np.ndarray,
+                mu: np.ndarray, inc: Increment, sp: float, sm: float) -> np.ndarray:
+    """``slot_step`` of every slot."""
+    return _ufuncs()[0](slots.hinged_rigid, states.astype(np.int64), held, phi, mu, inc.phi,
+                        inc.mu, slots.lock_positive, slots.lock_negative, sp, sm)
+
+
+# -- the event: critical slots, their new states, the record ------------------------------------
+def arrive(states: np.ndarray, crit: list[int], step_tied: np.ndarray, dphi: np.ndarray,
+           up: np.ndarray, lo: np.ndarray) -> tuple[dict[int, int], dict[int, float], list[int]]:
+    """The critical slots at their stops: ``at`` (the stop each is at, +1 or -1), ``phi_at``
+    (the exact stop rotation of a free slot that reached it) and the locked slots whose moment
+    reached 0 (``mu_zero``).  ``step_tied``, ``dphi``: per critical slot (in ``crit`` order),
+    whether its own step is tied with the event, and its rotation rate."""
+    at: dict[int, int] = {}
+    phi_at: dict[int, float] = {}
+    mu_zero: list[int] = []
+    for i, j in enumerate(crit):
+        if states[j] == 0:          # FREE
+            target = up[j] if dphi[i] > 0 else -lo[j]
+            phi_at[j] = target
+            at[j] = 1 if target > 0 else -1
+        else:
+            if step_tied[i]:
+                mu_zero.append(j)
+            at[j] = int(states[j])
+    return at, phi_at, mu_zero
+
+
+#: trial(new states) -> (dphi, dmu) of the critical slots (crit order) and a payload (the
+#: increment: a full one, or the fast path's local update), for ``resolve``
+Trial = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, object]]
+
+
+def violations(new: np.ndarray, crit: list[int], at: dict[int, int], dphi: np.ndarray,
+               dmu: np.ndarray, tol_phi: float, tol_mu: float, held: np.ndarray) -> list[int]:
+    """Critical joints whose new state the rates (``dphi``, ``dmu`` per critical joint)
+    contradict (``contradicts``)."""
+    c = np.asarray(crit, dtype=np.int64)
+    side = np.fromiter((at[j] for j in crit), dtype=np.int64, count=len(crit))
+    bad = _ufuncs()[1](new[c].astype(np.int64), side, held[c], dphi, dmu, tol_phi, tol_mu)
     return [int(j) for j in c[bad]]
 
 
-def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
-             solve: Callable, sp: float, sm: float):
+def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
+            trial: Trial, sp: float, sm: float):
     """Choose consistent new states for the critical joints (deterministic).
 
     The rate problem at an event is a linear complementarity problem over the critical joints,
     each either changing state or keeping it.  Start with every joint changing; while some joint
     contradicts its rates, toggle all contradicting joints (block principal pivoting) and, once a
     choice repeats, only the lowest-numbered one (Murty's least-index rule, finite for the convex
-    rigid-module model).  Returns (states, increment, held joints).  If no choice is consistent
-    (possible when the element shapes change with the joint states, as in the beam
-    formulation), every critical joint is held at its stop; those whose stop would pull are
-    'held': they keep their stop, do not unlock on their moment while it pulls, and are offered
-    release at every later event.
+    rigid-module model).  Returns (states, payload of the accepted trial, held joints).  If no
+    choice is consistent (possible when the element shapes change with the joint states, as in
+    the beam formulation), every critical joint is held at its stop; those whose stop would pull
+    are 'held': they keep their stop, do not unlock on their moment while it pulls, and are
+    offered release at every later event.
     """
-    tol_phi, tol_mu = 1e3 * sp, 1e3 * sm
+    tol_phi, tol_mu = TOL_FACTOR * sp, TOL_FACTOR * sm
     k = len(crit)
     flip = np.ones(k, bool)
     seen: set = set()
@@ -202,19 +225,126 @@ def _resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.n
         if not flip.any() and not held.any():
             bad = crit[:1]
         else:
-            inc = solve(new)
-            bad = _violations(new, crit, at, inc, tol_phi, tol_mu, held)
+            dphi, dmu, payload = trial(new)
+            bad = violations(new, crit, at, dphi, dmu, tol_phi, tol_mu, held)
             if not bad:
                 keep = {j for j in crit if held[j] and new[j] != 0}
-                return new, inc, {j for j in keep if new[j] * inc.mu[j] < -tol_mu or held[j]}
+                return new, payload, {j for j in keep
+                                      if new[j] * dmu[where[j]] < -tol_mu or held[j]}
         for j in (bad[:1] if single else bad):
             flip[where[j]] ^= True
     new = states.copy()
     for j in crit:
         new[j] = at[j]
-    inc = solve(new)
-    pulls = {j for j in crit if new[j] * inc.mu[j] < -tol_mu}
+    dphi, dmu, payload = trial(new)
+    pulls = {j for j in crit if new[j] * dmu[where[j]] < -tol_mu}
     if not pulls:
         raise CyclingError(f"no consistent joint states for joints {[j + 1 for j in crit]} "
                            "(1-based): the path cannot continue")
-    return new, inc, pulls | {j for j in crit if held[j]}
+    return new, payload, pulls | {j for j in crit if held[j]}
+
+
+def record_events(events: list[Event], load_factor: float, crit: list[int], states: np.ndarray,
+                  new_states: np.ndarray, at: dict[int, int], now_held: set[int]) -> None:
+    """Append an Event for every critical joint whose state changed (in ``crit`` order)."""
+    for j in crit:
+        if new_states[j] != states[j]:
+            sign = "+" if at[j] > 0 else "-"
+            change = "lock" if new_states[j] != 0 else "unlock"
+            events.append(Event(load_factor, j, f"{change} {sign}"
+                                + (" (held)" if j in now_held else "")))
+
+
+class Cycling:
+    """The path's guard: it revisits (load factor to 12 digits, states), takes more zero-length
+    steps than there are slots, or exceeds its event budget (default 20 per slot + 100)."""
+
+    def __init__(self, size: int, max_events: int | None):
+        self.size = size
+        self.budget = max_events if max_events is not None else 20 * size + 100
+        self.seen: set = set()
+        self.zero_steps = 0
+
+    def check(self, load_factor: float, dmin: float, states_key: Hashable, events: int) -> None:
+        """After an event at ``load_factor`` reached by the step ``dmin``, with the new states
+        identified by ``states_key``; raises CyclingError."""
+        self.zero_steps = self.zero_steps + 1 if dmin <= 1e-14 else 0
+        key = (round(load_factor, 12), states_key)
+        if key in self.seen or self.zero_steps > self.size or events > self.budget:
+            raise CyclingError(f"the load path cycles at load factor {load_factor:.12g} after "
+                               f"{events} events (states revisit or no progress)")
+        self.seen.add(key)
+
+
+# -- the full path ------------------------------------------------------------------------------
+def load_path(model: Formulation, keep_steps: bool = True, max_events: int | None = None,
+              progress: Progress | None = None) -> Path:
+    """Follow the load from 0 to 1 through every lock and unlock, one solve of the whole
+    structure per increment; see the module docstring.  ``progress(events, load_factor)`` is
+    called after every event and at the end."""
+    slots = model.slots
+    hr, up, lo = slots.hinged_rigid, slots.lock_positive, slots.lock_negative
+    size = slots.size
+    states = np.zeros(size, dtype=int)
+    lam = 0.0
+    phi = np.zeros(size)
+    mu = np.zeros(size)
+    vec = None
+    path = Path()
+    guard = Cycling(size, max_events)
+    held = np.zeros(size, bool)
+
+    def solve(s: np.ndarray) -> Increment:
+        path.solves += 1
+        mode, comp = slots.modes(s)
+        return model.increment(mode, comp)
+
+    commit = getattr(model, "commit", None)
+
+    def accept(s: np.ndarray) -> None:
+        if commit is not None:
+            commit(slots.modes(s)[0])
+
+    accept(states)
+    inc = solve(states)
+    while True:
+        if vec is None:
+            vec = np.zeros_like(inc.vector)
+        sp, sm = rate_thresholds(inc.phi[hr], inc.mu[hr])
+        steps = event_steps(slots, states, held, phi, mu, inc, sp, sm)
+        dmin = steps.min(initial=np.inf)
+        if lam + dmin >= 1.0 or not np.isfinite(dmin):
+            d = 1.0 - lam
+            phi, mu, vec = phi + d * inc.phi, mu + d * inc.mu, vec + d * inc.vector
+            path.steps.append(Step(1.0, states.copy(), phi, mu, vec))
+            if progress is not None:
+                progress(len(path.events), 1.0)
+            return path
+        phi, mu, vec = phi + dmin * inc.phi, mu + dmin * inc.mu, vec + dmin * inc.vector
+        lam += dmin
+        tied = is_tied(steps, dmin, lam)
+        crit = [int(j) for j in np.flatnonzero(tied | held)]
+        at, phi_at, mu_zero = arrive(states, crit, tied[crit], inc.phi[crit], up, lo)
+        for j, v in phi_at.items():
+            phi[j] = v
+        mu[mu_zero] = 0.0
+
+        def trial(s: np.ndarray):
+            i = solve(s)
+            return i.phi[crit], i.mu[crit], i
+        new_states, inc, now_held = resolve(states, crit, at, held, trial, sp, sm)
+        record_events(path.events, lam, crit, states, new_states, at, now_held)
+        held = np.zeros(size, bool)
+        held[list(now_held)] = True
+        states = new_states
+        accept(states)
+        guard.check(lam, dmin, tuple(states), len(path.events))
+        if keep_steps:
+            path.steps.append(Step(lam, states.copy(), phi.copy(), mu.copy(), vec.copy()))
+        if progress is not None:
+            progress(len(path.events), lam)
+
+
+# the names before the refactor (other modules and tests may still use them)
+_resolve = resolve
+_violations = violations
