@@ -1,4 +1,4 @@
-"""Where a solved state lies outside the model's validity (docs/method.md, "Validity").
+"""Where a solved state lies outside the model's validity (docs/method.md section 10, "Validity").
 
 The model is linear and small-angle and keeps each module's waterplane as it is at rest
 (eqs 3.2-3.5, section 4.1.1: the foundation K = rho g b acts whatever the displacement).  That
@@ -76,5 +76,5 @@ def validity_warnings(structure: Structure, result: Result) -> list[str]:
         w = bad[np.argmax(slope[bad])]
         out.append(f"warning: {_modules(bad, 'rotates', 'rotate')} beyond the small-angle limit "
                    f"{SMALL_ANGLE} rad: module {w + 1} reaches a slope of {slope[w]:.4g} rad "
-                   "(docs/method.md, Validity)")
+                   "(docs/method.md section 10)")
     return out

@@ -10,6 +10,8 @@ one joint, member, event or step per line (benchmarks/json_output.py measures it
 * ``"none"``: no steps (``steps`` is an empty list; ``steps_written`` says why);
 * ``"events"``: per step its load factor and the state of every joint after it;
 * ``"all"``: also the displacement, relative rotation and moment of every joint at each step.
+
+Not a number (NaN, infinity) is refused (ValueError), never written.
 """
 from __future__ import annotations
 
@@ -89,8 +91,15 @@ def to_dict(result: Result, steps: str = "events") -> dict:
             "notes": list(result.notes)}
 
 
-def _dump(value) -> str:
-    return json.dumps(value, allow_nan=False)
+#: one encoder for every list: the C encoder of ``json`` (no indent), NaN refused
+_ENCODER = json.JSONEncoder(allow_nan=False, separators=(", ", ": "))
+
+
+def _rows(rows: list[dict]) -> str:
+    """A list of flat rows, one per line, encoded in one call of the C encoder.  The rows hold
+    numbers, lists of numbers and words from fixed vocabularies (joint states, connections,
+    event changes), none of which contains the row separator '}, {'."""
+    return _ENCODER.encode(rows)[1:-1].replace("}, {", "},\n  {")
 
 
 def to_json(result: Result, steps: str = "events") -> str:
@@ -101,10 +110,9 @@ def to_json(result: Result, steps: str = "events") -> str:
     parts = []
     for key, value in data.items():
         if isinstance(value, list) and value and isinstance(value[0], dict):
-            body = ",\n  ".join(_dump(v) for v in value)
-            parts.append(f' {_dump(key)}: [\n  {body}\n ]')
+            parts.append(f' "{key}": [\n  {_rows(value)}\n ]')
         else:
-            parts.append(f' {_dump(key)}: {_dump(value)}')
+            parts.append(f' "{key}": {_ENCODER.encode(value)}')
     return "{\n" + ",\n".join(parts) + "\n}\n"
 
 

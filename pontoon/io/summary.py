@@ -77,5 +77,5 @@ def summary(structure: Structure, result: Result, rules: str = "physical") -> st
     if warnings:
         lines.append(f"{len(warnings)} validity warning{'s' if len(warnings) > 1 else ''} (on "
                      "stderr and in the JSON notes): the answer lies outside the model's "
-                     "validity (docs/method.md, Validity)")
+                     "validity (docs/method.md section 10)")
     return "\n".join(lines) + "\n"
