@@ -234,6 +234,10 @@ def run(args: argparse.Namespace) -> int:
     try:
         outputs = _check_outputs(args)
         structure, formulation, coefficients = load(args)
+        from pontoon.model.mat import Mat
+        if isinstance(structure, Mat):       # rows x columns: pontoon.commands.solve_mat
+            from pontoon.commands.solve_mat import run_mat
+            return run_mat(args, structure, formulation, outputs, _write_all)
         progress = Progress(args.progress)
         progress.start(f"{structure.n} modules ({formulation})")
         result = _solve(structure, formulation, coefficients, args.rules, progress)

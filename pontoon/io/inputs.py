@@ -107,12 +107,16 @@ def _connection(table: dict, where: str) -> Connection:
 
 
 def load_case(path: str | Path) -> tuple[Structure, dict]:
-    """A Structure and the ``[solve]`` options from a TOML case file."""
+    """A Structure and the ``[solve]`` options from a TOML case file (a Mat, when the file has a
+    ``[mat]`` table: pontoon.io.mat_case)."""
     text = read_text("case file", path).removeprefix("\ufeff")   # a byte-order mark is no error
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValidationError("case file", str(path), f"is not valid TOML: {exc}") from None
+    if "mat" in data:                       # rows x columns of modules: pontoon.io.mat_case
+        from pontoon.io.mat_case import mat_from_case
+        return mat_from_case(data)
     _check_keys(data, {"water", "module", "modules", "structure", "connection", "joints",
                        "loads", "solve"}, "case")
     water = _make(Water, data.get("water", {}), "water")
