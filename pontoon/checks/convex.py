@@ -16,6 +16,7 @@ the problems from the structures' input data.
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -110,7 +111,8 @@ def _polish(qp: QP, x: np.ndarray, z: np.ndarray):
     rhs = np.concatenate([-qp.q, b])
     sol = None
     try:
-        with np.errstate(all="ignore"):
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", spla.MatrixRankWarning)   # dependent rows: lstsq below
             sol = spla.spsolve(K, rhs)
         if not np.all(np.isfinite(sol)) or np.abs(K @ sol - rhs).max() > 1e-9 * max(
                 np.abs(rhs).max(), 1e-300):

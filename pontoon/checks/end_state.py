@@ -15,6 +15,12 @@ Differences are relative to the natural scale of each kind of value:
 * ``hinge_force`` (the force each hinge passes to the module on its right, the reported T_L):
   the force scale, max of the hinge forces and the loads.
 
+A mat (pontoon.model.mat.Mat, with its MatResult) is compared with pontoon.checks.mat_end_state,
+the mat's QP assembled from its plan geometry (module heave, pitch and roll; connectors as
+equalities at the edge middles, stops as inequalities): ``heave``, ``pitch`` and ``roll``, the
+rotations over max(|theta|, |phi|, max|z| / the largest arm).  The moments are not compared there:
+where locked loops make them indeterminate the two may pick different valid sets.
+
 Only the rigid-module formulation has this QP: the beam formulation's element shapes change with
 the joint states, so its end state minimises no fixed energy (docs/method.md section 6).
 """
@@ -77,6 +83,9 @@ def _amax(*arrays) -> float:
 def check_end_state(structure: Structure, result: Result, tol: float = 1e-7) -> EndStateCheck:
     """Compare ``result`` (from pontoon.solver.solve, rigid-module formulation) with the QP end
     state of ``structure`` assembled by pontoon.checks.qp_chain; see the module docstring."""
+    from pontoon.model.mat import Mat
+    if isinstance(structure, Mat):
+        return _check_mat(structure, result, tol)
     if result.formulation != "rigid-modules":
         raise ValueError(f"the end-state check applies to the rigid-module formulation only, not "
                          f"{result.formulation!r} (a beam end state minimises no fixed energy)")
@@ -98,3 +107,15 @@ def check_end_state(structure: Structure, result: Result, tol: float = 1e-7) -> 
         "hinge_force": _rel(qp.hinge_force[1:n], np.asarray(f.end_shear)[1:, 0], fs),
     }
     return EndStateCheck(diffs, dict(qp.solution.kkt), tol, qp)
+
+
+def _check_mat(mat, result, tol: float) -> EndStateCheck:
+    from pontoon.checks import mat_end_state
+    qp = mat_end_state.end_state(mat)
+    f = result.final
+    zs = _amax(qp.heave, f.heave)
+    arm = max(float(np.max(mat.length)), float(np.max(mat.breadth))) / 2
+    rs = max(_amax(qp.pitch, f.pitch, qp.roll, f.roll), zs / arm)
+    diffs = {"heave": _rel(qp.heave, f.heave, zs), "pitch": _rel(qp.pitch, f.pitch, rs),
+             "roll": _rel(qp.roll, f.roll, rs)}
+    return EndStateCheck(diffs, dict(qp.kkt), tol, qp)

@@ -1,0 +1,103 @@
+"""The mat's independently assembled end-state QP (pontoon.checks.mat_end_state, through
+check_end_state) against the mat load path (pontoon.formulations.rigid_mat), and a planted error
+on either side caught; a one-row mat's QP equals the chain's QP (pontoon.checks.qp_chain), two
+assemblies that share no code but the convex engine."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pontoon.checks import mat_end_state, qp_chain
+from pontoon.errors import CyclingError
+from pontoon.checks.end_state import check_end_state
+from pontoon.formulations import rigid_mat
+from pontoon.model import Connection, Loads, Module, Structure, Water
+from pontoon.model.mat import Mat, MatConnection
+from pontoon.model.mat_loads import MatLoads
+from pontoon.solver import solve
+
+pytest.importorskip("clarabel")
+
+TOL = 1e-8
+
+
+def _cases() -> list[Mat]:
+    """Seeded mats: hinged-rigid both ways (locked loops), mixed kinds, one row, point loads."""
+    rng = np.random.default_rng(10)
+    out = []
+    kinds = [MatConnection("hinged"), MatConnection("rigid"),
+             MatConnection("elastic", stiffness=3e4, twist_stiffness=1e4),
+             MatConnection("hinged-rigid", lock_positive=4e-3, lock_negative=3e-3,
+                           twist_lock_positive=5e-3, twist_lock_negative=5e-3)]
+    for case in range(8):
+        R, C = int(rng.integers(1, 4)), int(rng.integers(2, 5))
+        n = R * C
+        module = Module(rng.uniform(1.0, 3.0), rng.uniform(0.8, 2.0), 0.6, 0.3)
+        k = 3
+        loads = MatLoads(n, force=rng.uniform(-2e3, 6e3, n), pitch_moment=rng.uniform(-500, 500, n),
+                         roll_moment=rng.uniform(-500, 500, n), pressure=rng.uniform(-100, 100, n),
+                         point_module=rng.integers(0, n, k),
+                         point_x=rng.uniform(-0.4, 0.4, k) * module.length,
+                         point_y=rng.uniform(-0.4, 0.4, k) * module.breadth,
+                         point_force=rng.uniform(1e3, 2e4, k))
+        row, col = kinds[3] if case < 4 else kinds[case % 4], kinds[(case + 1) % 4]
+        out.append(Mat.grid(R, C, module, row, col, loads=loads, water=Water(1000.0, 9.81),
+                            gap=[0.0, 0.05][case % 2]))
+    return out
+
+
+CASES = _cases()
+
+
+def test_mat_load_path_end_states_equal_the_independent_qp():
+    for mat in CASES:
+        check = check_end_state(mat, solve(mat), tol=TOL)
+        assert check.ok, check.summary()
+
+
+def test_one_row_mat_qp_equals_the_chain_qp():
+    """A 1 x 5 mat of hinged-rigid connectors and the 5-module chain with the same loads: the two
+    QPs (mat: module heave, pitch, roll and edge-middle points; chain: heave, pitch and hinges at
+    the mid-gap arms) give the same heave and pitch."""
+    m = Module(2.0, 1.2, 0.6, 0.3)
+    f = np.array([1e3, 4e3, -5e2, 2e3, 3e3])
+    mat = Mat.grid(1, 5, m, MatConnection("hinged-rigid", lock_positive=2e-3, lock_negative=1e-3,
+                                           twist_lock_positive=2e-3, twist_lock_negative=2e-3),
+                   loads=MatLoads(5, force=f), water=Water(1000.0, 9.81), gap=0.05)
+    chain = Structure([m] * 5, [Connection.hinged_rigid(2e-3, 1e-3)] * 4,
+                      Loads(5, centre_forces=f), Water(1000.0, 9.81), 0.05)
+    a, b = mat_end_state.end_state(mat), qp_chain.end_state(chain)
+    assert np.abs(b.rotation).max() >= 1e-3 - 1e-12        # a stop is reached
+    np.testing.assert_allclose(a.heave, b.heave, rtol=0, atol=1e-9 * np.abs(b.heave).max())
+    np.testing.assert_allclose(a.pitch, b.pitch, rtol=0, atol=1e-9 * np.abs(b.heave).max())
+    np.testing.assert_allclose(a.roll, 0.0, atol=1e-12)
+
+
+def test_doubled_pitch_stiffness_in_the_mat_path_is_caught(monkeypatch):
+    original = rigid_mat.RigidMat.__init__
+
+    def init(self, mat):
+        original(self, mat)
+        self.kdiag = self.kdiag.copy()
+        self.kdiag[1::3] *= 1.05                   # B of every module, 5 % too stiff
+    monkeypatch.setattr(rigid_mat.RigidMat, "__init__", init)
+    caught = 0
+    for mat in CASES:
+        try:
+            caught += not check_end_state(mat, solve(mat), tol=TOL).ok
+        except CyclingError:       # the path's own statics disagree with it: also a failure
+            caught += 1
+    assert caught == len(CASES)
+
+
+def test_a_wrong_edge_point_in_the_mat_qp_is_caught(monkeypatch):
+    """The QP's connector points moved 1 mm further out along the normal (an arm of
+    (L + L1)/2 + 1e-3 instead of (L + L1)/2)."""
+    original = mat_end_state._edge_geometry
+
+    def wrong(mat):
+        x, y, px, py, n, t = original(mat)
+        return x, y, px + 1e-3 * n[0], py + 1e-3 * n[1], n, t
+    monkeypatch.setattr(mat_end_state, "_edge_geometry", wrong)
+    caught = [not check_end_state(mat, solve(mat), tol=TOL).ok for mat in CASES]
+    assert all(caught)
