@@ -83,6 +83,28 @@ def test_4x15_mat_is_the_15_unit_chain(section):
         assert chain_events > 0 and mat_events == 4 * chain_events
 
 
+def test_4x15_mat_is_rigid_across_hinged_rigid_along_and_rolls_as_one_body():
+    """With the unit's load on rows 1 and 2 only, the mat rolls as one rigid body (every column's
+    heaves linear across, with one slope) while the column-mean heave is still the chain's: a
+    mat hinged across would not (measured: its column-mean heave is then 0.020 m off the chain)."""
+    from pontoon.model.mat import COLUMN, ROW
+    from pontoon.model.structure import Kind
+    from pontoon.solver import solve
+
+    mat = mc.mat_4x15(8, rows=(1, 2))
+    e = mat.edges
+    assert set(e.kind[e.direction == COLUMN]) == {int(Kind.RIGID)}
+    assert set(e.kind[e.direction == ROW]) == {int(Kind.HINGED_RIGID)}
+    assert np.all(e.lock_positive[e.direction == ROW] == 0.01)
+    assert np.all(e.lock_negative[e.direction == ROW] == 0.01)
+    z = solve(mat).final.heave.reshape(mc.UNIT_ROWS, mc.UNITS)
+    chain = solve(mc.chain_15(8), "rigid-modules").heave
+    assert np.max(np.abs(z.mean(axis=0) - chain)) < 1e-9 * np.max(np.abs(chain))
+    steps = np.diff(z, axis=0)
+    assert np.max(np.abs(steps - steps[0, 0])) < 1e-9 * np.max(np.abs(chain))
+    assert abs(steps[0, 0]) > 1e-3 * np.max(np.abs(chain))      # it does roll
+
+
 def test_interpolated_loads_are_the_solver_s_own_answers():
     """The section solves one load path to the largest load and interpolates between events;
     a path solved to each intermediate load gives the same state."""

@@ -101,16 +101,20 @@ def experiment_mat(kind: str, pontoon: int, kg: float):
                     loads=MatLoads(ROWS * COLUMNS, force=force), water=Water(1000.0, G), gap=GAP)
 
 
-def mat_4x15(loaded_unit: int = 8, lock: float = LOCK_4x15):
-    """Section 4.1.10.2's 4 x 15 mat: rigid across, hinged-rigid along, the load on one column."""
+def mat_4x15(loaded_unit: int = 8, lock: float = LOCK_4x15, rows: tuple[int, ...] = (1, 2, 3, 4)):
+    """Section 4.1.10.2's 4 x 15 mat: rigid across, hinged-rigid along, the load on one column
+    (12000 kgf/m over the unit, spread over the pontoons of ``rows``, 1-based; all four by
+    default: the thesis does not say where across the unit the two loads stand)."""
     from pontoon.model.mat import Mat, MatConnection
     from pontoon.model.mat_loads import MatLoads
     from pontoon.model.structure import Kind, Module, Water
 
     if not 1 <= loaded_unit <= UNITS:
         raise ValueError(f"unit {loaded_unit}: the structure has units 1..{UNITS}")
+    if not rows or any(r not in range(1, UNIT_ROWS + 1) for r in rows):
+        raise ValueError(f"rows {rows}: the structure has rows 1..{UNIT_ROWS}")
     pressure = np.zeros(UNIT_ROWS * UNITS)
-    pressure[[r * UNITS + loaded_unit - 1 for r in range(UNIT_ROWS)]] = LOAD_PER_METRE / 12.0
+    pressure[[(r - 1) * UNITS + loaded_unit - 1 for r in rows]] = LOAD_PER_METRE / (3.0 * len(rows))
     return Mat.grid(UNIT_ROWS, UNITS, Module(12.0, 3.0, 2.0, 0.5, 18000.0),
                     MatConnection(Kind.HINGED_RIGID, lock_positive=lock, lock_negative=lock),
                     MatConnection(Kind.RIGID), loads=MatLoads(UNIT_ROWS * UNITS, pressure=pressure),
