@@ -1,8 +1,9 @@
-"""The single-flip recovery of the load path's joint-state search (pontoon.path.loadpath._resolve).
+"""The single-flip recovery of the load path's joint-state search (pontoon.path.loadpath.resolve,
+shared by the full-solve path and the fast path).
 
 At an event the critical joints' new states solve a small linear complementarity problem: a
 locked joint's stop must push (side * mu >= 0), a free joint at its stop must turn inward
-(side * phi <= 0).  ``_resolve`` toggles every contradicting joint at once (block principal
+(side * phi <= 0).  ``resolve`` toggles every contradicting joint at once (block principal
 pivoting) and, once a choice repeats, only the lowest-numbered one (Murty's least-index rule).
 
 On the rigid-module model the rate problem is symmetric positive definite; in 20 000 random
@@ -17,7 +18,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from pontoon.model.states import Increment
 from pontoon.path import loadpath
 
 F = np.array([[2.4066, -0.846, -1.4646], [0.6405, 0.7638, -1.4415], [1.6154, -0.6407, 0.3489]])
@@ -45,18 +45,17 @@ def consistent(locked: list[int]) -> bool:
 def _search():
     calls = []
 
-    def solve(states):
+    def trial(states):
+        """The rates of the critical slots (in CRIT order) for the trial states, and a payload."""
         calls.append(tuple(int(s) for s in states))
         phi, mu = rates([i for i in range(3) if states[CRIT[i]] != 0])
-        p, m = np.zeros(5), np.zeros(5)
-        p[1:4], m[1:4] = phi, mu
-        return Increment(p, m, np.zeros(1))
+        return phi, mu, ("payload", tuple(int(s) for s in states))
 
     states = np.zeros(5, int)
     states[[CRIT[i] for i in LOCKED_NOW]] = SIDE[LOCKED_NOW]
     at = {CRIT[i]: int(SIDE[i]) for i in range(3)}
-    new, inc, held = loadpath._resolve(states, CRIT, at, np.zeros(5, bool), solve, 1e-15, 1e-15)
-    return new, inc, held, calls
+    new, payload, held = loadpath.resolve(states, CRIT, at, np.zeros(5, bool), trial, 1e-15, 1e-15)
+    return new, payload, held, calls
 
 
 def test_the_case_is_a_valid_event():
@@ -69,7 +68,7 @@ def test_the_case_is_a_valid_event():
 
 def test_block_pivoting_alone_repeats_a_choice():
     """Toggling every contradicting joint, from 'every joint changes', comes back to a choice it
-    has tried (this is why _resolve needs its single-flip recovery)."""
+    has tried (this is why resolve needs its single-flip recovery)."""
     flip = np.ones(3, bool)
     seen = set()
     for _ in range(20):
@@ -90,7 +89,7 @@ def test_block_pivoting_alone_repeats_a_choice():
 
 
 def test_single_flip_recovery_finds_the_unique_consistent_states():
-    new, inc, held, calls = _search()
+    new, payload, held, calls = _search()
     locked = [i for i in range(3) if new[CRIT[i]] != 0]
     # the only consistent choice of the 8, found by enumeration
     choices = [[i for i in range(3) if mask >> i & 1] for mask in range(8)]
@@ -98,3 +97,4 @@ def test_single_flip_recovery_finds_the_unique_consistent_states():
     assert held == set()                         # found, not the give-up of holding every joint
     assert len(set(calls)) < len(calls)          # a choice was tried twice: the repeat happened
     assert list(new[CRIT]) == [1, 1, 0]
+    assert payload == ("payload", tuple(int(s) for s in new))   # the accepted trial's
