@@ -249,9 +249,10 @@ def test_three_pcbasic_runs_at_once_from_a_fresh_home(tmp_path, monkeypatch, run
     for name in ("XDG_DATA_HOME", "XDG_CONFIG_HOME"):
         monkeypatch.delenv(name, raising=False)
     monkeypatch.setattr(oracle, "_PCBASIC_READY", False)
-    dat = DAT
-    with ThreadPoolExecutor(max_workers=3) as pool:
-        runs = list(pool.map(lambda _: run_basic("PONTOON", {"PONT.DAT": dat}), range(3)))
+    dialogue = (ROOT / "legacy" / "cases" / "appendix_h" / "PONTINP1.in").read_text("latin-1")
+    with ThreadPoolExecutor(max_workers=3) as pool:      # as tests/test_basic_originals.py does
+        runs = list(pool.map(lambda _: run_basic("PONTINP1", {}, dialogue), range(3)))
     assert [r.returncode for r in runs] == [0, 0, 0], [r.stderr[-300:] for r in runs]
+    assert all("PONT.DAT" in {k.upper() for k in r.files} for r in runs)
     assert all("FileExistsError" not in r.stderr for r in runs)
     assert (tmp_path / ".local" / "share" / "pcbasic-2.0").is_dir()

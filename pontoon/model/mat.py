@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pontoon.errors import ValidationError, finite, non_negative, positive
+from pontoon.model.limits import check_modules
 from pontoon.model.mat_loads import MatLoads
 from pontoon.model.structure import Kind, Module, Water
 
@@ -229,7 +230,7 @@ class Mat:
         module.hydrostatics(water or Water())        # its mass floats it at its draft
         rc = MatConnection.of(row_connection or MatConnection(), "mat.row_connection")
         cc = MatConnection.of(column_connection or MatConnection(), "mat.column_connection")
-        n = rows * columns
+        n = check_modules("mat.rows*mat.columns", rows * columns)   # before allocating
         items = []
         for r in range(rows):
             for c in range(columns):
