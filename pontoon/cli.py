@@ -13,6 +13,7 @@ COMMANDS = {
     "reproduce": "regenerate the thesis's numbers and figures as a report",
     "solve": "solve a case file, a PONTOON PONT.DAT, or the Fortran programs' input files",
     "audit": "print the errata of the thesis's formulas (derived with sympy) as a table",
+    "conformance": "run another implementation on the conformance suite and compare, field by field",
 }
 
 
