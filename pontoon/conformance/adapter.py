@@ -15,6 +15,7 @@ import sys
 
 def _legacy(job: dict) -> int:
     prog = job["program"]
+    sys.argv = [f"legacy.{prog.lower()}"]      # the ports read no arguments but their own
     if prog == "PONTOON":
         from legacy import pontoon
         o = job["options"]
@@ -22,7 +23,7 @@ def _legacy(job: dict) -> int:
                              "--arithmetic", o.get("arithmetic", "x87")]) or 0
     if prog == "PONTINPUT1":
         from legacy import pontinput1
-        return pontinput1.main() or 0
+        return pontinput1.main(["--arithmetic", job["options"].get("arithmetic", "x87")]) or 0
     import importlib
     return importlib.import_module(f"legacy.{prog.lower()}").main() or 0
 

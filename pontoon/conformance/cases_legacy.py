@@ -143,13 +143,61 @@ def _pontoon_case(cid, description, pont_dat: bytes, double: bool, masks: str) -
                                      "compare": "bytes", "arithmetic": arith}},
             "variants": variants, "tolerances": {"PONT.OUT": BYTES},
             "options": {"arithmetic": arith, "masks": masks, "double": double}}
-    if masks == "appendix-h":
-        case["outputs"]["PONT.OUT"]["golden"] = ("golden/appendix_h.txt: the 300 fields that "
-                                                 "Appendix H prints (thesis lines 4967-5191)")
-        case["tolerances"]["appendix-h-fields"] = {
-            "rule": "printed digits", "reason": "Appendix H prints each field to the digits its "
-            "mask shows; x87 arithmetic reproduces all 300, MBF /D 294 (legacy/cases/appendix_h)"}
     return case, data
+
+
+def _pontinput1_case() -> tuple[dict, dict]:
+    from legacy import pontinput1
+    dialogue = (APPX_H / "PONTINP1.in").read_bytes().decode("latin-1")
+    run = oracle.run_basic("PONTINP1", {}, dialogue)
+    data = {"input/stdin.txt": dialogue.encode("latin-1"),
+            "expected/PONT.DAT": run.files["PONT.DAT"]}
+    variants = []
+    x87 = pontinput1.run(dialogue, "x87")[0].encode("latin-1")
+    if x87 != run.files["PONT.DAT"]:
+        data["variants/PONT.DAT.x87"] = x87
+        variants.append({"name": "arithmetic x87", "output": "PONT.DAT",
+                         "file": "variants/PONT.DAT.x87",
+                         "explains": "QuickBASIC reads the typed 3.2 and .01 as doubles and "
+                                     "writes them so; GW-BASIC keeps a single and writes "
+                                     "3.200000047683716 (legacy/cases/appendix_h/README.md)",
+                         "reference": "legacy/quirks/PCBASIC-vs-QB.md",
+                         "source": "legacy.pontinput1 port, arithmetic='x87'"})
+    case = {"id": "pontinput1_appendix_h", "kind": "legacy", "program": "PONTINPUT1",
+            "format": "basic-dialogue", "description": "PONTINPUT1's menu dialogue answered with "
+            "Appendix H's header (legacy/cases/appendix_h/README.md): the PONT.DAT it writes",
+            "inputs": {}, "stdin": "input/stdin.txt", "main_input": None,
+            "outputs": {"PONT.DAT": {"file": "expected/PONT.DAT", "compare": "bytes",
+                                     "source": PCBASIC.format(p="PONTINP1", d=""),
+                                     "arithmetic": "mbf (GW-BASIC's numbers as pcbasic keeps "
+                                                   "and prints them)"}},
+            "variants": variants, "tolerances": {"PONT.DAT": BYTES},
+            "options": {"arithmetic": "mbf"}}
+    return case, data
+
+
+def _appendix_h_thesis_case() -> tuple[dict, dict]:
+    """Appendix H itself: the 300 fields the thesis prints, compared to every printed digit."""
+    golden = ROOT / "golden" / "appendix_h.txt"
+    case = {"id": "pontoon_appendix_h_thesis", "kind": "legacy", "program": "PONTOON",
+            "format": "pont-dat", "description": "PONTOON on Appendix H's input with the masks "
+            "that give Appendix H's layout (the port's --masks appendix-h, legacy/pontoon.py "
+            "MASKS; the printed masks cannot have produced it: golden/README.md): the 300 fields the thesis prints",
+            "inputs": {"PONT.DAT": "input/PONT.DAT"}, "stdin": None,
+            "main_input": "input/PONT.DAT",
+            "outputs": {"PONT.OUT": {"file": "expected/appendix_h.txt", "compare": "appendix-h-fields",
+                                     "source": "the thesis: Appendix H, lines 4967-5191, as "
+                                               "golden/appendix_h.txt transcribes it (each field "
+                                               "with its thesis line)",
+                                     "arithmetic": "x87 (QuickBASIC on an x87 FPU) reproduces all "
+                                                   "300 fields; pcbasic's MBF under /D 294"}},
+            "variants": [], "options": {"arithmetic": "x87", "masks": "appendix-h", "double": True},
+            "tolerances": {"PONT.OUT": {"rule": "every printed digit of the 300 fields "
+                                        "(golden.appendix_h.compare)", "reason": "Appendix H "
+                                        "prints each field to the digits its mask shows: a field "
+                                        "matches when the port's text determines each of them"}}}
+    return case, {"input/PONT.DAT": (APPX_H / "PONT-exact.DAT").read_bytes(),
+                  "expected/appendix_h.txt": golden.read_bytes()}
 
 
 def build(progress=print):
@@ -160,22 +208,12 @@ def build(progress=print):
             progress(f"legacy {spec[0]} (gfortran)")
             yield _fortran_case(*spec, exes)
     progress("legacy pontinput1_appendix_h (pcbasic)")
-    dialogue = (APPX_H / "PONTINP1.in").read_bytes().decode("latin-1")
-    run = oracle.run_basic("PONTINP1", {}, dialogue)
-    yield ({"id": "pontinput1_appendix_h", "kind": "legacy", "program": "PONTINPUT1",
-            "format": "basic-dialogue", "description": "PONTINPUT1's menu dialogue answered with "
-            "Appendix H's header (legacy/cases/appendix_h/README.md): the PONT.DAT it writes",
-            "inputs": {}, "stdin": "input/stdin.txt", "main_input": None,
-            "outputs": {"PONT.DAT": {"file": "expected/PONT.DAT", "compare": "bytes",
-                                     "source": PCBASIC.format(p="PONTINP1", d=""),
-                                     "arithmetic": "mbf (numbers as GW-BASIC prints them)"}},
-            "variants": [], "tolerances": {"PONT.DAT": BYTES}, "options": {}},
-           {"input/stdin.txt": dialogue.encode("latin-1"),
-            "expected/PONT.DAT": run.files["PONT.DAT"]})
+    yield _pontinput1_case()
     progress("legacy pontoon_appendix_h (pcbasic /D)")
-    yield _pontoon_case("pontoon_appendix_h", "PONTOON on Appendix H's input (PONT-exact.DAT: "
-                        "3.2# and .01# read as exact doubles), the masks of Appendix H",
-                        (APPX_H / "PONT-exact.DAT").read_bytes(), True, "appendix-h")
+    yield _pontoon_case("pontoon_appendix_h", "PONTOON as printed on Appendix H's input "
+                        "(PONT-exact.DAT: 3.2# and .01# read as exact doubles), GW-BASIC /D",
+                        (APPX_H / "PONT-exact.DAT").read_bytes(), True, "printed")
+    yield _appendix_h_thesis_case()
     for name in ("case006", "case016", "case025"):
         progress(f"legacy pontoon_{name} (pcbasic)")
         sec = _decode(name)

@@ -203,3 +203,24 @@ def compare_error(expect: dict, status: int | None, stderr: str, wrote: bool) ->
             Check("field named", "pass", note=("names " if named else "does not name ")
                   + repr(expect.get("field")) + " as this project does (informational: a port "
                   "words its message its own way)")]
+
+
+def compare_appendix_h(got: bytes | None) -> list[Check]:
+    """A PONTOON report against the 300 fields Appendix H prints (golden.appendix_h.compare:
+    every printed digit; the layout is not compared)."""
+    from golden import appendix_h
+    if got is None:
+        return [Check("appendix-h-fields", "fail", note="the port wrote no PONT.OUT")]
+    try:
+        actual = appendix_h.parse_report(got.decode("latin-1"))
+    except ValueError as exc:
+        return [Check("appendix-h-fields", "fail", note=f"cannot be read as a PONTOON report: {exc}")]
+    cmp = appendix_h.compare(appendix_h.load(), actual)
+    first = cmp.mismatches[0] if cmp.mismatches else None
+    return [Check("appendix-h-fields", "pass" if cmp.matched == cmp.total else "fail",
+                  error=float(cmp.total - cmp.matched), tolerance=0.0,
+                  where="" if first is None else f"cycle {first[0].cycle} {first[0].kind} "
+                  f"(thesis line {first[0].line})",
+                  expected=None if first is None else first[0].text,
+                  got=None if first is None or first[1] is None else first[1].text,
+                  note=f"{cmp.matched} of {cmp.total} printed fields reproduced")]

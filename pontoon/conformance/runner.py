@@ -113,6 +113,8 @@ def _checks(case: Case, got: dict[str, object], expected: dict[str, object]) -> 
     for name, spec in case.outputs.items():
         if spec["compare"] == "result-json":
             out += compare.compare_result(expected[name], got.get(name), case.tolerances)
+        elif spec["compare"] == "appendix-h-fields":
+            out += compare.compare_appendix_h(got.get(name))
         else:
             out += compare.compare_bytes(name, expected[name], got.get(name))
     return out

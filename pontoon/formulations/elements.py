@@ -21,6 +21,7 @@ differences are ``pontoon.formulations.printed``.
 """
 from __future__ import annotations
 
+import importlib.util
 from enum import IntEnum
 from functools import lru_cache
 
@@ -125,10 +126,12 @@ class SymbolicCoefficients(Coefficients):
 
 
 NUMERIC = Coefficients()
-try:  # the sympy derivation of symbolic/ when it is importable, else the numeric one
-    import symbolic.elements.api  # noqa: F401
+# The sympy derivation of symbolic/ when it is there, else the numeric one.  Found without being
+# imported: sympy costs about 2 s of start-up, which only a beam solve needs (SymbolicCoefficients
+# imports it on first use), not a rigid-module solve, a legacy port or the command line's help.
+if importlib.util.find_spec("sympy") is not None and importlib.util.find_spec("symbolic") is not None:
     DERIVED: Coefficients = SymbolicCoefficients()
-except ImportError:  # pragma: no cover - symbolic is part of this project
+else:  # pragma: no cover - symbolic and sympy are part of this project
     DERIVED = NUMERIC
 
 
