@@ -57,7 +57,7 @@ def test_every_expected_output_carries_its_source_and_every_tolerance_its_reason
             assert spec["source"].strip(), (c.id, name)
             assert (c.folder / spec["file"]).is_file(), (c.id, name)
             if c.kind == "legacy":
-                assert ("gfortran" in spec["source"]) or ("pcbasic" in spec["source"]), c.id
+                assert any(s in spec["source"] for s in ("gfortran", "pcbasic", "the thesis")), c.id
             if c.kind == "clean":
                 assert "THIS SOLVER'S OWN" in spec["source"], c.id
         for name, tol in c.tolerances.items():
@@ -120,13 +120,20 @@ def test_a_planted_erratum_fails_and_the_report_names_cases_fields_and_the_errat
     # every beam case with derived coefficients whose answer the decimal changes fails ...
     sensitive = {c.id for c in cases if any(v["name"].startswith("PONTOON:329/435")
                                             for v in c.variants)}
-    assert sensitive and set(failed) == sensitive
-    for r in failed.values():
-        fields = {c.field for c in r.checks if c.status == "fail"}
+    assert sensitive and sensitive <= set(failed)
+    for cid in sensitive:
+        fields = {c.field for c in failed[cid].checks if c.status == "fail"}
         assert "joints[].displacement" in fields
-        assert [e["name"] for e in r.explained_by] == ["PONTOON:329/435 .01524"]
-    # ... and the other cases (rigid modules, printed coefficients) still pass
-    assert all(r.status == "pass" for r in results if r.case.id not in sensitive)
+        assert [e["name"] for e in failed[cid].explained_by] == ["PONTOON:329/435 .01524"]
+    # ... the printed-coefficient beam cases fail too (their member end forces use the element
+    # matrices, subroutines 6-9, which the plant changed), with no erratum to explain them ...
+    printed = {c.id for c in cases if c.options["coefficients"] == "printed"
+               and c.options["formulation"] == "beams"}
+    assert set(failed) - sensitive == printed
+    assert all(not failed[cid].explained_by for cid in printed)
+    # ... and rigid modules, which have no element matrices, still pass
+    assert all(r.status == "pass" for r in results if r.case.options["formulation"] ==
+               "rigid-modules")
 
 
 def test_a_changed_coefficient_that_no_erratum_explains_fails_unexplained(tmp_path):
@@ -147,7 +154,7 @@ def test_a_port_that_writes_other_bytes_is_told_which_line_and_by_how_much(tmp_p
     def off_by_one_digit(job):
         status, out, err = _runner()(job)
         fort1 = Path(job["workdir"]) / "fort.1"
-        fort1.write_text(fort1.read_text().replace("-3.7", "-3.8", 1))
+        fort1.write_text(fort1.read_text().replace("0.14715E+03", "0.14716E+03", 1))
         return status, out, err
     r = run_case(case, off_by_one_digit)
     bad = [c for c in r.checks if c.status == "fail"]
@@ -156,12 +163,12 @@ def test_a_port_that_writes_other_bytes_is_told_which_line_and_by_how_much(tmp_p
 
 
 def test_a_port_with_x87_arithmetic_is_explained_not_just_failed():
-    case = load_suite(select="pontoon_appendix_h")[0]
+    case = next(c for c in load_suite(select="pontoon_appendix_h") if c.id == "pontoon_appendix_h")
 
     def x87_port(job):
         from legacy import pontoon as port
         text = (Path(job["workdir"]) / "PONT.DAT").read_bytes().decode("latin-1")
-        out, _ = port.run(text, masks="appendix-h", arithmetic="x87")
+        out, _ = port.run(text, masks="printed", arithmetic="x87")
         (Path(job["workdir"]) / "pont.out").write_bytes(out.encode("latin-1"))
         return 0, "", ""
     r = run_case(case, x87_port)
