@@ -18,8 +18,10 @@ seed and a commit name a sample.  The tree is copied to a temporary folder once 
 caches, ``PYTHONDONTWRITEBYTECODE``); each mutant is written there, the tests that
 scripts/mutation.toml maps to its file run with ``pytest -x`` under the hypothesis profile
 ``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored.  A mutant is
-*killed* when the tests fail or time out, *survives* when they pass.  The unmutated selection must
-pass first (baseline).  Results go line by line to ``--out`` (JSON lines: a rerun with the same
+*killed* when the tests fail or time out, *survives* when they pass.  A kill counts only when the
+test that failed passes on the unmutated tree (run once per failing test; otherwise the verdict is
+'baseline-fails' and the mutant is not counted), which costs far less than a baseline run of
+every selection.  Results go line by line to ``--out`` (JSON lines: a rerun with the same
 file skips mutants already there); the summary lists the survivors, which docs/verification.md
 classifies (equivalent, or the test that now kills it).
 """
@@ -178,20 +180,27 @@ def sources(package: str, config: dict) -> list[str]:
     return out
 
 
-def run_tests(tree: Path, tests: list[str], timeout: float) -> tuple[str, float]:
+def run_tests(tree: Path, tests: list[str], timeout: float) -> tuple[str, float, str]:
+    """pytest ``tests`` in ``tree``: ('survived' | 'killed' | 'timeout' | 'error N', seconds,
+    the first failing test's node id or '')."""
     env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
                HYPOTHESIS_PROFILE="mutation")
     env.pop("CI", None)
     t0 = time.monotonic()
+    failed = ""
     try:
-        proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-                               "-p", "no:randomly", *tests], cwd=tree, env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=timeout)
+        proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-rf", "-p",
+                               "no:cacheprovider", "-p", "no:randomly", *tests], cwd=tree, env=env,
+                              capture_output=True, text=True, timeout=timeout)
         status = "survived" if proc.returncode == 0 else ("killed" if proc.returncode == 1
                                                          else f"error {proc.returncode}")
+        for line in proc.stdout.splitlines():
+            if line.startswith("FAILED "):
+                failed = line[len("FAILED "):].split(" - ")[0].strip()
+                break
     except subprocess.TimeoutExpired:
         status = "timeout"
-    return status, time.monotonic() - t0
+    return status, time.monotonic() - t0, failed
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -202,9 +211,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("mutation-results.jsonl"),
                     help="JSON lines, one per mutant (appended; done mutants are skipped)")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    ap.add_argument("--timeout", type=float, default=1200.0,
+                    help="seconds per mutant's test run; a run over it kills the mutant (1200)")
     args = ap.parse_args(argv)
     config = load_config()
-    timeout_factor = float(config.get("timeout_factor", 4.0))
     plan: list[tuple[str, Mutant]] = []
     for package in args.package:
         every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)]
@@ -225,22 +235,16 @@ def main(argv: list[str] | None = None) -> int:
         tree = Path(tmp) / "tree"
         shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
             ".git", "__pycache__", ".hypothesis", ".benchmarks", "*.pyc", "mutation-results*"))
-        baseline: dict[tuple, float] = {}
+        confirmed: dict[str, bool] = {}     # failing test -> passes unmutated
         with open(args.out, "a") as log:
             for i, (package, m) in enumerate(plan, 1):
                 if m.key in done:
                     continue
                 tests = tuple(tests_for(m.path, config))
-                if tests not in baseline:
-                    status, secs = run_tests(tree, list(tests), timeout=3600)
-                    if status != "survived":
-                        print(f"baseline FAILED ({status}) for {' '.join(tests)}", file=sys.stderr)
-                        return 1
-                    baseline[tests] = secs
-                    print(f"baseline {secs:.0f} s: {' '.join(tests)}")
                 target = tree / m.path
                 original = target.read_bytes()
                 mutated = apply(original, m)
+                failed = ""
                 try:
                     compile(mutated, m.path, "exec")
                 except SyntaxError:
@@ -248,13 +252,19 @@ def main(argv: list[str] | None = None) -> int:
                 else:
                     target.write_bytes(mutated)
                     try:
-                        status, secs = run_tests(tree, list(tests),
-                                                 timeout=max(60.0, timeout_factor * baseline[tests]))
+                        status, secs, failed = run_tests(tree, list(tests), timeout=args.timeout)
                     finally:
                         target.write_bytes(original)
+                if status == "killed" and failed:
+                    # the kill counts only if the failing test passes without the mutant
+                    if failed not in confirmed:
+                        confirmed[failed] = run_tests(tree, [failed], args.timeout)[0] == "survived"
+                    if not confirmed[failed]:
+                        status = "baseline-fails"
                 text = mutated.split(b"\n")[m.line - 1].decode(errors="replace").strip()
                 rec = dict(asdict(m), key=m.key, package=package, status=status,
-                           seconds=round(secs, 1), tests=list(tests), mutated_line=text)
+                           seconds=round(secs, 1), tests=list(tests), killed_by=failed,
+                           mutated_line=text)
                 log.write(json.dumps(rec) + "\n")
                 log.flush()
                 done[m.key] = rec
@@ -266,7 +276,8 @@ def main(argv: list[str] | None = None) -> int:
 def summarize(records: list[dict]) -> int:
     """Print the score per package (invalid mutants excluded) and every survivor."""
     for package in sorted({r["package"] for r in records}):
-        rs = [r for r in records if r["package"] == package and r["status"] != "invalid"]
+        rs = [r for r in records if r["package"] == package
+              and r["status"] not in ("invalid", "baseline-fails")]
         killed = sum(r["status"] != "survived" for r in rs)
         print(f"{package}: {killed} of {len(rs)} mutants killed "
               f"({100 * killed / max(len(rs), 1):.0f} % before removing equivalent ones)")
