@@ -41,8 +41,17 @@ def test_one_table_and_one_figure_per_experiment_with_every_load(section):
             assert all(r[1] == 0 for r in t.rows)
         else:   # the hinged-rigid mat locks rotations as the load grows
             assert t.rows[-1][1] > 0 and section.summary[f"{case.key}_events"] > 0
-    assert {"mat_methods_heave", "mat_4x15_vs_chain"} <= set(figures)
-    assert len(section.figures) == 10 and len(section.tables) == 10
+    assert {"mat_methods_heave", "mat_4x15_vs_chain", "mat_series2_pontoon8_plan",
+            "mat_series2_pontoon3_plan"} <= set(figures)
+    assert len(section.figures) == 12 and len(section.tables) == 11
+
+
+def test_series2_end_states_are_the_qp_s(section):
+    t = next(t for t in section.tables if t.name == "mat_series2_end_state")
+    assert [r[0] for r in t.rows] == [6, 7, 8, 3]
+    for pontoon, kg, events, locked, diff, kkt, _ in t.rows:
+        assert events > 0 and locked > 0
+        assert diff < 1e-9 and kkt < 1e-9
 
 
 def test_figures_are_readable_pngs(section):

@@ -44,10 +44,13 @@ def response(result, loads_kg, max_kg: float):
 
 
 def _experiments(s: Section, solve) -> None:
-    holds, mirror_worst = 0, 0.0
+    holds, mirror_worst, ends = 0, 0.0, []
     for case in mc.experiment_cases():
         top = max(case.loads_kg)
-        result = solve(mc.experiment_mat(case.connection, case.pontoon, top))
+        mat = mc.experiment_mat(case.connection, case.pontoon, top)
+        result = solve(mat)
+        if case.connection == "hinged-rigid":
+            ends.append(_end_state(s, case, mat, result, top))
         rows = response(result, case.loads_kg, top)
         table = [[kg, n_locked, *np.round(1000 * z.ravel(), 4)] for kg, ((z, _, _), n_locked) in
                  zip(case.loads_kg, rows)]
@@ -72,6 +75,19 @@ def _experiments(s: Section, solve) -> None:
         mirror_worst = max(mirror_worst, _kept_mirror(case.pontoon, *states[-1]))
         s.summary[f"{case.key}_events"] = len(result.events)
         s.summary[f"{case.key}_max_heave_mm"] = round(float(1000 * z.max()), 4)
+    s.tables.append(Table("mat_series2_end_state", ["loaded pontoon", "load kg", "events",
+                                                    "locked rotations", "max |path - QP| heave m",
+                                                    "QP worst KKT residual", "QP solver"], ends,
+                          "Test series 2 at the largest load: the load path's end state against "
+                          "the convex QP of the same mat (pontoon.checks.mat_end_state, assembled "
+                          "independently of the path), with the QP's own KKT residuals"))
+    s.text.append(
+        f"Test series 2 (hinged-rigid, both rotations of every connector locking at +-{mc.LOCK} "
+        f"rad): at each case's largest load the load path's end state is the convex QP's to "
+        f"{max(r[4] for r in ends):.1e} m, and the QP's KKT residuals are below "
+        f"{max(r[5] for r in ends):.1e}.")
+    s.summary["series2_max_path_vs_qp_m"] = max(r[4] for r in ends)
+    s.summary["series2_max_kkt"] = max(r[5] for r in ends)
     s.summary["cases"] = len(mc.experiment_cases())
     s.summary["loaded_pontoon_moves_most"] = holds
     s.summary["clean_mirror_residual"] = mirror_worst
@@ -81,6 +97,30 @@ def _experiments(s: Section, solve) -> None:
         "loaded pontoon sinks most. Loads on pontoons 6 and 7 are symmetric across the rows, on 3 "
         "along them, on 8 both ways; the clean solver keeps each such mirror to "
         f"{mirror_worst:.1e} of the largest displacement.")
+
+
+def _end_state(s: Section, case, mat, result, top: float) -> list:
+    """The QP check of a hinged-rigid case's end state; a plan view for pontoons 8 and 3."""
+    import warnings
+
+    from pontoon.checks.mat_end_state import end_state
+    from pontoon.reproduction.report import Figure
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")     # scipy's rank warning where locked loops are dependent
+        qp = end_state(mat)
+    final = result.final
+    if case.pontoon in (8, 3):
+        from pontoon.io.mat_plots import mat_png
+
+        s.figures.append(Figure(
+            f"mat_{case.key}_plan", mat_png(mat, result, f"Series 2, {top:g} kg on pontoon "
+                                                         f"{case.pontoon}: end state"),
+            f"Test series 2, {top:g} kg on pontoon {case.pontoon}: the plan (heave as colour, each "
+            "connector's bending state on its edge: grey pin, red locked +, blue locked -; a dot "
+            "where its twist is locked) and the rows' and columns' heave (clean solver)"))
+    return [case.pontoon, top, len(result.events), int(np.count_nonzero(final.states)),
+            float(np.max(np.abs(final.heave - qp.heave))), float(max(qp.kkt.values())), qp.method]
 
 
 def _kept_mirror(pontoon: int, z, t, p) -> float:
