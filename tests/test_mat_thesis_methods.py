@@ -387,3 +387,20 @@ def test_reference_is_pontoon_s_mat_solver_and_every_method_differs_from_it(n, m
     for method in mm.METHODS:
         s = mm.solve(method, pt, n, m, f)
         assert float(np.max(np.abs(s.z - clean[0]))) > 1e-3 * scale
+
+
+def test_the_worked_case_of_the_docs_is_what_the_code_gives():
+    """docs/mat-methods.md section 5: the 3 x 3 table (heaves in mm, mirror residuals)."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "mat-methods.md").read_text()
+    f = np.zeros((3, 3))
+    f[1, 1] = 10.0
+    ref = reference(TABLE4, 3, 3, f)
+    got = {"correct": ref[0]}
+    got.update({f"({x})": mm.solve(x, TABLE4, 3, 3, f).z for x in mm.METHODS})
+    for label, z in got.items():
+        line = next(ln for ln in text.splitlines() if ln.startswith(f"| {label} |"))
+        cells = [c.strip() for c in line.strip("|").split("|")][1:4]
+        printed = np.array([[float(v) for v in c.split()] for c in cells])
+        assert np.array_equal(printed, np.round(1000 * z, 3)), label
