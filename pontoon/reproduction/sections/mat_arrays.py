@@ -221,9 +221,9 @@ def _mat_vs_chain(s: Section, solve) -> None:
 def build() -> Section:
     s = Section("mat_arrays", "Mat arrays: the 3 x 5 experiments, the thesis's methods 3.4.3 "
                               "a-c, the 4 x 15 mat")
-    s.text.append(__doc__.split("\n\n", 1)[1].replace("\n", " "))
-    s.text.append(mc.__doc__.split("Choices the thesis does not print (stated in the report):", 1)[1]
-                  .replace("\n", " ").replace("* ", "").strip())
+    s.text.append(" ".join(__doc__.split("\n\n", 1)[1].split()))
+    choices = mc.__doc__.split("Choices the thesis does not print (stated in the report):", 1)[1]
+    s.text.append("Choices the thesis does not print: " + " ".join(choices.replace("* ", "").split()))
     try:
         from pontoon.model.mat import Mat  # noqa: F401  (the mat solver)
         from pontoon.solver import solve
