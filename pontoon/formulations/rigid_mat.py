@@ -30,6 +30,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from pontoon.formulations.schur import SchurSolve, min_norm_multipliers
+from pontoon.formulations.system import (BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms,
+                                         Terms)
 from pontoon.model.mat import BENDING, ROW, TWIST, Mat
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment, Slots
 from pontoon.model.structure import Kind
@@ -162,6 +164,44 @@ class RigidMat:
         s = self.solve(mode, compliance)
         u = np.stack([s.heave, s.pitch, s.roll], 1).ravel()
         return Increment(s.rotation, s.moment, np.concatenate([u, s.shear]))
+
+    def terms(self, compliance: np.ndarray) -> SystemTerms:
+        """The increment's saddle-point system for every slot mode (pontoon.formulations.system):
+        unknowns (u (3n), shears (E), moments / scale (2E)); rows: K u + G^T lam = f, the heave
+        rows G_h u = 0, per slot sc h.u - c sc^2 m = 0 (SPRING), sc h.u = 0 (LOCKED) or
+        m = 0 (FREE).  No band (a general layout).  Its matrix is singular where locked loops
+        make the rows dependent, which ``increment`` (the Schur solve) does not mind; a
+        LinearSystem of such modes raises SingularSystemError when solved directly."""
+        n3, E, sc = 3 * self.n, self.E, self.scale
+        size = n3 + 3 * E
+        shape = (size, size)
+        h = self.heave_rows.tocoo()
+        r = self.slot_rows.tocoo()
+        slot_row = n3 + E + r.row
+        cond = [(r.row, BUILT_IN)]
+        comp = np.asarray(compliance, float)
+        s = np.arange(2 * E)
+        parts = [Terms.of(np.arange(n3), np.arange(n3), self.kdiag, shape),
+                 Terms.of(n3 + h.row, h.col, h.data, shape), Terms.of(h.col, n3 + h.row, h.data, shape),
+                 Terms.of(slot_row, r.col, sc * r.data, shape, cond),
+                 Terms.of(r.col, slot_row, sc * r.data, shape, cond),
+                 Terms.of(n3 + E + s, n3 + E + s, -1.0, shape, [(s, IF_FREE)]),
+                 Terms.of(n3 + E + s, n3 + E + s, -comp * sc * sc, shape, [(s, IF_SPRING)])]
+        A = Terms.concat(parts, shape)
+        b = Terms.vector(np.arange(n3), self.f, size)
+        zero = lambda rows: Terms.vector(np.zeros(0, int), np.zeros(0), rows)  # noqa: E731
+        phi = Terms.of(r.row, r.col, r.data, (2 * E, size))
+        mu = Terms.of(s, n3 + E + s, sc, (2 * E, size))
+        out = Terms.of(np.arange(n3 + E), np.arange(n3 + E), 1.0, (n3 + E, size))
+        return SystemTerms(A, b, phi, zero(2 * E), mu, zero(2 * E), out, zero(n3 + E), None,
+                           "mat of rigid modules")
+
+    def system(self, mode: np.ndarray, compliance: np.ndarray) -> LinearSystem:
+        """The LinearSystem of the increment with slot ``mode`` (see ``terms``)."""
+        mode = np.asarray(mode)
+        if mode.size == 0:          # no connector: Terms needs one (unused) slot mode to index
+            mode = np.array([FREE])
+        return self.terms(compliance).evaluate(mode)
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray) -> MatSolution:
         """The accumulated solution from an accumulated ``vector`` (u, shear) and ``mu``."""
