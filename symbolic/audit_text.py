@@ -220,6 +220,14 @@ def chapter3_entries() -> tuple[Entry, ...]:
             out.append(Entry(eid, pr.location, pr.item, pr.text, "rho*g*L*b*d*GM_l = " +
                              sp.sstr(d), "differs", "text", "pitch uses GM_l (eq 3.4); GM_t gives "
                              "the roll stiffness C (eq 3.42)", kind="label"))
+    derived_symbol = {"GM_t": "GM_l is the longitudinal metacentric height (eqs 3.4, 3.5); GM_t "
+                              "the transverse one (eq 3.44)",
+                      "L (twice)": "L is the length of a pontoon; L1 the distance between two "
+                                   "pontoons (the gap in eqs 3.20, 3.47, 3.48)"}
+    for pr in chapter3.SYMBOLS:
+        sec = pr.location.split("sec ")[1].rstrip(")")
+        out.append(Entry(f"symbols{sec}:{pr.item.split()[0]}", pr.location, pr.item, pr.text,
+                         derived_symbol[pr.item], "differs", "text", pr.note, kind="label"))
     a = (L1 + H.L) / 2
     zi, ti, zj, tj = sp.symbols("z_i theta_i z_ip1 theta_ip1")
     hinge = sp.solve(sp.Eq(zi + a * ti, zj - a * tj), zi)[0]        # joint position continuity

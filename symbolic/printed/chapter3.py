@@ -27,6 +27,15 @@ HYDROSTATICS = [
     _E("eq 3.44 (sec 3.4.1)", "GM_t", "d/2 + b**2/(12*d) - D/2"),
 ]
 
+#: symbol lists that name a quantity wrongly (label errata: the formulas beside them are checked above)
+SYMBOLS = [
+    _E("symbol list (sec 3.3.1)", "GM_t", "GM_t is longitudinal metacentric height",
+       note="eq 3.4 and 3.5 use GM_l for the longitudinal height"),
+    _E("symbol list (sec 3.4.1)", "L (twice)",
+       "L is length of pontoon; L is distance between two pontoons",
+       note="the second L is L1, the gap of eqs 3.47-3.48"),
+]
+
 CONSTRAINTS = [
     _E("eq 3.20", "hinge: joint continuity", "z_i + (L+L1)/2*theta_i + (L+L1)/2*theta_ip1 - z_ip1"),
     _E("eq 3.21", "hinge: solved for z_i", "-(L+L1)/2*theta_i + z_ip1 - (L+L1)/2*theta_ip1"),
