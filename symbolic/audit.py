@@ -273,8 +273,9 @@ def _findings() -> list[str]:
         f"1.017 ... 0.986 for p/K = 1); with every coefficient exact and subroutines 11/12 for the "
         f"end members it settles by p/K everywhere (largest |y - p/K| = {settle:.1g}).",
         _finding_4_1_10_1(allc),
-        "- The thesis text has 29 typos the programs do not share (eqs 3.22, 3.24, 3.26, 3.33, "
-        "3.36, 3.39, 3.41, 3.43, 4.19, 4.20, 4.35, 4.37, 4.50, 4.54 ...), one OCR artefact in "
+        "- The thesis text has 31 typos the programs do not share (eqs 3.22, 3.24, 3.26, 3.33, "
+        "3.36, 3.39, 3.41, 3.43, 4.19, 4.20, 4.35, 4.37, 4.50, 4.54 ..., and the symbol lists of "
+        "sections 3.3.1 and 3.4.1: GM_t called longitudinal, L listed twice), one OCR artefact in "
         "line 176, and the chapter 3 constraint insertion is exactly plain elimination of the "
         "constrained dof (computed); COND of the Fortran programs is that procedure for the "
         "alpha = 0 they use, and the RIGID1/RIGID2 variant is exact for a joint locked at +-EP.",
