@@ -1,0 +1,88 @@
+"""The full load path of square hinged-rigid mats (issue 10): events, linear solves and seconds.
+
+Each R x R mat of 2 m x 1 m modules (draft 0.2 m, height 0.5 m, gap 0.05 m, water 1000 kgf/m^3
+with g = 1) has every connector hinged-rigid in both rotations (lock angles +-0.002 rad) and
+carries a uniform pressure of 10 kgf/m^2 with a point load of 40 R kgf at the centre module: the
+centre sags, its connectors lock, closed loops of locked connectors form (indeterminate moments)
+and some stops unlock as the load grows.  The load path is pontoon.path.loadpath.load_path on
+pontoon.formulations.rigid_mat.RigidMat (one sparse Schur-complement factorization per solve).
+
+    PYTHONPATH=. python benchmarks/mat_loadpath.py                 # 5, 10, 20, 40 and 100
+    PYTHONPATH=. python benchmarks/mat_loadpath.py --sizes 5 10    # chosen sizes
+    PYTHONPATH=. python benchmarks/mat_loadpath.py --max-seconds 900
+
+A size whose path has not ended after ``--max-seconds`` is reported with the events it reached,
+the load factor and the seconds (marked 'stopped'), so the output always says how far it got.
+The time per solve is printed beside it: the cost of one event is one or more full solves
+here (the fast local-update path, issue 11, is measured against it in its own benchmark).
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from pontoon.formulations.rigid_mat import RigidMat
+from pontoon.model import Module, Water
+from pontoon.model.mat import Mat, MatConnection
+from pontoon.model.mat_loads import MatLoads
+from pontoon.path.loadpath import load_path
+
+
+def case(size: int) -> Mat:
+    """The R x R benchmark mat (see the module docstring)."""
+    n = size * size
+    force = np.zeros(n)
+    force[(size // 2) * size + size // 2] = 40.0 * size
+    hr = MatConnection("hinged-rigid", lock_positive=0.002)
+    return Mat.grid(size, size, Module(2.0, 1.0, 0.5, 0.2), hr, hr,
+                    loads=MatLoads(n, force=force, pressure=np.full(n, 10.0)),
+                    water=Water(1000.0, 1.0), gap=0.05)
+
+
+class Budget(RigidMat):
+    """RigidMat that stops the path (TimeoutError) once ``seconds`` have passed."""
+
+    def __init__(self, mat: Mat, seconds: float):
+        super().__init__(mat)
+        self.deadline = time.perf_counter() + seconds
+        self.solves = 0
+
+    def increment(self, mode, compliance):
+        if time.perf_counter() > self.deadline:
+            raise TimeoutError
+        self.solves += 1
+        return super().increment(mode, compliance)
+
+
+def run(size: int, seconds: float) -> str:
+    mat = case(size)
+    t0 = time.perf_counter()
+    model = Budget(mat, seconds)
+    path = None
+    try:
+        path = load_path(model, keep_steps=False)
+        status = "done"
+    except TimeoutError:
+        status = "stopped"
+    dt = time.perf_counter() - t0
+    events = len(path.events) if path else "?"
+    return (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
+            f"{status:>7}  events {events!s:>6}  solves {model.solves:>6}  {dt:9.2f} s  "
+            f"{dt / max(model.solves, 1):8.3f} s/solve")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[5, 10, 20, 40, 100])
+    parser.add_argument("--max-seconds", type=float, default=1800.0,
+                        help="stop a size's path after this many seconds (default 1800)")
+    args = parser.parse_args()
+    print(__doc__.split("\n")[0])
+    for size in args.sizes:
+        print(run(size, args.max_seconds), flush=True)
+
+
+if __name__ == "__main__":
+    main()
