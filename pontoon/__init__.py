@@ -22,7 +22,16 @@ from __future__ import annotations
 
 from pontoon.errors import CyclingError, SingularSystemError, ValidationError
 from pontoon.model import Connection, JointState, Kind, Loads, Module, Structure, Water
-from pontoon.solver import solve
+
+
+def __getattr__(name: str):
+    """``pontoon.solve``, imported on first use: the solver pulls in scipy and the load path's
+    kernels, which a program that only needs the model, a legacy port or the command line's
+    help does not (start-up time of every ``python -m pontoon...``)."""
+    if name == "solve":
+        from pontoon.solver import solve
+        return solve
+    raise AttributeError(f"module 'pontoon' has no attribute {name!r}")
 
 __all__ = ["Connection", "CyclingError", "JointState", "Kind", "Loads", "Module",
            "SingularSystemError", "Structure", "ValidationError", "Water", "solve"]
