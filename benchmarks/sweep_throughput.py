@@ -11,7 +11,8 @@ default: all cores), through the same code path (pontoon.sweep.runner.run):
 - a tolerance study of the 9-pontoon Table 1 chain, rigid modules, 1000 random cases
   (docs/sweep-examples/table1_tolerance.toml).
 
-For each: the start-up of the backend (seconds, apart) and the sweep itself (cases / second,
+For each: the start-up of the backend (seconds, apart, with every worker solving case 0 once to
+warm up: imports and first calls) and the sweep itself (cases / second,
 writing the Parquet parts included), and the ratio pool / in-process of the rates in this run.
 The machine's load average is printed before and after: on a shared machine the ratio says
 more than either rate.
@@ -35,9 +36,13 @@ EXAMPLES = ROOT / "docs" / "sweep-examples"
 
 
 def measure(spec, backend: str, workers: int | None) -> tuple[float, float, int]:
-    """(start-up seconds, sweep seconds, cases) of ``spec`` on ``backend``."""
+    """(start-up seconds, sweep seconds, cases) of ``spec`` on ``backend``.  The start-up
+    includes a warm-up: every worker solves case 0 once (imports, first calls), untimed after."""
+    from pontoon.sweep.evaluate import run_batch
+
     t0 = time.perf_counter()
     client, count = client_for(backend, workers)
+    client.run(run_batch, spec, [0])
     t1 = time.perf_counter()
     try:
         with tempfile.TemporaryDirectory() as tmp:

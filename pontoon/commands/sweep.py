@@ -17,6 +17,8 @@ import argparse
 import os
 import sys
 
+import numpy as np
+
 from pontoon.errors import ValidationError
 
 
@@ -89,10 +91,12 @@ def run(args: argparse.Namespace) -> int:
     print(f"sweep: {done} of {summary.total} cases in {args.out} ({summary.done_before} "
           f"already there, {summary.ran} solved now in {summary.seconds:.1f} s, {rate:.1f} "
           f"cases/s, {summary.backend}, {summary.workers} worker(s))")
-    if env.cases:
-        worst = int(env.to_json()["max_displacement_joint"])
-        print(f"  largest displacement {env.displacement_max[worst - 1]:.6g} at joint {worst}; "
-              f"largest |joint moment| {float(max(env.moment_abs_max)):.6g}")
+    if env.worst is not None:
+        from pontoon.sweep.layouts import layout_of
+
+        point = layout_of(spec.base).point
+        print(f"  largest displacement {env.displacement_max[env.worst]:.6g} at {point} "
+              f"{env.worst + 1}; largest |moment| {float(np.nanmax(env.moment_abs_max)):.6g}")
     if summary.failed:
         print(f"pontoon sweep: {summary.failed} case(s) failed; their rows give the reason "
               "(column 'error')", file=sys.stderr)

@@ -7,11 +7,11 @@ own generator (seed, s), so every load case of a grid meets the same lock-angle 
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
-from pontoon.model import Connection, Loads, Structure
+from pontoon.sweep.layouts import layout_of
 from pontoon.sweep.spec import Spec
 
 _GRID, _RANDOM = 0, 1     # generator streams: grid lock samples, random cases
@@ -21,7 +21,8 @@ _GRID, _RANDOM = 0, 1     # generator streams: grid lock samples, random cases
 class Case:
     """One case: ``case`` id, ``position`` (1-based module or joint), ``magnitude``, lock
     ``sample`` (the grid's sample number; the case id in a random sweep) and the lock angles
-    (radians) per joint 0..n, NaN where a joint is not hinged-rigid."""
+    (radians) per rotation slot (a chain's joints 0..n; a mat's 2 slots per connector), NaN
+    where a slot is not hinged-rigid."""
 
     case: int
     position: int
@@ -35,22 +36,14 @@ def _rng(seed: int, stream: int, index: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, stream, index]))
 
 
-def nominal_locks(structure: Structure) -> tuple[np.ndarray, np.ndarray]:
-    """The base case's lock angles per joint 0..n (NaN at the ends and at other kinds)."""
-    pos, neg = np.full(structure.n + 1, np.nan), np.full(structure.n + 1, np.nan)
-    for j, c in enumerate(structure.connections, start=1):
-        if c.lock_positive is not None:
-            pos[j], neg[j] = c.lock_positive, c.lock_negative
-    return pos, neg
-
-
 def draw_locks(spec: Spec, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """Lock angles per joint: nominal + e at the joints of ``spec.locks`` (see LockTolerance)."""
-    pos, neg = nominal_locks(spec.base)
+    """Lock angles per slot: nominal + e at the slots of ``spec.locks`` (see LockTolerance)."""
+    layout = layout_of(spec.base)
+    pos, neg = layout.nominal_locks()
     t = spec.locks
     if t is None or t.tolerance == 0:
         return pos, neg
-    joints = np.array(t.joints) - 1
+    joints = layout.unit_slots(t.joints)
     shape = (len(joints), 1 if t.sides == "same" else 2)
     if t.distribution == "uniform":
         e = rng.uniform(-1.0, 1.0, shape)
@@ -91,21 +84,9 @@ def case(spec: Spec, case_id: int) -> Case:
     return Case(case_id, ld.positions[p], float(ld.magnitudes[m]), s, pos, neg)
 
 
-def structure(spec: Spec, c: Case) -> Structure:
+def structure(spec: Spec, c: Case):
     """The base structure with the moving load of case ``c`` and its lock angles."""
-    base = spec.base
-    n = base.n
-    arrays = {"joint_forces": np.zeros(n + 1), "joint_moments": np.zeros(n + 1),
-              "centre_forces": np.zeros(n), "centre_moments": np.zeros(n), "uniform": np.zeros(n)}
-    if spec.load.keep_base_loads:
-        for name in arrays:
-            arrays[name] = getattr(base.loads, name).copy()
-    target = {"uniform": "uniform", "centre_force": "centre_forces",
-              "joint_force": "joint_forces"}[spec.load.kind]
-    arrays[target][c.position - 1] += c.magnitude
-    connections = list(base.connections)
-    if spec.locks is not None:
-        for j in spec.locks.joints:
-            connections[j - 2] = Connection.hinged_rigid(float(c.lock_positive[j - 1]),
-                                                         float(c.lock_negative[j - 1]))
-    return replace(base, connections=connections, loads=Loads(n, **arrays))
+    units = spec.locks.joints if spec.locks is not None else ()
+    return layout_of(spec.base).with_case(spec.load.kind, c.position, c.magnitude,
+                                          spec.load.keep_base_loads, units, c.lock_positive,
+                                          c.lock_negative)

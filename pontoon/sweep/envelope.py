@@ -46,11 +46,20 @@ class Envelope:
     p_locked_end: np.ndarray
     by_load: list[list]
 
+    @property
+    def worst(self) -> int | None:
+        """0-based point of the largest displacement (None without a solved case)."""
+        if not self.cases or not np.isfinite(self.displacement_max).any():
+            return None
+        return int(np.nanargmax(self.displacement_max))
+
     def to_json(self) -> dict:
         arr = {k: [None if not np.isfinite(v) else float(v) for v in getattr(self, k)]
                for k in ("x", "displacement_max", "displacement_min", "moment_abs_max",
                          "p_lock", "p_locked_end")}
-        worst = int(np.nanargmax(self.displacement_max)) if self.cases else None
+        worst = None
+        if self.cases and np.isfinite(self.displacement_max).any():
+            worst = int(np.nanargmax(self.displacement_max))
         return {"cases": self.cases, "failed": self.failed, "total": self.total,
                 "max_displacement": arr["displacement_max"][worst] if worst is not None else None,
                 "max_displacement_joint": worst + 1 if worst is not None else None,
@@ -60,14 +69,24 @@ class Envelope:
                 "by_load": [dict(zip(BY_LOAD_COLUMNS, r)) for r in self.by_load]}
 
     def joints_csv(self) -> bytes:
+        """Per joint (a chain), or per module then per slot (a mat: two tables in one file)."""
         buf = io.StringIO()
         w = csv.writer(buf)
-        w.writerow(["joint", "x", "displacement_max", "displacement_min", "moment_abs_max",
-                    "p_lock", "p_locked_end"])
+        points = (self.x, self.displacement_max, self.displacement_min)
+        slots = (self.moment_abs_max, self.p_lock, self.p_locked_end)
+        if len(self.x) == len(self.moment_abs_max):
+            w.writerow(["joint", "x", "displacement_max", "displacement_min", "moment_abs_max",
+                        "p_lock", "p_locked_end"])
+            for j in range(len(self.x)):
+                w.writerow([j + 1] + [repr(float(a[j])) for a in points + slots])
+            return buf.getvalue().encode()
+        w.writerow(["module", "x", "displacement_max", "displacement_min"])
         for j in range(len(self.x)):
-            w.writerow([j + 1] + [repr(float(a[j])) for a in (
-                self.x, self.displacement_max, self.displacement_min, self.moment_abs_max,
-                self.p_lock, self.p_locked_end)])
+            w.writerow([j + 1] + [repr(float(a[j])) for a in points])
+        w.writerow(["slot", "connector", "rotation", "moment_abs_max", "p_lock", "p_locked_end"])
+        for k in range(len(self.moment_abs_max)):
+            w.writerow([k + 1, k // 2 + 1, ("bending", "twist")[k % 2]]
+                       + [repr(float(a[k])) for a in slots])
         return buf.getvalue().encode()
 
     def by_load_csv(self) -> bytes:
@@ -83,17 +102,19 @@ BY_LOAD_COLUMNS = ["position", "magnitude", "cases", "max_displacement", "max_ab
 
 
 def joint_positions(structure) -> np.ndarray:
-    """x of joints 0..n: module lengths (and the gaps between modules) added up."""
-    x = np.concatenate([[0.0], np.cumsum(structure.lengths)])
-    x[1:] += structure.gap * np.arange(structure.n)
-    return x
+    """Where the points of ``structure`` are drawn: a chain's joints at x along it (module
+    lengths and gaps added up), a mat's modules by number (pontoon.sweep.layouts)."""
+    from pontoon.sweep.layouts import layout_of
+
+    return layout_of(structure).x()
 
 
 def envelope(table: pa.Table, structure, total: int) -> Envelope:
     """The envelope of the rows ``table`` of a sweep over ``structure`` (``total`` cases)."""
+    from pontoon.sweep.layouts import layout_of
+
     ok = table.filter(pc.equal(table.column("error"), ""))
-    n1 = structure.n + 1
-    nan = np.full(n1, np.nan)
+    layout = layout_of(structure)
     if ok.num_rows:
         wmax = per_joint(ok, "displacement_max").max(axis=0)
         wmin = per_joint(ok, "displacement_min").min(axis=0)
@@ -101,7 +122,8 @@ def envelope(table: pa.Table, structure, total: int) -> Envelope:
         p_lock = per_joint(ok, "ever_locked").mean(axis=0)
         p_end = (per_joint(ok, "state") != 0).mean(axis=0)
     else:
-        wmax = wmin = mabs = p_lock = p_end = nan
+        wmax = wmin = np.full(layout.points(), np.nan)
+        mabs = p_lock = p_end = np.full(len(layout.hinged_rigid_slots()), np.nan)
     by_load = []
     pos = table.column("position").to_numpy()
     mag = table.column("magnitude").to_numpy()
@@ -117,7 +139,7 @@ def envelope(table: pa.Table, structure, total: int) -> Envelope:
                         float(cols["min_freeboard"][good].min()) if good.any() else None,
                         float(cols["events"][good].mean()) if good.any() else None,
                         int((sel & err).sum())])
-    return Envelope(ok.num_rows, table.num_rows - ok.num_rows, total, joint_positions(structure),
+    return Envelope(ok.num_rows, table.num_rows - ok.num_rows, total, layout.x(),
                     wmax, wmin, mabs, p_lock, p_end, by_load)
 
 

@@ -2,6 +2,7 @@
 
 - ``envelope_figure``: the largest displacement (down) and uplift, and the largest |moment|,
   at each joint along the structure over every case;
+- ``plan_figure``: for a mat, the largest heave of each module in plan;
 - ``lock_figure``: the fraction of cases in which each hinged-rigid joint locks (at some point of
   the load path, and at the end);
 - ``shapes_figure``: deflected shapes, one per load position (thesis figure 4.17 when the load
@@ -67,8 +68,10 @@ def envelope_figure(env, unit: str = "m", force: str = "") -> bytes:
     return _png(fig)
 
 
-def lock_figure(env, hinged_rigid: np.ndarray) -> bytes:
-    """Bar chart: the probability that each hinged-rigid joint locks (``hinged_rigid``: mask)."""
+def lock_figure(env, hinged_rigid: np.ndarray,
+                xlabel: str = "joint (1-based; joint 1 is the left end)") -> bytes:
+    """Bar chart: the probability that each hinged-rigid joint (or a mat's rotation slot) locks
+    (``hinged_rigid``: mask)."""
     fig, (a,) = _figure(9, 4)
     joints = np.flatnonzero(hinged_rigid) + 1
     width = 0.4
@@ -76,11 +79,25 @@ def lock_figure(env, hinged_rigid: np.ndarray) -> bytes:
     a.bar(joints + width / 2, env.p_locked_end[hinged_rigid], width, label="locked at the end")
     a.set_xticks(joints)
     a.set_ylim(0, 1.05)
-    a.set_xlabel("joint (1-based; joint 1 is the left end)")
+    a.set_xlabel(xlabel)
     a.set_ylabel("fraction of cases")
     a.set_title(f"How likely each joint is to lock ({env.cases} cases)")
     a.legend(fontsize=8)
     a.grid(alpha=0.3, axis="y")
+    return _png(fig)
+
+
+def plan_figure(env, mat) -> bytes:
+    """A mat's envelope in plan: the largest heave of each module (colour, + down), by grid row
+    and column."""
+    fig, (a,) = _figure(9, 4.5)
+    grid = np.full((int(mat.row.max()) + 1, int(mat.column.max()) + 1), np.nan)
+    grid[mat.row, mat.column] = env.displacement_max
+    im = a.imshow(grid, cmap="viridis", origin="upper", aspect="auto")
+    fig.colorbar(im, ax=a, label="largest heave (+ down)")
+    a.set_xlabel("column (along x, 0-based)")
+    a.set_ylabel("row (across y, 0-based)")
+    a.set_title(f"Envelope over {env.cases} cases: largest heave of each module")
     return _png(fig)
 
 

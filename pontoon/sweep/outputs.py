@@ -5,9 +5,9 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from pontoon.model import Kind
 from pontoon.sweep import envelope as _envelope
-from pontoon.sweep.envelope import Envelope, joint_positions, per_joint
+from pontoon.sweep.envelope import Envelope, per_joint
+from pontoon.sweep.layouts import layout_of
 from pontoon.sweep.spec import Spec
 from pontoon.sweep.store import Store
 
@@ -43,17 +43,22 @@ def write_summary(store: Store, spec: Spec) -> Envelope:
         from pontoon.sweep import figures
     except ModuleNotFoundError:          # matplotlib is the [plot] extra
         figures = None
+    layout = layout_of(spec.base)
     if figures is not None and env.cases:
-        files["figures/envelope.png"] = figures.envelope_figure(env)
-        hr = np.zeros(spec.base.n + 1, bool)
-        hr[1:-1] = [c.kind == Kind.HINGED_RIGID for c in spec.base.connections]
+        hr = layout.hinged_rigid_slots()
+        if layout.kind == "mat":
+            files["figures/envelope.png"] = figures.plan_figure(env, spec.base)
+        else:
+            files["figures/envelope.png"] = figures.envelope_figure(env)
         if hr.any():
-            files["figures/lock_probability.png"] = figures.lock_figure(env, hr)
+            files["figures/lock_probability.png"] = figures.lock_figure(
+                env, hr, "slot (2 per connector: bending, twist)" if layout.kind == "mat" else
+                "joint (1-based; joint 1 is the left end)")
         positions, shapes, magnitude = moving_load_shapes(table, spec)
-        if 1 < len(shapes) <= MAX_SHAPES:
+        if layout.kind == "chain" and 1 < len(shapes) <= MAX_SHAPES:
             what = spec.load.kind.replace("_", " ")
             files["figures/moving_load.png"] = figures.shapes_figure(
-                joint_positions(spec.base), shapes,
+                layout.x(), shapes,
                 [f"{'joint' if spec.load.kind == 'joint_force' else 'module'} {p}"
                  for p in positions],
                 f"Final deflected shape with the {what} {magnitude:g} at each position")

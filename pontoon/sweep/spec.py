@@ -19,10 +19,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from pontoon.errors import ValidationError, finite, non_negative, positive
-from pontoon.model import Kind, Structure
+from pontoon.model import Structure
+from pontoon.sweep.layouts import layout_of
 
-#: how a moving load acts, and on what its positions count (1-based, as in the case file)
-LOAD_KINDS = {"uniform": "module", "centre_force": "module", "joint_force": "joint"}
 DISTRIBUTIONS = ("normal", "uniform")
 MODES = ("grid", "random")
 SIDES = ("independent", "same")
@@ -32,7 +31,7 @@ SIDES = ("independent", "same")
 class MovingLoad:
     """The load moved over the structure (``[load]``): ``kind`` (uniform: force per length over a
     whole module, as Appendix H's 12000 kgf/m; centre_force: a force at a module centre;
-    joint_force: a force at a joint), ``positions`` (1-based module or joint numbers, in the order
+    joint_force: a force at a joint; pressure: force per area over a mat's module), ``positions`` (1-based module or joint numbers, in the order
     the load visits them), ``magnitudes`` (force per length or force, positive down) or, for a
     random sweep only, ``magnitude_range`` (low, high: drawn uniformly), and ``keep_base_loads``
     (add the base case's own loads, scaled with it on the load path, or drop them)."""
@@ -47,7 +46,7 @@ class MovingLoad:
 @dataclass(frozen=True)
 class LockTolerance:
     """Lock-angle samples (``[locks]``): the hinged-rigid ``joints`` varied (1-based joint
-    numbers), each lock angle drawn as nominal + e, e from ``distribution`` with ``tolerance``
+    numbers of a chain; connector numbers of a mat, both of its rotations), each lock angle drawn as nominal + e, e from ``distribution`` with ``tolerance``
     (radians, or a fraction of the nominal angle when ``relative``): normal with standard
     deviation ``tolerance``, truncated at ``truncate`` standard deviations; uniform on
     [-tolerance, +tolerance].  ``sides``: lock_positive and lock_negative drawn independently or
@@ -70,7 +69,7 @@ class Spec:
     cases, each drawing its position, magnitude and lock angles), ``seed`` and ``batch`` (cases
     per task; 0 chooses).  ``source`` records where the base case came from, for the manifest."""
 
-    base: Structure
+    base: Structure   # or a pontoon.model.mat.Mat
     formulation: str
     coefficients: str
     load: MovingLoad
@@ -106,7 +105,7 @@ class Spec:
                 "modules": self.base.n}
 
 
-def _structure_digest(structure: Structure) -> str:
+def _structure_digest(structure) -> str:
     import pickle
     return hashlib.sha256(pickle.dumps(structure)).hexdigest()
 
@@ -163,15 +162,16 @@ def _indices(name: str, value, count: int, what: str, low: int = 1) -> tuple[int
     return tuple(out)
 
 
-def _load(table: dict, base: Structure, mode: str) -> MovingLoad:
+def _load(table: dict, base, mode: str) -> MovingLoad:
     _keys(table, {"kind", "positions", "magnitudes", "magnitude_range", "keep_base_loads"}, "load")
-    kind = _choice("load.kind", table.get("kind", "uniform"), LOAD_KINDS)
-    counts = {"module": base.n, "joint": base.n + 1}
+    layout = layout_of(base)
+    kinds = layout.load_kinds
+    kind = _choice("load.kind", table.get("kind", next(iter(kinds))), kinds)
     if "positions" not in table:
         raise ValidationError("load.positions", None, "is required: the modules or joints the "
                               'load visits (a list, "all" or {from = ..., to = ...})')
-    positions = _indices("load.positions", table["positions"], counts[LOAD_KINDS[kind]],
-                         LOAD_KINDS[kind])
+    positions = _indices("load.positions", table["positions"], layout.count(kinds[kind]),
+                         kinds[kind])
     rng = None
     if "magnitude_range" in table:
         if mode != "random":
@@ -198,18 +198,25 @@ def _load(table: dict, base: Structure, mode: str) -> MovingLoad:
     return MovingLoad(kind, positions, magnitudes, rng, keep)
 
 
-def _locks(table: dict, base: Structure, mode: str) -> LockTolerance:
-    _keys(table, {"joints", "distribution", "tolerance", "relative", "truncate", "sides",
+def _locks(table: dict, base, mode: str) -> LockTolerance:
+    layout = layout_of(base)
+    unit = layout.unit                       # "joint" (chain) or "connector" (mat)
+    key = f"{unit}s"
+    _keys(table, {key, "distribution", "tolerance", "relative", "truncate", "sides",
                   "samples"}, "locks")
-    hinged_rigid = [j + 2 for j, c in enumerate(base.connections) if c.kind == Kind.HINGED_RIGID]
+    hinged_rigid = layout.lock_units()
     if not hinged_rigid:
-        raise ValidationError("locks", table, "the base case has no hinged-rigid joint whose "
+        raise ValidationError("locks", table, f"the base case has no hinged-rigid {unit} whose "
                               "lock angles could vary")
-    joints = (tuple(hinged_rigid) if table.get("joints", "all") == "all" else
-              _indices("locks.joints", table["joints"], base.n, "joint", low=2))
+    if table.get(key, "all") == "all":
+        joints = tuple(hinged_rigid)
+    elif unit == "joint":
+        joints = _indices("locks.joints", table[key], base.n, "joint", low=2)
+    else:
+        joints = _indices("locks.connectors", table[key], base.edges.size, "connector")
     for i, j in enumerate(joints):
         if j not in hinged_rigid:
-            raise ValidationError(f"locks.joints[{i + 1}]", j, "is not a hinged-rigid joint "
+            raise ValidationError(f"locks.{key}[{i + 1}]", j, f"is not a hinged-rigid {unit} "
                                   f"of the base case (those are {hinged_rigid})")
     dist = _choice("locks.distribution", table.get("distribution", "normal"), DISTRIBUTIONS)
     tol = non_negative("locks.tolerance", table.get("tolerance", 0.0))
@@ -224,21 +231,23 @@ def _locks(table: dict, base: Structure, mode: str) -> LockTolerance:
         raise ValidationError("locks.samples", table["samples"], 'applies only to sweep.mode = '
                               '"grid" (a random sweep draws new angles for every case)')
     reach = tol * (truncate if dist == "normal" else 1.0)
+    nominal_pos, nominal_neg = layout.nominal_locks()
     for j in joints:
-        c = base.connections[j - 2]
-        for side, nominal in (("lock_positive", c.lock_positive), ("lock_negative", c.lock_negative)):
+        for side, nominals in (("lock_positive", nominal_pos), ("lock_negative", nominal_neg)):
+            nominal = float(nominals[layout.unit_slots([j])].min())
             low = nominal - reach * (nominal if relative else 1.0)
             if not low > 0:
                 raise ValidationError("locks.tolerance", tol, f"could draw a {side} angle of "
-                                      f"{low:.6g} <= 0 at joint {j} (nominal {nominal:g}, "
+                                      f"{low:.6g} <= 0 at {unit} {j} (nominal {nominal:g}, "
                                       f"{dist}{' truncated at %g sd' % truncate if dist == 'normal' else ''}"
                                       "): a lock angle must stay positive")
     return LockTolerance(joints, dist, tol, relative, truncate, sides, samples)
 
 
-def from_dict(data: dict, base: Structure, base_options: dict | None = None,
+def from_dict(data: dict, base, base_options: dict | None = None,
               source: dict | None = None) -> Spec:
-    """A Spec from the spec file's tables (``base`` already read); every rule checked."""
+    """A Spec from the spec file's tables (``base`` already read: a chain Structure or a
+    pontoon.model.mat.Mat); every rule checked."""
     from pontoon.solver import COEFFICIENTS, FORMULATIONS
 
     _keys(data, {"base", "load", "locks", "sweep"}, "spec")
@@ -246,7 +255,8 @@ def from_dict(data: dict, base: Structure, base_options: dict | None = None,
     if not isinstance(b, dict):
         raise ValidationError("base", b, "must be a table")
     _keys(b, {"case", "pont_dat", "formulation", "coefficients"}, "base")
-    if base.symmetric_half:
+    layout = layout_of(base)
+    if layout.kind == "chain" and base.symmetric_half:
         raise ValidationError("base.case", (source or {}).get("path", "structure"),
                               "is a symmetric half: a sweep moves one load and draws each "
                               "joint's lock angle, which a half would mirror; give the whole "
@@ -256,8 +266,11 @@ def from_dict(data: dict, base: Structure, base_options: dict | None = None,
         "formulation", "rigid-modules")), FORMULATIONS)
     coefficients = _choice("base.coefficients", b.get("coefficients", options.get(
         "coefficients", "derived")), COEFFICIENTS)
-    if formulation == "beams" and any(m.EI is None for m in base.modules):
+    if layout.kind == "chain" and formulation == "beams" and any(m.EI is None for m in base.modules):
         raise ValidationError("base.formulation", formulation, "needs module.EI in the base case")
+    if layout.kind == "mat" and formulation != "rigid-modules":
+        raise ValidationError("base.formulation", formulation, "a mat is solved with "
+                              "'rigid-modules' (the beam formulation is for chains)")
     sw = data.get("sweep", {})
     if not isinstance(sw, dict):
         raise ValidationError("sweep", sw, "must be a table")
