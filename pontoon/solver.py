@@ -37,16 +37,17 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
           keep_steps: bool = True, max_events: int | None = None,
-          rules: str = "physical") -> Result:
+          rules: str = "physical", progress=None) -> Result:
     """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
     A pontoon.model.mat.Mat gives a pontoon.model.results.MatResult (rigid modules only).
 
     ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
     (pontoon.path.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
-    with the program, not for design."""
+    with the program, not for design.  ``progress(events, load_factor)``, if given, is called
+    as the load path advances (pontoon.path.loadpath.Progress)."""
     if isinstance(structure, Mat):
-        return solve_mat(structure, formulation, keep_steps, max_events, rules)
+        return solve_mat(structure, formulation, keep_steps, max_events, rules, progress)
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
@@ -60,7 +61,7 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events)
+    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     return to_result(model, path, formulation, coefficients)
 
 
@@ -112,7 +113,8 @@ def state_of(model, step) -> State:
 
 
 def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = True,
-              max_events: int | None = None, rules: str = "physical") -> MatResult:
+              max_events: int | None = None, rules: str = "physical",
+              progress=None) -> MatResult:
     """The load path of a mat of rigid modules (pontoon.formulations.rigid_mat); at every
     reported state the connector moments are the minimum-norm choice with the displacements
     (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate."""
@@ -122,7 +124,7 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
     if rules != "physical":
         raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
     model = RigidMat(mat)
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events)
+    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     steps = [mat_state(model, s) for s in path.steps]
     e = mat.edges
     notes = list(mat.notes)
