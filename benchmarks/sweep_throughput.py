@@ -7,9 +7,9 @@ scheduler) and on a LocalCluster of N single-threaded worker processes (``--proc
 default: all cores), through the same code path (pontoon.sweep.runner.run):
 
 - the moving load of section 4.1.10.2: 12000 kgf/m on each of the 15 units, beams with derived
-  coefficients (docs/sweep-examples/moving_load_15_units.toml, 15 cases);
+  coefficients (examples/sweep/moving_load_15_units.toml, 15 cases);
 - a tolerance study of the 9-pontoon Table 1 chain, rigid modules, 1000 random cases
-  (docs/sweep-examples/table1_tolerance.toml).
+  (examples/sweep/table1_tolerance.toml).
 
 For each: the start-up of the backend (seconds, apart, with every worker solving case 0 once to
 warm up: imports and first calls) and the sweep itself (cases / second,
@@ -32,7 +32,7 @@ sys.path.insert(0, str(ROOT))
 from pontoon.sweep import load_spec  # noqa: E402
 from pontoon.sweep.runner import _close, client_for, run  # noqa: E402
 
-EXAMPLES = ROOT / "docs" / "sweep-examples"
+EXAMPLES = ROOT / "examples" / "sweep"
 
 
 def measure(spec, backend: str, workers: int | None) -> tuple[float, float, int]:

@@ -136,7 +136,7 @@ def test_uniform_relative_tolerance_spans_its_interval(tmp_path):
     assert r.min() < -0.09 and r.max() > 0.09  # 2400 uniform draws reach both ends
 
 
-EXAMPLES = ROOT / "docs" / "sweep-examples"
+EXAMPLES = ROOT / "examples" / "sweep"
 
 
 def test_example_specs_load_with_their_documented_sizes():
