@@ -14,8 +14,9 @@ default: all cores), through the same code path (pontoon.sweep.runner.run):
 For each: the start-up of the backend (seconds, apart, with every worker solving case 0 once to
 warm up: imports and first calls) and the sweep itself (cases / second,
 writing the Parquet parts included), and the ratio pool / in-process of the rates in this run.
-The machine's load average is printed before and after: on a shared machine the ratio says
-more than either rate.
+The CPU milliseconds per case (this process, and the pool's worker processes) say what a case
+costs apart from how much of the machine the run got.  The machine's load average is printed
+before and after: on a shared machine the ratio says more than either rate.
 """
 from __future__ import annotations
 
@@ -35,23 +36,34 @@ from pontoon.sweep.runner import _close, client_for, run  # noqa: E402
 EXAMPLES = ROOT / "examples" / "sweep"
 
 
-def measure(spec, backend: str, workers: int | None) -> tuple[float, float, int]:
-    """(start-up seconds, sweep seconds, cases) of ``spec`` on ``backend``.  The start-up
-    includes a warm-up: every worker solves case 0 once (imports, first calls), untimed after."""
+def _cpu(client, backend: str) -> float:
+    """CPU seconds used so far: this process, plus every worker process of a pool."""
+    own = time.process_time()
+    if backend == "in-process":
+        return own
+    return own + sum(client.run(time.process_time).values())
+
+
+def measure(spec, backend: str, workers: int | None) -> tuple[float, float, float, int]:
+    """(start-up seconds, sweep wall seconds, sweep CPU seconds, cases) of ``spec`` on
+    ``backend``.  The start-up includes a warm-up: every worker solves case 0 once (imports,
+    first calls).  CPU: this process and, for a pool, its worker processes (not the nannies)."""
     from pontoon.sweep.evaluate import run_batch
 
     t0 = time.perf_counter()
     client, count = client_for(backend, workers)
     client.run(run_batch, spec, [0])
-    t1 = time.perf_counter()
     try:
+        c1 = _cpu(client, backend)
+        t1 = time.perf_counter()
         with tempfile.TemporaryDirectory() as tmp:
             summary = run(spec, Path(tmp) / "out", client=client, progress=False)
         t2 = time.perf_counter()
+        c2 = _cpu(client, backend)
     finally:
         _close(client)
     assert summary.complete and not summary.failed, summary
-    return t1 - t0, t2 - t1, summary.ran
+    return t1 - t0, t2 - t1, c2 - c1, summary.ran
 
 
 def main() -> None:
@@ -66,15 +78,15 @@ def main() -> None:
                dataclasses.replace(load_spec(EXAMPLES / "table1_tolerance.toml"), cases=args.cases))]
     print(f"cores {os.cpu_count()}, pool of {args.workers} workers; load average before "
           f"{'/'.join(f'{x:.1f}' for x in os.getloadavg())}")
-    print("| sweep | cases | in-process start s | in-process cases/s | pool start s | "
-          "pool cases/s | pool / in-process |")
-    print("|---|---|---|---|---|---|---|")
+    print("| sweep | cases | in-process start s | in-process cases/s | in-process CPU ms/case | "
+          "pool start s | pool cases/s | pool CPU ms/case | pool / in-process (cases/s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, spec in sweeps:
-        s1, t1, n = measure(spec, "in-process", None)
-        s2, t2, _ = measure(spec, "processes", args.workers)
+        s1, t1, c1, n = measure(spec, "in-process", None)
+        s2, t2, c2, _ = measure(spec, "processes", args.workers)
         r1, r2 = n / t1, n / t2
-        print(f"| {name} | {n} | {s1:.1f} | {r1:.2f} | {s2:.1f} | {r2:.2f} | {r2 / r1:.2f} |",
-              flush=True)
+        print(f"| {name} | {n} | {s1:.1f} | {r1:.2f} | {1000 * c1 / n:.0f} | {s2:.1f} | "
+              f"{r2:.2f} | {1000 * c2 / n:.0f} | {r2 / r1:.2f} |", flush=True)
     print(f"load average after {'/'.join(f'{x:.1f}' for x in os.getloadavg())}")
 
 

@@ -156,3 +156,13 @@ def test_example_15_unit_case_is_the_reproduce_sections_structure():
         b = cases.structure(example, cases.case(example, k))
         assert a.modules == b.modules and a.connections == b.connections and a.water == b.water
         assert np.array_equal(a.loads.uniform, b.loads.uniform)
+
+
+def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path, capsys):
+    out = tmp_path / "out"
+    rc = main(["sweep", str(write(tmp_path, GOOD)), "--out", str(out), "--quiet",
+               "--scheduler", "tcp://127.0.0.1:9"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "--scheduler = 'tcp://127.0.0.1:9': cannot be " \
+        "reached as a Dask scheduler" in err, err
+    assert not list((out / "parts").glob("part-*"))

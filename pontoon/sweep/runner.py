@@ -74,7 +74,12 @@ def client_for(backend: str, workers: int | None = None, scheduler: str | None =
                                silence_logs=logging.ERROR)
         client = Client(cluster)
     elif backend == "scheduler":
-        client = Client(scheduler, timeout="20s")
+        try:
+            client = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError, ValueError, TypeError) as exc:
+            from pontoon.errors import ValidationError
+            raise ValidationError("--scheduler", scheduler, "cannot be reached as a Dask "
+                                  f"scheduler ({type(exc).__name__}: {exc})") from None
     else:
         raise ValueError(f"backend {backend!r}: must be one of {BACKENDS}")
     count = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
