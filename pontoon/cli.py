@@ -15,6 +15,7 @@ COMMANDS = {
     "solve": "solve a case file, a PONTOON PONT.DAT, or the Fortran programs' input files",
     "audit": "print the errata of the thesis's formulas (derived with sympy) as a table",
     "sweep": "run many load paths over one case: moving loads, lock-angle tolerances (docs/sweep.md)",
+    "conformance": "run another implementation on the conformance suite and compare, field by field",
 }
 
 
