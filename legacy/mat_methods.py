@@ -45,6 +45,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 METHODS = ("a", "b", "c")
 
@@ -128,7 +129,8 @@ def position(i: int, j: int, k: int, n: int) -> int:
     return 3 * ((j - 1) * n + (i - 1)) + k
 
 
-def system(pt: Pontoon, n: int, m: int, force, moment_y=None, moment_x=None):
+def system(pt: Pontoon, n: int, m: int, force: ArrayLike, moment_y: ArrayLike | None = None,
+           moment_x: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Eq 3.46: the diagonal matrix diag(A, B, C, ...) and F = G * (F_ij, M1_ij, M2_ij), from
     (m, n) arrays of centre forces (kg), moments about y (M1, kg m) and about x (M2, kg m)."""
     if n < 1 or m < 1:
@@ -236,8 +238,9 @@ def gauss(a: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float]:
     return x, float(pivot)
 
 
-def insert(method: str, pt: Pontoon, n: int, m: int, force, moment_y=None, moment_x=None,
-           **variant) -> tuple[np.ndarray, np.ndarray, list[Constraint]]:
+def insert(method: str, pt: Pontoon, n: int, m: int, force: ArrayLike,
+           moment_y: ArrayLike | None = None, moment_x: ArrayLike | None = None,
+           **variant: str) -> tuple[np.ndarray, np.ndarray, list[Constraint]]:
     """The condensed system of ``method``: eq 3.46 with every constraint inserted by COND."""
     a, f = system(pt, n, m, force, moment_y, moment_x)
     seq = order(method, pt, n, m, **variant)
@@ -246,8 +249,9 @@ def insert(method: str, pt: Pontoon, n: int, m: int, force, moment_y=None, momen
     return a, f, seq
 
 
-def solve(method: str, pt: Pontoon, n: int, m: int, force, moment_y=None, moment_x=None,
-          **variant) -> Solution:
+def solve(method: str, pt: Pontoon, n: int, m: int, force: ArrayLike,
+          moment_y: ArrayLike | None = None, moment_x: ArrayLike | None = None,
+          **variant: str) -> Solution:
     """Method ``method`` ('a', 'b' or 'c') on n x m pontoons ``pt`` under the given loads."""
     a, f, seq = insert(method, pt, n, m, force, moment_y, moment_x, **variant)
     x, pivot = gauss(a, f)
@@ -293,6 +297,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         n, m, number = (int(v) for v in args[:3])
         kg = float(args[3])
+        if not np.isfinite(kg):
+            raise ValueError(f"KG = {args[3]}: must be a finite load")
+        if n < 1 or m < 1:
+            raise ValueError(f"N = {n}, M = {m}: must be at least 1")
         i, j = pontoon_position(number, n)
         if j > m:
             raise ValueError(f"pontoon {number} is not on a {n} x {m} mat")

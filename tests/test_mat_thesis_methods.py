@@ -347,6 +347,24 @@ def test_the_answer_depends_on_the_insertion_order_not_on_the_numbering():
 # ------------------------------------------------------------------ arguments
 
 
+def test_command_line_prints_each_method_or_refuses_in_one_line():
+    import subprocess
+    import sys
+
+    ok = subprocess.run([sys.executable, "-m", "legacy.mat_methods", "5", "3", "8", "10"],
+                        capture_output=True, text=True)
+    assert ok.returncode == 0 and ok.stderr == ""
+    assert [ln.split(":")[0] for ln in ok.stdout.splitlines() if ln.startswith("method")] == \
+        ["method (a)", "method (b)", "method (c)"]
+    assert "42.971" in ok.stdout        # (a)'s centre heave, docs/quirks MAT-METHODS.md
+    for args in (["5", "3", "16", "10"], ["5", "3"], ["x", "3", "8", "10"], ["5", "3", "8", "nan"],
+                 ["0", "3", "1", "10"]):
+        bad = subprocess.run([sys.executable, "-m", "legacy.mat_methods", *args],
+                             capture_output=True, text=True)
+        assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1
+        assert "usage: python -m legacy.mat_methods N M PONTOON KG" in bad.stderr
+
+
 def test_bad_arguments_are_refused_with_the_rule():
     with pytest.raises(ValueError, match="method = 'd'"):
         mm.solve("d", TABLE4, 5, 3, centre_load(5, 3))

@@ -25,10 +25,15 @@ Choices the thesis does not print (stated in the report):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from golden import chapter_5_mat as g5
+
+if TYPE_CHECKING:
+    from pontoon.model import Structure
+    from pontoon.model.mat import Mat, MatConnection
 
 ROWS, COLUMNS = 3, 5
 GAP = 0.01
@@ -75,7 +80,7 @@ def position(pontoon: int) -> tuple[int, int]:
     return divmod(pontoon - 1, COLUMNS)
 
 
-def connection(kind: str, lock: float = LOCK):
+def connection(kind: str, lock: float = LOCK) -> "MatConnection":
     """The connector of a series: universal joint or hinged-rigid in both axes."""
     from pontoon.model.mat import MatConnection
     from pontoon.model.structure import Kind
@@ -87,7 +92,7 @@ def connection(kind: str, lock: float = LOCK):
     raise ValueError(f"connection {kind!r}: 'hinged' or 'hinged-rigid'")
 
 
-def experiment_mat(kind: str, pontoon: int, kg: float):
+def experiment_mat(kind: str, pontoon: int, kg: float) -> "Mat":
     """The 3 x 5 mat of Table 4 pontoons, connectors ``kind``, ``kg`` on ``pontoon``'s centre."""
     from pontoon.model.mat import Mat
     from pontoon.model.mat_loads import MatLoads
@@ -101,7 +106,8 @@ def experiment_mat(kind: str, pontoon: int, kg: float):
                     loads=MatLoads(ROWS * COLUMNS, force=force), water=Water(1000.0, G), gap=GAP)
 
 
-def mat_4x15(loaded_unit: int = 8, lock: float = LOCK_4x15, rows: tuple[int, ...] = (1, 2, 3, 4)):
+def mat_4x15(loaded_unit: int = 8, lock: float = LOCK_4x15,
+             rows: tuple[int, ...] = (1, 2, 3, 4)) -> "Mat":
     """Section 4.1.10.2's 4 x 15 mat: rigid across, hinged-rigid along, the load on one column
     (12000 kgf/m over the unit, spread over the pontoons of ``rows``, 1-based; all four by
     default: the thesis does not say where across the unit the two loads stand)."""
@@ -121,7 +127,7 @@ def mat_4x15(loaded_unit: int = 8, lock: float = LOCK_4x15, rows: tuple[int, ...
                     water=Water(1000.0, 1.0), gap=0.0)
 
 
-def chain_15(loaded_unit: int = 8, lock: float = LOCK_4x15):
+def chain_15(loaded_unit: int = 8, lock: float = LOCK_4x15) -> "Structure":
     """The 15-unit chain of 12 m x 12 m rigid modules with the same joints and load."""
     from pontoon.model import Connection, Loads, Module, Structure, Water
 
