@@ -422,3 +422,24 @@ def test_the_worked_case_of_the_docs_is_what_the_code_gives():
         cells = [c.strip() for c in line.strip("|").split("|")][1:4]
         printed = np.array([[float(v) for v in c.split()] for c in cells])
         assert np.array_equal(printed, np.round(1000 * z, 3)), label
+
+
+class _LiteralLabels(mm.Pontoon):
+    """Eqs 3.41-3.44 read literally: both B and C with "GM_t", the last definition (eq 3.44)."""
+
+    @property
+    def B(self) -> float:
+        return self.C
+
+
+def test_the_pattern_does_not_hang_on_the_reading_of_the_gm_labels():
+    """MAT-METHODS.md choice 3: with B = C (both metacentric heights from eq 3.44, the printed
+    labels taken literally) the three methods lose the same symmetries."""
+    pt = _LiteralLabels(L=0.6, b=0.28, D=0.2, d=0.03, L1=0.01)
+    assert pt.B == pt.C < TABLE4.B
+    n, m = 5, 3
+    sym = {x: mm.mirrors(*(lambda s: (s.z, s.theta, s.phi))(mm.solve(x, pt, n, m, centre_load(n, m))))
+           for x in mm.METHODS}
+    assert sym["a"]["along"] > LOST and sym["a"]["across"] < KEPT
+    assert sym["b"]["across"] > LOST and sym["b"]["along"] < KEPT
+    assert sym["c"]["along"] > LOST and sym["c"]["across"] > LOST
