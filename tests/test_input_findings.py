@@ -249,7 +249,8 @@ def test_three_pcbasic_runs_at_once_from_a_fresh_home(tmp_path, monkeypatch, run
     for name in ("XDG_DATA_HOME", "XDG_CONFIG_HOME"):
         monkeypatch.delenv(name, raising=False)
     monkeypatch.setattr(oracle, "_PCBASIC_READY", False)
-    dialogue = (ROOT / "legacy" / "cases" / "appendix_h" / "PONTINP1.in").read_text("latin-1")
+    dialogue = (ROOT / "legacy" / "cases" / "appendix_h" / "PONTINP1.in").read_bytes()
+    dialogue = dialogue.decode("latin-1")                # CR LF kept, as the dialogue is typed
     with ThreadPoolExecutor(max_workers=3) as pool:      # as tests/test_basic_originals.py does
         runs = list(pool.map(lambda _: run_basic("PONTINP1", {}, dialogue), range(3)))
     assert [r.returncode for r in runs] == [0, 0, 0], [r.stderr[-300:] for r in runs]
