@@ -235,6 +235,15 @@ def test_printed_coefficients_with_rigid_modules_are_refused(tmp_path, capsys):
     assert rc == 2 and "solve.coefficients = 'printed'" in err
 
 
+def test_coefficients_and_steps_that_do_not_apply_are_refused(tmp_path, capsys):
+    rc, _, err = _run([CASE, "--coefficients", "derived"], capsys)
+    assert rc == 2 and "--coefficients = 'derived': applies to the beam formulation only" in err
+    rc, _, err = _run([CASE, "--no-steps"], capsys)
+    assert rc == 2 and "--steps = 'none': applies only with --json FILE" in err
+    rc, _, err = _run([CASE, "--rules", "pontoon"], capsys)
+    assert rc == 2 and "applies to the beam formulation only" in err
+
+
 def test_help_gives_defaults_and_units_without_internal_words(capsys):
     with pytest.raises(SystemExit):
         main(["solve", "--help"])

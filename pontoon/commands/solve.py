@@ -12,8 +12,9 @@ also go into the result's notes.
 
 Output files are written whole or not at all: their folders are checked before solving, and
 every file is written to a temporary file first, then renamed.  Options that do not apply are
-refused: the --fortran options elsewhere, ``--coefficients printed`` and ``--rules pontoon`` with
-rigid modules.  Exit status: 0 done; 2 wrong input (one line on stderr naming the field, the
+refused: the --fortran options elsewhere, ``--steps`` without ``--json``, ``--coefficients`` and
+``--rules pontoon`` with rigid modules (a case file's ``coefficients = "derived"``, the default,
+changes nothing for them and is accepted; ``"printed"`` is refused).  Exit status: 0 done; 2 wrong input (one line on stderr naming the field, the
 value and the rule; nothing is written); 3 a bug (one line; ``PONTOON_TRACEBACK=1`` shows its
 traceback; nothing is written); 4 ``--check`` found a failure (the files asked for are written,
 the failing check is printed).
@@ -63,7 +64,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     out = parser.add_argument_group("output (stdout always gets a short summary)")
     out.add_argument("--json", metavar="FILE",
                      help="write the results as JSON (every field: docs/results.md)")
-    out.add_argument("--steps", choices=STEPS, default="events",
+    out.add_argument("--steps", choices=STEPS, default=None,
                      help="load steps in the JSON: none, events (default: the joint states "
                           "after each event) or all (also displacements, rotations, moments)")
     out.add_argument("--no-steps", dest="steps", action="store_const", const="none",
@@ -88,6 +89,8 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
     --json and --report must differ."""
     named = [(opt, value) for opt, value in (("--json", args.json), ("--report", args.report),
                                              ("--plot", args.plot)) if value is not None]
+    if args.steps is not None and args.json is None:
+        raise ValidationError("--steps", args.steps, "applies only with --json FILE")
     for opt, value in named:
         if not value.strip() or value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
             raise ValidationError(opt, value, "must name a file")
@@ -182,9 +185,9 @@ def load(args: argparse.Namespace):
         default = "rigid-modules"
     formulation = args.formulation or options.get("formulation", default)
     coefficients = args.coefficients or options.get("coefficients", "derived")
-    if formulation == "rigid-modules" and coefficients == "printed":
+    if formulation == "rigid-modules" and (args.coefficients or coefficients == "printed"):
         where = "--coefficients" if args.coefficients else "solve.coefficients"
-        raise ValidationError(where, "printed", "applies to the beam formulation only (rigid "
+        raise ValidationError(where, coefficients, "applies to the beam formulation only (rigid "
                               "modules have no element coefficients)")
     if formulation == "rigid-modules" and args.rules == "pontoon":
         raise ValidationError("--rules", "pontoon", "applies to the beam formulation only "
@@ -243,7 +246,7 @@ def run(args: argparse.Namespace) -> int:
         check_lines, checks_ok = _checks(structure, result, args.rules) if args.check else ([], True)
         from pontoon.io.result_json import to_json
         from pontoon.io.plots import chain_png
-        texts = {"--json": lambda: to_json(result, steps=args.steps),
+        texts = {"--json": lambda: to_json(result, steps=args.steps or "events"),
                  "--report": lambda: report(structure, result),
                  "--plot": lambda: chain_png(structure, result)}
         _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
