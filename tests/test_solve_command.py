@@ -213,6 +213,24 @@ def test_progress_is_silent_for_a_short_solve_in_auto_mode():
     assert err.getvalue() == ""
 
 
+def test_progress_follows_the_real_load_path():
+    """The load path's progress callback feeds Progress: with no minimum interval, one line per
+    callback, the events counting up to the path's and the load factor growing to 1."""
+    import re
+    from pontoon.io.inputs import load_case
+    from pontoon.solver import solve
+    structure, _ = load_case(CASE)
+    err = io.StringIO()
+    p = Progress("always", interval=0.0, stream=err)
+    p.start("9 modules")
+    result = solve(structure, progress=p)
+    lines = err.getvalue().splitlines()[1:]
+    got = [(int(a), float(b)) for a, b in (re.match(r"pontoon solve: (\d+) events, load factor "
+                                                    r"([\d.]+), ", ln).groups() for ln in lines)]
+    assert len(got) >= 5 and got[-1] == (len(result.events), 1.0)
+    assert all(a <= b for a, b in zip(got, got[1:]))
+
+
 def test_progress_on_stderr_of_a_real_run(tmp_path, capsys):
     """--progress always: the start line, and the end line with the events and the rate (the
     lines in between come from the load path's progress callback, every 2 s)."""

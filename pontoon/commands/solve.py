@@ -7,7 +7,7 @@
 each with ``--formulation``, ``--coefficients``, ``--rules``; outputs ``--json FILE`` (with
 ``--steps none|events|all``), ``--report FILE`` (the Appendix H text format), ``--plot FILE``
 (PNG), and ``--check``.  stdout gets a short summary (pontoon.io.summary), stderr the progress
-of a long solve (pontoon.io.progress) and the validity warnings (pontoon.checks.validity), which
+of a long solve (pontoon.io.progress, fed by the load path's progress callback) and the validity warnings (pontoon.checks.validity), which
 also go into the result's notes.
 
 Output files are written whole or not at all: their folders are checked before solving, and
@@ -196,13 +196,9 @@ def load(args: argparse.Namespace):
 
 
 def _solve(structure, formulation: str, coefficients: str, rules: str, progress):
-    """pontoon.solver.solve with the progress callback where the solver takes one."""
-    import inspect
+    """pontoon.solver.solve, reporting to ``progress`` as the load path advances."""
     from pontoon.solver import solve
-    kwargs = {"rules": rules}
-    if "progress" in inspect.signature(solve).parameters:
-        kwargs["progress"] = progress
-    return solve(structure, formulation, coefficients, **kwargs)
+    return solve(structure, formulation, coefficients, rules=rules, progress=progress)
 
 
 def _checks(structure, result, rules: str) -> tuple[list[str], bool]:
