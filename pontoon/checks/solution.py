@@ -115,7 +115,3 @@ def joint_conditions(structure: Structure, result: Result, tol: float = 1e-7) ->
                      f"joint {j + 1} ({state}) moment {mu[j]:.3g} pulls")
     return Check("joint conditions", worst, tol, f"worst: {where}")
 
-
-def check_solution(structure: Structure, result: Result) -> list[Check]:
-    """Vertical equilibrium and the joint conditions of ``result``."""
-    return [vertical_equilibrium(structure, result), joint_conditions(structure, result)]
