@@ -60,16 +60,19 @@ def run(size: int, seconds: float) -> str:
     mat = case(size)
     t0 = time.perf_counter()
     model = Budget(mat, seconds)
-    path = None
+    reached = [0, 0.0]
+
+    def progress(events: int, load_factor: float, *_):
+        reached[:] = [events, load_factor]
     try:
-        path = load_path(model, keep_steps=False)
+        load_path(model, keep_steps=False, progress=progress)
         status = "done"
     except TimeoutError:
         status = "stopped"
     dt = time.perf_counter() - t0
-    events = len(path.events) if path else "?"
     return (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
-            f"{status:>7}  events {events!s:>6}  solves {model.solves:>6}  {dt:9.2f} s  "
+            f"{status:>7} at load factor {reached[1]:.4f}  events {reached[0]:>6}  "
+            f"solves {model.solves:>6}  {dt:9.2f} s  "
             f"{dt / max(model.solves, 1):8.3f} s/solve")
 
 

@@ -68,7 +68,7 @@ def test_mixed_kinds_mat_end_state_equals_independent_qp(mat):
 
 def _loops_case(load=6e4, lock=0.004):
     """3 x 4 mat, hinged-rigid both ways, a heavy load on two central modules and lifts at the
-    corners: the centre locks around closed loops (indeterminate moments) and some stops unlock."""
+    corners: the centre locks around closed loops (indeterminate moments)."""
     module = Module(2.0, 1.5, 0.6, 0.3)
     f = np.zeros(12)
     f[[5, 6]] = load
@@ -95,4 +95,28 @@ def test_section_4_1_10_2_mat_rigid_across_rows_equals_qp():
     mat, _ = section_4_1_10_2(loads=loads)
     result = solve(mat)
     assert result.final.indeterminate
+    assert_equals_qp(mat, result)
+
+
+def _mixed_loads_case(trial: int) -> Mat:
+    """3 x 4 hinged-rigid mats under proportional loads of both signs (numpy seed 0, the
+    ``trial``-th draw): their paths unlock stops inside locked loops."""
+    rng = np.random.default_rng(0)
+    for _ in range(trial + 1):
+        f = rng.uniform(-1, 1, 12) * 3e4 + 1e4
+        c = MatConnection("hinged-rigid", lock_positive=float(rng.uniform(0.001, 0.004)),
+                          lock_negative=float(rng.uniform(0.001, 0.004)))
+    return Mat.grid(3, 4, Module(2.0, 1.5, 0.6, 0.3), c, c, loads=MatLoads(12, force=f),
+                    water=Water(1000, 9.81), gap=0.05)
+
+
+@pytest.mark.parametrize("trial", [3, 4])
+def test_unlocks_inside_locked_loops_reach_the_qp_end_state(trial):
+    """The unlock of a slot whose moment is indeterminate is decided on the minimum-norm moment
+    (noted in the result); the end state still equals the independent QP's."""
+    mat = _mixed_loads_case(trial)
+    result = solve(mat)
+    assert sum(e.change.startswith("unlock") for e in result.events) >= 4
+    assert any("unlock events were decided on a minimum-norm moment" in n for n in result.notes)
+    assert_at_stops_with_moments_that_push(mat, result)
     assert_equals_qp(mat, result)

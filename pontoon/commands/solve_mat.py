@@ -76,7 +76,11 @@ def run_mat(args: argparse.Namespace, mat: Mat, formulation: str, outputs, write
                                   "chains; a mat writes --json and --plot")
     if args.rules != "physical":
         raise ValidationError("--rules", args.rules, "a mat follows the 'physical' rules only")
-    result = solve(mat, formulation)
+    from pontoon.io.progress import Progress
+    progress = Progress(args.progress)
+    progress.start(f"{mat.rows} x {mat.columns} mat, {mat.n} modules ({formulation})")
+    result = solve(mat, formulation, progress=progress)
+    progress.done(len(result.events), result.solves)
     lines, ok = checks(mat, result) if args.check else ([], True)
     from pontoon.io.mat_json import to_json
     makers = {"--json": lambda: to_json(result, steps=args.steps)}
