@@ -11,7 +11,9 @@ pontoon.formulations.rigid_mat.RigidMat (one sparse Schur-complement factorizati
     PYTHONPATH=. python benchmarks/mat_loadpath.py --sizes 5 10    # chosen sizes
     PYTHONPATH=. python benchmarks/mat_loadpath.py --max-seconds 900
 
-A size whose path has not ended after ``--max-seconds`` is reported with the events it reached,
+Times: wall seconds and CPU seconds (``time.process_time``; on a shared machine the wall time
+is several times the CPU time).  A size whose path has not ended after ``--max-seconds`` (wall)
+is reported with the events it reached,
 the load factor and the seconds (marked 'stopped'), so the output always says how far it got.
 The time per solve is printed beside it: the cost of one event is one or more full solves
 here (the fast local-update path, issue 11, is measured against it in its own benchmark).
@@ -58,7 +60,7 @@ class Budget(RigidMat):
 
 def run(size: int, seconds: float) -> str:
     mat = case(size)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     model = Budget(mat, seconds)
     reached = [0, 0.0]
 
@@ -69,11 +71,11 @@ def run(size: int, seconds: float) -> str:
         status = "done"
     except TimeoutError:
         status = "stopped"
-    dt = time.perf_counter() - t0
+    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     return (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
             f"{status:>7} at load factor {reached[1]:.4f}  events {reached[0]:>6}  "
-            f"solves {model.solves:>6}  {dt:9.2f} s  "
-            f"{dt / max(model.solves, 1):8.3f} s/solve")
+            f"solves {model.solves:>6}  wall {dt:9.2f} s  CPU {cpu:9.2f} s  "
+            f"{cpu / max(model.solves, 1):8.3f} CPU s/solve")
 
 
 def main() -> None:
