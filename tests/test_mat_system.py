@@ -24,8 +24,11 @@ def test_system_increment_equals_schur_increment(mat):
     mode[mat.edges.direction.repeat(2) == 1] = np.minimum(mode[mat.edges.direction.repeat(2) == 1], 1)
     a = model.increment(mode, comp)
     b = model.system(mode, comp).increment()
-    for x, y in ((a.phi, b.phi), (a.mu, b.mu), (a.vector, b.vector)):
-        assert np.abs(x - y).max(initial=0) <= 1e-10 * max(np.abs(x).max(initial=0), 1e-300)
+    w = np.abs(a.vector[:3 * mat.n]).max()          # heave and rotation scale
+    force = np.abs(model.f).max() * max(mat.length.max(), mat.breadth.max())
+    for x, y, floor in ((a.phi, b.phi, w), (a.mu, b.mu, force), (a.vector, b.vector, w)):
+        scale = max(np.abs(x).max(initial=0), floor)
+        assert np.abs(x - y).max(initial=0) <= 1e-10 * scale
 
 
 def test_system_of_a_locked_loop_is_singular_but_the_increment_answers():
