@@ -65,3 +65,20 @@ def test_mat_specs_are_checked_like_chain_specs():
         from_dict({"base": {"formulation": "beams"}, "load": dict(LOAD)}, mat)
     spec = from_dict({"load": dict(LOAD), "locks": {"tolerance": 0.001, "samples": 2}}, mat)
     assert spec.locks.joints == tuple(range(1, 9)) and spec.total == 36
+
+
+def test_a_mat_case_file_sweeps_from_the_command_line(tmp_path):
+    from pontoon.cli import main
+
+    out = tmp_path / "out"
+    spec = ROOT / "examples" / "sweep" / "mat_3x5_tolerance.toml"
+    assert main(["sweep", str(spec), "--out", str(out), "--in-process", "--quiet",
+                 "--max-cases", "2"]) == 0
+    rows = read(out).to_pylist()
+    assert [r["case"] for r in rows] == [0, 1] and all(r["error"] == "" for r in rows)
+    assert len(rows[0]["displacement"]) == 15                 # heave of each module
+    assert len(rows[0]["state"]) == 2 * (3 * 4 + 2 * 5)       # bending and twist per connector
+    lp = np.array(rows[0]["lock_positive"])
+    assert np.all(np.abs(lp / 0.011765 - 1) <= 0.1) and len(set(lp.tolist())) == len(lp)
+    assert (out / "figures" / "envelope.png").exists()
+    assert (out / "figures" / "lock_probability.png").exists()
