@@ -347,6 +347,24 @@ def test_the_answer_depends_on_the_insertion_order_not_on_the_numbering():
 # ------------------------------------------------------------------ arguments
 
 
+def test_command_line_prints_each_method_or_refuses_in_one_line():
+    import subprocess
+    import sys
+
+    ok = subprocess.run([sys.executable, "-m", "legacy.mat_methods", "5", "3", "8", "10"],
+                        capture_output=True, text=True)
+    assert ok.returncode == 0 and ok.stderr == ""
+    assert [ln.split(":")[0] for ln in ok.stdout.splitlines() if ln.startswith("method")] == \
+        ["method (a)", "method (b)", "method (c)"]
+    assert "42.971" in ok.stdout        # (a)'s centre heave, docs/quirks MAT-METHODS.md
+    for args in (["5", "3", "16", "10"], ["5", "3"], ["x", "3", "8", "10"], ["5", "3", "8", "nan"],
+                 ["0", "3", "1", "10"]):
+        bad = subprocess.run([sys.executable, "-m", "legacy.mat_methods", *args],
+                             capture_output=True, text=True)
+        assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1
+        assert "usage: python -m legacy.mat_methods N M PONTOON KG" in bad.stderr
+
+
 def test_bad_arguments_are_refused_with_the_rule():
     with pytest.raises(ValueError, match="method = 'd'"):
         mm.solve("d", TABLE4, 5, 3, centre_load(5, 3))
@@ -404,3 +422,24 @@ def test_the_worked_case_of_the_docs_is_what_the_code_gives():
         cells = [c.strip() for c in line.strip("|").split("|")][1:4]
         printed = np.array([[float(v) for v in c.split()] for c in cells])
         assert np.array_equal(printed, np.round(1000 * z, 3)), label
+
+
+class _LiteralLabels(mm.Pontoon):
+    """Eqs 3.41-3.44 read literally: both B and C with "GM_t", the last definition (eq 3.44)."""
+
+    @property
+    def B(self) -> float:
+        return self.C
+
+
+def test_the_pattern_does_not_hang_on_the_reading_of_the_gm_labels():
+    """MAT-METHODS.md choice 3: with B = C (both metacentric heights from eq 3.44, the printed
+    labels taken literally) the three methods lose the same symmetries."""
+    pt = _LiteralLabels(L=0.6, b=0.28, D=0.2, d=0.03, L1=0.01)
+    assert pt.B == pt.C < TABLE4.B
+    n, m = 5, 3
+    sym = {x: mm.mirrors(*(lambda s: (s.z, s.theta, s.phi))(mm.solve(x, pt, n, m, centre_load(n, m))))
+           for x in mm.METHODS}
+    assert sym["a"]["along"] > LOST and sym["a"]["across"] < KEPT
+    assert sym["b"]["across"] > LOST and sym["b"]["along"] < KEPT
+    assert sym["c"]["along"] > LOST and sym["c"]["across"] > LOST

@@ -20,7 +20,8 @@ from enum import IntEnum
 
 import numpy as np
 
-from pontoon.errors import ValidationError, finite, non_negative, positive
+from pontoon.errors import LARGEST, SMALLEST, ValidationError, finite, non_negative, positive
+from pontoon.model.limits import check_modules
 
 
 @dataclass(frozen=True)
@@ -31,12 +32,15 @@ class Water:
     g: float = 9.81
 
     def __post_init__(self) -> None:
-        positive("water.density", self.density)
-        positive("water.g", self.g)
+        # stored as the floats they were checked as (an int of 2**64 would make numpy arrays of
+        # Python objects)
+        object.__setattr__(self, "density", positive("water.density", self.density))
+        object.__setattr__(self, "g", positive("water.g", self.g))
         w = float(self.density) * float(self.g)
-        if not (math.isfinite(w) and w > 0):
-            raise ValidationError("water.density*water.g", w, "must be a positive finite weight "
-                                  "density (the product over- or underflows)")
+        if not SMALLEST <= w <= LARGEST:
+            raise ValidationError("water.density*water.g", w, f"must lie between {SMALLEST:g} and "
+                                  f"{LARGEST:g}, as every input does (the weight density; "
+                                  "pontoon/model/limits.py)")
 
     @property
     def weight_density(self) -> float:
@@ -73,17 +77,14 @@ class Module:
     EI: float | None = None
 
     def __post_init__(self) -> None:
-        positive("module.length", self.length)
-        positive("module.breadth", self.breadth)
-        positive("module.height", self.height)
-        positive("module.draft", self.draft)
+        for name in ("length", "breadth", "height", "draft"):     # stored as checked: floats
+            object.__setattr__(self, name, positive(f"module.{name}", getattr(self, name)))
         if self.draft > self.height:
             raise ValidationError("module.draft", self.draft,
                                   f"must not exceed module.height = {self.height}")
-        if self.mass is not None:
-            positive("module.mass", self.mass)
-        if self.EI is not None:
-            positive("module.EI", self.EI)
+        for name in ("mass", "EI"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, positive(f"module.{name}", getattr(self, name)))
 
     def hydrostatics(self, water: Water) -> Hydrostatics:
         """Eqs 3.3-3.5 for this module in ``water``; checks the mass and the metacentric height."""
@@ -151,7 +152,8 @@ class Connection:
         if self.kind == Kind.ELASTIC:
             if self.stiffness is None:
                 raise ValidationError("connection.stiffness", None, "is required for an elastic joint")
-            non_negative("connection.stiffness", self.stiffness)
+            object.__setattr__(self, "stiffness", non_negative("connection.stiffness",
+                                                               self.stiffness))
         if self.kind == Kind.HINGED_RIGID:
             for name in ("lock_positive", "lock_negative"):
                 value = getattr(self, name)
@@ -163,6 +165,7 @@ class Connection:
                 if not x > 0:
                     raise ValidationError(f"connection.{name}", value,
                                           "must be a positive magnitude (the lock angle)")
+                object.__setattr__(self, name, float(x))
 
     @classmethod
     def hinged(cls) -> "Connection":
@@ -195,6 +198,10 @@ def _vector(name: str, value, length: int) -> np.ndarray:
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         raise ValidationError(f"{name}[{bad[0] + 1}]", float(arr[bad[0]]), "must be finite")
+    size = np.abs(arr)
+    bad = np.flatnonzero((size != 0) & ((size < SMALLEST) | (size > LARGEST)))
+    if bad.size:       # the rule of pontoon.errors.finite, for a numeric array at once
+        finite(f"{name}[{bad[0] + 1}]", float(arr[bad[0]]))
     return arr
 
 
@@ -216,11 +223,7 @@ class Loads:
     uniform: np.ndarray | None = None
 
     def __post_init__(self) -> None:
-        n = self.n
-        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, float, np.integer, np.floating)) \
-                or not math.isfinite(n) or int(n) != n or n < 1:
-            raise ValidationError("loads.n", n, "must be a positive whole number of modules")
-        self.n = int(n)
+        self.n = check_modules("loads.n", self.n)
         self.joint_forces = _vector("loads.joint_forces", self.joint_forces, self.n + 1)
         self.joint_moments = _vector("loads.joint_moments", self.joint_moments, self.n + 1)
         self.centre_forces = _vector("loads.centre_forces", self.centre_forces, self.n)
@@ -269,7 +272,7 @@ class Structure:
     def __post_init__(self) -> None:
         if not self.modules:
             raise ValidationError("structure.modules", self.modules, "must hold at least one module")
-        n = len(self.modules)
+        n = check_modules("structure.modules", len(self.modules))
         for i, m in enumerate(self.modules):
             if not isinstance(m, Module):
                 raise ValidationError(f"structure.modules[{i + 1}]", m, "must be a Module")
@@ -284,7 +287,7 @@ class Structure:
                             for j, c in enumerate(self.connections)]
         if self.loads.n != n:
             raise ValidationError("loads.n", self.loads.n, f"must equal the number of modules {n}")
-        non_negative("structure.gap", self.gap)
+        self.gap = non_negative("structure.gap", self.gap)
         if not isinstance(self.symmetric_half, (bool, np.bool_)):
             raise ValidationError("structure.symmetric_half", self.symmetric_half,
                                   "must be true or false")
@@ -312,9 +315,8 @@ class Structure:
                 water: Water | None = None, gap: float = 0.0,
                 symmetric_half: bool = False) -> "Structure":
         """n identical modules joined by identical connections."""
-        if int(n) != n or n < 1:
-            raise ValidationError("structure.n", n, "must be a positive whole number")
-        return cls([module] * int(n), [connection] * (int(n) - 1), loads,
+        n = check_modules("structure.n", n)
+        return cls([module] * n, [connection] * (n - 1), loads,
                    water or Water(), gap, symmetric_half)
 
     def mirrored(self) -> "Structure":
