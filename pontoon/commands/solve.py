@@ -92,6 +92,7 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
                                              ("--plot", args.plot)) if value is not None]
     if args.steps is not None and args.json is None:
         raise ValidationError("--steps", args.steps, "applies only with --json FILE")
+    args.steps = args.steps or "events"          # the default, once it is known to apply
     for opt, value in named:
         if not value.strip() or value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
             raise ValidationError(opt, value, "must name a file")
@@ -247,7 +248,7 @@ def run(args: argparse.Namespace) -> int:
         check_lines, checks_ok = _checks(structure, result, args.rules) if args.check else ([], True)
         from pontoon.io.result_json import to_json
         from pontoon.io.plots import chain_png
-        texts = {"--json": lambda: to_json(result, steps=args.steps or "events"),
+        texts = {"--json": lambda: to_json(result, steps=args.steps),
                  "--report": lambda: report(structure, result),
                  "--plot": lambda: chain_png(structure, result)}
         _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
