@@ -257,3 +257,13 @@ def test_three_pcbasic_runs_at_once_from_a_fresh_home(tmp_path, monkeypatch, run
     assert all("PONT.DAT" in {k.upper() for k in r.files} for r in runs)
     assert all("FileExistsError" not in r.stderr for r in runs)
     assert (tmp_path / ".local" / "share" / "pcbasic-2.0").is_dir()
+
+
+def test_a_gap_longer_than_a_module_is_refused(tmp_path, capsys):
+    """Found by the fuzz: gap = 1e30 (inside the input range) with rigid joints gave a
+    RuntimeWarning (inf - inf) in the deflected shape."""
+    rc, err = _solve([_case(tmp_path, _edit(CASE, "modules = 3", "modules = 3\ngap = 1e30"))],
+                     capsys)
+    assert rc == 2 and "structure.gap = 1e+30: must not exceed the shortest module length 0.6" in err
+    assert _solve([_case(tmp_path, _edit(CASE, "modules = 3", "modules = 3\ngap = 0.6"))],
+                  capsys)[0] == 0

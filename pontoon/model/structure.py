@@ -288,6 +288,13 @@ class Structure:
         if self.loads.n != n:
             raise ValidationError("loads.n", self.loads.n, f"must equal the number of modules {n}")
         self.gap = non_negative("structure.gap", self.gap)
+        shortest = min(m.length for m in self.modules)
+        if self.gap > shortest:
+            # chapter 3 joins neighbours by a hinge at mid-gap (eq 3.20): a clearance between
+            # pontoons, not a bridge; a gap of 1e30 made the deflected shape inf - inf (fuzz)
+            raise ValidationError("structure.gap", self.gap, f"must not exceed the shortest "
+                                  f"module length {shortest:g} (the gap is the clearance "
+                                  "between neighbouring pontoons, eq 3.20)")
         if not isinstance(self.symmetric_half, (bool, np.bool_)):
             raise ValidationError("structure.symmetric_half", self.symmetric_half,
                                   "must be true or false")
