@@ -1,5 +1,5 @@
 """The mat in a TOML case file (issue 10 "Interfaces"); ``load_case`` reads it when the file has
-a ``[mat]`` table.  Example (docs/method.md "Mat arrays"; golden/reference/mat-case.toml)::
+a ``[mat]`` table.  Example (docs/method.md "Mat arrays"; a tested one: tests/test_mat_case.py)::
 
     [water]
     density = 1000.0
