@@ -1,0 +1,69 @@
+"""Tests written for the survivors of the recorded mutation run (docs/verification.md)."""
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+ROOT = Path(__file__).resolve().parents[1]
+THESIS = ROOT.parent / "shared" / "seed" / "articulations-in-floating-arrays.txt"
+
+
+def test_hydrostatic_roll_stiffness_from_first_principles_is_eq_3_42():
+    """C = rho g L b d GM_T with GM_T = d/2 + b^2/(12 d) - D/2 (eq 3.44, printed as GM_t).
+    Survivor: symbolic/hydrostatics.py:39, V (z_B - z_G) as V / (z_B - z_G)."""
+    from symbolic import hydrostatics as H
+    gm_t = H.d / 2 + H.b**2 / (12 * H.d) - H.D / 2
+    assert sp.simplify(H.roll_stiffness() - H.rho * H.g * H.L * H.b * H.d * gm_t) == 0
+    # by hand for Table 1's module (0.6 x 0.28 x 0.2 m, draft 0.03 m, kgf: g = 1):
+    # GM_T = 0.015 + 0.0784/0.36 - 0.1 = 0.132777..., C = 5.04 * 0.132777... = 0.6692 kgf m
+    v = {H.rho: 1000, H.g: 1, H.L: sp.Rational(6, 10), H.b: sp.Rational(28, 100),
+         H.D: sp.Rational(2, 10), H.d: sp.Rational(3, 100)}
+    assert H.roll_stiffness().subs(v) == sp.Rational(1000 * 6 * 28, 10 * 100) * (
+        sp.Rational(3, 200) + sp.Rational(784, 3600) - sp.Rational(1, 10)) * sp.Rational(3, 100)
+
+
+def _thesis_lines() -> list[str]:
+    if not THESIS.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"{THESIS} is missing (CI is set: the thesis must sit beside the clone)")
+        pytest.skip(f"{THESIS} is missing: clone beside ../shared")
+    return THESIS.read_text(encoding="utf-8").splitlines()
+
+
+def test_every_printed_pontoon_line_is_on_the_thesis_line_it_cites():
+    """symbolic.printed.pontoon.LINES: (program line, thesis text line, statement); the statement
+    stands on that thesis line (blanks and case aside).  Survivor: a thesis line number changed
+    (symbolic/printed/pontoon.py:196, 4842 -> 4843)."""
+    from symbolic.printed.pontoon import LINES
+    thesis = _thesis_lines()
+    norm = lambda t: re.sub(r"\s+", "", t.replace("\\quad", "")).upper()   # noqa: E731 (OCR's LaTeX spacing)
+    # line 321's art holds a tab where the thesis has "\text" (a "\t" escape in LINES)
+    missing = [(p, t, s) for p, t, s in LINES
+               if norm(s.replace("\t", "\\t")) not in norm(thesis[t - 1])]
+    assert missing == []
+    assert len(LINES) > 250
+
+
+def test_end_state_hinge_force_difference_is_relative_to_the_uniform_load():
+    """The force scale of check_end_state includes the uniform load's resultant q L on a module.
+    A hinge force off by delta, on a chain whose largest force is q L (L = 3), reads
+    delta / (q L).  Survivor: pontoon/checks/end_state.py:97, q L as q / L."""
+    from pontoon.checks.end_state import check_end_state
+    from pontoon.model import Connection, Loads, Module, Structure, Water
+    from pontoon.solver import solve
+    m = Module(3.0, 1.0, 0.5, 0.25)
+    q = 2000.0
+    s = Structure([m] * 3, [Connection.hinged()] * 2, Loads(3, uniform=[q, 0.0, 0.0]),
+                  Water(1000.0, 9.81))
+    res = solve(s, "rigid-modules")
+    assert np.abs(res.final.end_shear).max() < q * 3.0          # q L is the largest force
+    delta = 1e-3 * q
+    res.final.end_shear = res.final.end_shear.copy()
+    res.final.end_shear[1, 0] += delta
+    check = check_end_state(s, res)
+    assert check.differences["hinge_force"] == pytest.approx(delta / (q * 3.0), rel=1e-6)
