@@ -14,7 +14,7 @@ import json
 from functools import lru_cache
 
 from symbolic import effect as E
-from symbolic.audit_entry import Entry
+from symbolic.audit_entry import CLASS_MEANING, Entry
 from symbolic.audit_pontoon import ROUNDED_LITERALS, WRONG_LITERALS, entries as pontoon_entries
 from symbolic.audit_pontoon import side_by_side
 from symbolic.audit_fortran import fortran_entries
@@ -105,7 +105,8 @@ def _golden_statement(effect: dict) -> str:
 
 
 def _attach(e: Entry, measure: bool) -> Entry:
-    if e.cls != "code" and not (e.cls == "undecidable" and e.literals == ("exact_solve",)):
+    if e.cls not in ("code", "rounding") and not (e.cls == "undecidable"
+                                                 and e.literals == ("exact_solve",)):
         return e
     keys = [k for k in e.literals if k in WRONG_LITERALS or k in ROUNDED_LITERALS
             or k in ("exact_solve", "beam_end_fef")]
@@ -137,9 +138,18 @@ def errata(measure_effects: bool = True) -> list[Entry]:
 
 def counts(items) -> dict:
     out = {"checked": len(items), "agrees": sum(e.status == "agrees" for e in items)}
-    for c in ("text", "code", "ocr", "undecidable"):
+    for c in ("text", "code", "rounding", "ocr", "undecidable"):
         out[c] = sum(e.cls == c for e in items)
     return out
+
+
+def headline(c: dict) -> str:
+    """The counts in one sentence: how many formulas are wrong, and the rest apart."""
+    return (f"Checked {c['checked']} items: {c['agrees']} agree; {c['code']} are errors in the "
+            f"code (wrong coefficients or a wrong subroutine); {c['rounding']} are decimals that "
+            f"round their fractions correctly to the digits printed (not errors); {c['text']} "
+            f"text typos, {c['ocr']} OCR artefact{'s' if c['ocr'] != 1 else ''}, "
+            f"{c['undecidable']} undecidable.")
 
 
 def to_json(measure_effects: bool = True) -> str:
@@ -147,9 +157,7 @@ def to_json(measure_effects: bool = True) -> str:
     doc = {
         "title": "Errata of 'Articulations in floating arrays': printed forms against the exact "
                  "derivation (symbolic/, sympy)",
-        "classes": {"text": "typo in the thesis text only; the programs are right",
-                    "code": "error in a program that changes its results",
-                    "ocr": "artefact of the OCR text", "undecidable": "the text does not decide"},
+        "classes": dict(CLASS_MEANING),
         "counts": counts(items),
         "whole_effect": measured_effect("all") if (measure_effects and E.available()) else
         "not yet measured",
@@ -158,6 +166,11 @@ def to_json(measure_effects: bool = True) -> str:
         "side_by_side": side_by_side(),
     }
     return json.dumps(doc, indent=1, default=float)
+
+
+def _factors(values) -> str:
+    """Load factors for a reader: 4 decimals (the JSON keeps them in full)."""
+    return ", ".join(f"{v:.4f}" for v in values)
 
 
 def _md_cell(s: object) -> str:
@@ -172,11 +185,8 @@ def to_markdown(measure_effects: bool = True) -> str:
              "hand). Each printed formula or coefficient the programs use is compared with its exact "
              "sympy derivation; the JSON (`pontoon audit --json FILE`) has every item with its "
              "evidence and the measured effects in full.", "",
-             f"Checked {c['checked']} items: {c['agrees']} agree; differences: {c['code']} code, "
-             f"{c['text']} text, {c['ocr']} OCR, {c['undecidable']} undecidable.", "",
-             "Classes: **code** an error in a program that changes its results; **text** a typo in "
-             "the thesis text only (the programs are right); **ocr** an OCR artefact; "
-             "**undecidable** the text does not decide.", ""]
+             headline(c), "",
+             "Classes: " + "; ".join(f"**{k}** {v}" for k, v in CLASS_MEANING.items()) + ".", ""]
     if measure_effects and E.available():
         lines += _findings()
         w = measured_effect("all")
@@ -184,21 +194,15 @@ def to_markdown(measure_effects: bool = True) -> str:
         for key, title in (("beam_M0_3", "continuous beam"), ("section_4_1_10_1", "4.1.10.1")):
             if key in w:
                 eq = w[key]["equilibrium"]
-                lines.append(f"- {w[key]['case']}: load factors {w[key]['load_factors']['printed']}"
-                             f" -> {w[key]['load_factors']['corrected']}; largest shear jump "
+                lf = w[key]["load_factors"]
+                lines.append(f"- {w[key]['case']}: load factors {_factors(lf['printed'])} -> "
+                             f"{_factors(lf['corrected'])}; largest shear jump "
                              f"{eq['printed']['max_shear_jump']:.4g} -> "
                              f"{eq['corrected']['max_shear_jump']:.4g}, moment jump "
                              f"{eq['printed']['max_moment_jump']:.4g} -> "
                              f"{eq['corrected']['max_moment_jump']:.4g}")
         lines.append("")
-    lines += ["## Errata", "", "| id | location | printed | derived | class | kind | evidence | effect |",
-              "|---|---|---|---|---|---|---|---|"]
-    for e in items:
-        if e.status != "differs":
-            continue
-        eff = summary(e.effect) if isinstance(e.effect, dict) else (e.effect or "")
-        lines.append("| " + " | ".join(_md_cell(x) for x in (e.id, e.location, e.printed, e.derived,
-                                                             e.cls, e.kind, e.evidence, eff)) + " |")
+    lines += _errata_tables(items)
     lines += ["", "## PONTOON's decimal coefficients beside the fractions they stand for", "",
               "| line | entry | printed | exact | exact decimal | verdict |", "|---|---|---|---|---|---|"]
     for r in side_by_side():
@@ -209,6 +213,51 @@ def to_markdown(measure_effects: bool = True) -> str:
         if e.status == "agrees":
             lines.append(f"| {_md_cell(e.id)} | {_md_cell(e.location)} | {_md_cell(e.item)} |")
     return "\n".join(lines) + "\n"
+
+
+def _has_effect(e: Entry) -> bool:
+    return isinstance(e.effect, dict) and summary(e.effect) != "no change in any case measured"
+
+
+ERRATA_GROUPS = (
+    ("Errors in the code", lambda e: e.cls == "code",
+     "Each measured alone on the legacy port (IEEE double) where it has an effect: on Appendix H, "
+     "on section 4.1.10.1's case and on the continuous beam (M0 = 3)."),
+    ("Decimals that round their fractions correctly", lambda e: e.cls == "rounding",
+     "Within half a unit of their last printed digit, so not errors of the code; their residue "
+     "is what the effect column measures (and what PONTOON keeps in a skipped pivot's column, "
+     "legacy/QUIRKS.md quirk 17)."),
+    ("Typos of the thesis text, OCR artefacts and undecidable items",
+     lambda e: e.cls in ("text", "ocr", "undecidable"), ""),
+)
+
+
+def _errata_tables(items) -> list[str]:
+    """The differences in groups (code, rounding, the rest); within a group those with a measured
+    effect first, then the ones whose correction changes nothing measured."""
+    head = ["| id | location | printed | derived | class | kind | evidence | effect |",
+            "|---|---|---|---|---|---|---|---|"]
+    lines = []
+    differs = [e for e in items if e.status == "differs"]
+    for title, member, note in ERRATA_GROUPS:
+        group = [e for e in differs if member(e)]
+        lines += [f"## {title} ({len(group)})", ""] + ([note, ""] if note else [])
+        with_effect = [e for e in group if _has_effect(e)]
+        without = [e for e in group if e not in with_effect]
+        for part, rows in (("", with_effect), ("without a measured effect", without)):
+            if not rows:
+                continue
+            if part and with_effect:
+                lines += [f"{len(rows)} {part}: correcting one changes no number in any case "
+                          "measured." if isinstance(rows[0].effect, dict) else
+                          f"{len(rows)} {part}:", ""]
+            lines += head
+            for e in rows:
+                eff = summary(e.effect) if isinstance(e.effect, dict) else (e.effect or "")
+                lines.append("| " + " | ".join(_md_cell(x) for x in (
+                    e.id, e.location, e.printed, e.derived, e.cls, e.kind, e.evidence, eff)) + " |")
+            lines.append("")
+    return lines
 
 
 def _finding_4_1_10_1(allc: dict) -> str:
@@ -293,8 +342,7 @@ def table(measure_effects: bool = True, show_all: bool = False) -> str:
         if isinstance(e.effect, dict):
             out.append(f"{'':<34} effect: {summary(e.effect)}")
     c = counts(build(measure_effects))
-    out.append(f"{c['checked']} checked, {c['agrees']} agree, {c['code']} code, {c['text']} text, "
-               f"{c['ocr']} ocr, {c['undecidable']} undecidable")
+    out.append(headline(c))
     return "\n".join(out)
 
 

@@ -3,7 +3,17 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-CLASSES = ("text", "code", "ocr", "undecidable")
+CLASSES = ("text", "code", "rounding", "ocr", "undecidable")
+#: what each class means (the headline of the errata counts ``code`` only)
+CLASS_MEANING = {
+    "code": "an error in a program: a wrong coefficient or a wrong subroutine",
+    "rounding": "a decimal that is its fraction correctly rounded to the digits printed (within "
+                "half a unit of its last digit): not an error of the code, though its residue "
+                "matters where PONTOON keeps it (legacy/QUIRKS.md, quirk 17)",
+    "text": "a typo in the thesis text only; the programs are right",
+    "ocr": "an artefact of the OCR text",
+    "undecidable": "the text does not decide",
+}
 STATUSES = ("agrees", "differs")
 
 
@@ -13,7 +23,8 @@ class Entry:
 
     ``status`` is ``agrees`` or ``differs``; a difference has ``cls`` (the JSON ``class``): ``text``
     (a typo in the thesis text only, the programs are right), ``code`` (the program computes it
-    wrong and it changes results), ``ocr`` (an artefact of the OCR text), ``undecidable`` (the
+    wrong: a wrong coefficient or subroutine), ``rounding`` (a decimal that rounds its fraction
+    correctly to the digits printed: not an error, though its residue can matter), ``ocr`` (an artefact of the OCR text), ``undecidable`` (the
     text does not decide it). ``kind`` says what sort of item or difference it is.
     """
 
@@ -73,7 +84,7 @@ class Entry:
         d.update({"item": self.item, "printed": self.printed, "derived": self.derived,
                   "status": self.status, "class": self.cls, "kind": self.kind,
                   "evidence": self.evidence})
-        if self.cls == "code":
+        if self.cls in ("code", "rounding"):
             d["effect"] = self.effect if self.effect is not None else "not yet measured"
         return d
 
@@ -82,4 +93,4 @@ def as_dicts(entries: list[Entry]) -> list[dict]:
     return [e.to_json() for e in entries]
 
 
-__all__ = ["Entry", "CLASSES", "STATUSES", "as_dicts", "asdict"]
+__all__ = ["Entry", "CLASSES", "CLASS_MEANING", "STATUSES", "as_dicts", "asdict"]

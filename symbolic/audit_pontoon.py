@@ -95,7 +95,8 @@ def _judge(st, printed: sp.Expr, derived: sp.Expr) -> tuple[str, str | None, str
             worst = "wrong coefficient"
             notes.append(f"term {m}: printed {a} ({lit}), derived {b} = {float(b):.6f}: "
                          f"{'wrong sign and ' if a * b < 0 else ''}off by {float(a - b):+.5f}")
-    return "differs", "code", worst, "; ".join(notes)
+    # a decimal within half a unit of its last printed digit is a correct rounding, not an error
+    return "differs", "rounding" if worst == "rounded decimal" else "code", worst, "; ".join(notes)
 
 
 MANUAL: list[dict] = [

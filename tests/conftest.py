@@ -62,3 +62,13 @@ def run_basic():
     def run(program: str, inputs: dict, stdin: str = "", timeout: float = 120.0) -> oracle.OracleRun:
         return oracle.run_basic(program, inputs, stdin, timeout)
     return run
+
+
+@pytest.fixture(scope="session")
+def reproduced_report(tmp_path_factory) -> Path:
+    """The folder ``pontoon reproduce --out`` wrote, once per session (about a minute)."""
+    from pontoon.cli import main
+
+    out = tmp_path_factory.mktemp("repro") / "report"
+    assert main(["reproduce", "--out", str(out)]) == 0
+    return out

@@ -10,10 +10,8 @@ from pontoon.cli import main
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("repro") / "report"
-    assert main(["reproduce", "--out", str(out)]) == 0
-    return out
+def report(reproduced_report):
+    return reproduced_report
 
 
 def test_reproduce_writes_markdown_html_summary_tables_and_figures(report):
@@ -34,7 +32,8 @@ def test_summary_counts_of_the_other_sections(report):
     assert summary["section_4_1_10_1"]["load_factors_matched"] == 5
     assert summary["section_4_1_10_1"]["event_sets_matched"] == 6
     assert summary["errata"]["checked"] == sum(summary["errata"][k] for k in
-                                               ("agrees", "text", "code", "ocr", "undecidable"))
+                                               ("agrees", "text", "code", "rounding", "ocr",
+                                                "undecidable"))
     assert summary["chapter3"]["rigid1_runs"] == 15
     assert summary["moving_load"]["runs"] == 15
     # the original is not mirror-symmetric (legacy/quirks/PONTOON-asymmetry.md); the clean

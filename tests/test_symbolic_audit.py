@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 
 import pytest
 import sympy as sp
@@ -21,7 +22,7 @@ def items():
 
 
 def test_every_pontoon_decimal_is_a_rounded_fraction_except_three_add_subtract_pairs(items):
-    pont = [e for e in items if e.program == "PONTOON" and e.cls == "code"]
+    pont = [e for e in items if e.program == "PONTOON" and e.cls in ("code", "rounding")]
     wrong = {e.line for e in pont if e.kind == "wrong coefficient"}
     rounded = {e.line for e in pont if e.kind == "rounded decimal"}
     assert wrong == WRONG_LINES
@@ -125,8 +126,8 @@ def test_every_difference_has_a_class_and_evidence(items):
             assert key in d
         assert ("program" in d) != ("text" in d)
         if e.status == "differs":
-            assert d["class"] in ("text", "code", "ocr", "undecidable") and e.evidence
-            if d["class"] == "code":
+            assert d["class"] in ("text", "code", "rounding", "ocr", "undecidable") and e.evidence
+            if d["class"] in ("code", "rounding"):
                 assert "effect" in d
     assert len({e.id for e in items}) == len(items)
 
@@ -180,3 +181,42 @@ def test_three_rigidly_connected_pontoons_move_as_one_raft():
                      - sum(f * xi + m for f, xi, m in zip(F, xs, M))], [zc, t])
     assert th[0] == raft[t]
     assert z == [raft[zc] + xi * raft[t] for xi in xs]
+
+
+def _source_decimals() -> dict[int, str]:
+    """PONTOON.BAS lines of subroutines 14-21 (lines 319-455) with a decimal foundation term,
+    read from the transcribed source, not from the audit: line -> the decimal."""
+    from legacy import oracle
+
+    out = {}
+    for text in (oracle.SOURCES / "PONTOON.BAS").read_text(encoding="latin-1").splitlines():
+        m = re.match(r"(\d+) K\(.*[-+] (\.\d+) \* KK\(I\)", text)
+        if m and 319 <= int(m.group(1)) <= 455:
+            out[int(m.group(1))] = m.group(2)
+    return out
+
+
+def test_rounding_and_code_counts_against_an_independent_count(items):
+    """The headline's counts, recounted from the source text and the numeric element matrices:
+    a 4-digit decimal within half a unit of its last digit of an entry of a difference of two
+    element matrices (K = L = 1, EI = 0) is a rounding; every other decimal line is an error of
+    the code, and so is line 486 (the continuous beam's fixed-end terms)."""
+    import itertools
+
+    import numpy as np
+
+    S = {e: np.array(element_matrices(e)(1.0, 0.0, 1.0)[0], dtype=float) for e in Ends}
+    entries = {abs(v) for a, b in itertools.permutations(Ends, 2) for v in (S[a] - S[b]).ravel()}
+    decimals = _source_decimals()
+    assert len(decimals) == 32
+    rounded = {line for line, d in decimals.items()
+               if len(d) == 5 and min(abs(float(d) - v) for v in entries) <= 5e-5}
+    wrong = set(decimals) - rounded
+    assert wrong == WRONG_LINES
+    pont = {e.line: e.cls for e in items if e.program == "PONTOON" and e.status == "differs"
+            and e.cls in ("code", "rounding")}
+    assert {line for line, c in pont.items() if c == "rounding"} == rounded
+    assert {line for line, c in pont.items() if c == "code"} == wrong | {486}
+    c = audit.counts(items)
+    assert (c["code"], c["rounding"]) == (len(wrong) + 1, len(rounded)) == (7, 26)
+    assert "7 are errors in the code" in audit.headline(c)

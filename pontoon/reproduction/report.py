@@ -18,6 +18,8 @@ import csv
 import html
 import io
 import json
+import re
+import textwrap
 import os
 import shutil
 import tempfile
@@ -27,17 +29,24 @@ from pathlib import Path
 
 @dataclass
 class Table:
-    """A table: ``name`` is its CSV file stem; ``rows`` hold plain values."""
+    """A table: ``name`` is its CSV file stem; ``rows`` hold plain values.
+
+    ``code`` names the columns whose cells are formulas or program text (shown as code, never
+    read as Markdown); ``folded`` shows the table collapsed under its caption in the HTML page
+    (long lists of mismatches that a reader opens when wanted).
+    """
 
     name: str
     columns: list[str]
     rows: list[list[object]]
     caption: str = ""
+    code: tuple[str, ...] = ()
+    folded: bool = False
 
 
 @dataclass
 class Figure:
-    """A PNG figure with the caption the report shows under it."""
+    """A PNG figure with the caption the report shows under it (Markdown prose)."""
 
     name: str
     png: bytes
@@ -46,7 +55,11 @@ class Figure:
 
 @dataclass
 class Section:
-    """One part of the report: what it compares, the numbers, and the counts for summary.json."""
+    """One part of the report: what it compares, the numbers, and the counts for summary.json.
+
+    ``text`` holds Markdown paragraphs (``code``, lists, links); a paragraph indented by four
+    spaces is shown as preformatted text.
+    """
 
     key: str
     title: str
@@ -62,56 +75,89 @@ def _fmt(value: object) -> str:
     return str(value)
 
 
-def _markdown_table(table: Table, limit: int = 60) -> list[str]:
-    lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
+#: characters that Markdown would read as markup inside a table cell of plain values
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>#|~])")
+
+
+def _cell(value: object, code: bool) -> str:
+    text = " ".join(_fmt(value).split())
+    if not text:
+        return ""
+    if code:
+        fence = "`" * (max((len(m) for m in re.findall(r"`+", text)), default=0) + 1)
+        pad = " " if text.startswith("`") or text.endswith("`") else ""
+        return f"{fence}{pad}{text.replace('|', chr(92) + '|')}{pad}{fence}"
+    return _MD_SPECIAL.sub(r"\\\1", text)
+
+
+def _markdown_table(table: Table, limit: int = 80) -> list[str]:
+    """A GFM table (caption above it, the CSV beside it); past ``limit`` rows, the CSV has the rest."""
+    csv_link = f"[tables/{table.name}.csv](tables/{table.name}.csv)"
+    head = [_cell(c, False) for c in table.columns]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    code = [c in table.code for c in table.columns]
     for row in table.rows[:limit]:
-        lines.append("| " + " | ".join(_fmt(v).replace("|", "\\|") for v in row) + " |")
+        lines.append("| " + " | ".join(_cell(v, k) for v, k in zip(row, code)) + " |")
     if len(table.rows) > limit:
-        lines.append(f"\n({len(table.rows) - limit} more rows in `tables/{table.name}.csv`)")
-    return lines
+        lines += ["", f"The first {limit} of {len(table.rows)} rows; all of them in {csv_link}."]
+    caption = table.caption or table.name
+    if table.folded:
+        return [f"<details><summary>{html.escape(caption)} ({len(table.rows)} rows, "
+                f"tables/{html.escape(table.name)}.csv)</summary>", "", *lines, "", "</details>"]
+    return [f"**{caption}** ({csv_link})", "", *lines]
 
 
-def render_markdown(title: str, sections: list[Section]) -> str:
-    """The whole report as Markdown, figures referenced as ``figures/<name>.png``."""
+def _paragraph(text: str) -> list[str]:
+    if text.startswith("    "):
+        return ["```text", textwrap.dedent(text).rstrip("\n"), "```"]
+    return [textwrap.dedent(text).strip("\n")]
+
+
+def render_markdown(title: str, sections: list[Section], embed_figures: bool = False) -> str:
+    """The whole report as Markdown: figures linked as ``figures/<name>.png``, or embedded as
+    data URIs when ``embed_figures`` (the source of the standalone HTML page)."""
     out = [f"# {title}", ""]
     out += [f"- [{s.title}](#{s.key})" for s in sections] + [""]
     for s in sections:
-        out += [f'<a id="{s.key}"></a>', f"## {s.title}", ""]
+        out += [f'<a id="{s.key}"></a>', "", f"## {s.title}", ""]
         for para in s.text:
-            out += [para, ""]
+            out += _paragraph(para) + [""]
         for t in s.tables:
-            if t.caption:
-                out += [f"**{t.caption}** (`tables/{t.name}.csv`)", ""]
             out += _markdown_table(t) + [""]
         for f in s.figures:
-            out += [f"![{f.caption}](figures/{f.name}.png)", "", f"*{f.caption}*", ""]
+            src = (f"data:image/png;base64,{base64.b64encode(f.png).decode('ascii')}"
+                   if embed_figures else f"figures/{f.name}.png")
+            alt = re.sub(r"[\[\]`*_]", "", f.caption)
+            out += [f"![{alt}]({src})", "", f"*{f.caption}*", ""]
     return "\n".join(out)
 
 
+_STYLE = """
+body{font-family:system-ui,sans-serif;max-width:78em;margin:auto;padding:1em 2em;line-height:1.45}
+h2{border-bottom:1px solid #ccc;padding-top:.5em}
+table{border-collapse:collapse;margin:.5em 0 1.5em;font-size:88%}
+th{background:#eee;position:sticky;top:0}
+td,th{border:1px solid #bbb;padding:3px 7px;vertical-align:top;text-align:left}
+td{min-width:3em;max-width:48em;overflow-wrap:anywhere}
+td code{white-space:pre-wrap}
+code{font-size:92%;background:#f4f4f4;padding:0 2px}
+pre{background:#f4f4f4;padding:.5em;overflow-x:auto}
+img{max-width:100%;border:1px solid #eee}
+details{margin:.5em 0 1em}summary{cursor:pointer;font-weight:600}
+p>em:only-child{color:#333}
+"""
+
+
 def render_html(title: str, sections: list[Section]) -> str:
-    """A standalone HTML page: the same content, figures embedded as data URIs."""
-    esc = html.escape
-    body = [f"<h1>{esc(title)}</h1>", "<ul>"]
-    body += [f'<li><a href="#{s.key}">{esc(s.title)}</a></li>' for s in sections] + ["</ul>"]
-    for s in sections:
-        body.append(f'<h2 id="{s.key}">{esc(s.title)}</h2>')
-        body += [f"<p>{esc(p)}</p>" if not p.startswith("    ") else f"<pre>{esc(p)}</pre>"
-                 for p in s.text]
-        for t in s.tables:
-            body.append(f"<table><caption>{esc(t.caption)}</caption><tr>"
-                        + "".join(f"<th>{esc(c)}</th>" for c in t.columns) + "</tr>")
-            for row in t.rows:
-                body.append("<tr>" + "".join(f"<td>{esc(_fmt(v))}</td>" for v in row) + "</tr>")
-            body.append("</table>")
-        for f in s.figures:
-            data = base64.b64encode(f.png).decode("ascii")
-            body.append(f'<figure><img alt="{esc(f.caption)}" src="data:image/png;base64,{data}">'
-                        f"<figcaption>{esc(f.caption)}</figcaption></figure>")
-    style = ("body{font-family:sans-serif;max-width:70em;margin:auto;padding:1em}"
-             "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #999;"
-             "padding:2px 6px;font-family:monospace}img{max-width:100%}")
-    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title>"
-            f"<style>{style}</style></head><body>" + "\n".join(body) + "</body></html>")
+    """A standalone HTML page: the Markdown report rendered by markdown-it-py (CommonMark with
+    GFM tables), figures embedded as data URIs."""
+    from markdown_it import MarkdownIt
+
+    body = MarkdownIt("commonmark", {"html": True}).enable("table").render(
+        render_markdown(title, sections, embed_figures=True))
+    return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+            f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head>\n<body>\n"
+            + body + "</body></html>\n")
 
 
 def write_report(out: Path, title: str, sections: list[Section]) -> Path:
