@@ -33,7 +33,7 @@ def mismatch_table(name: str, caption: str, comparison) -> Table:
                      e.member if e.member is not None else "", e.text,
                      a.text if a is not None else "(missing)", e.line or ""])
     return Table(name, ["cycle", "field", "joint", "member", "thesis", "here", "thesis line"],
-                 rows, caption)
+                 rows, caption, folded=True)
 
 
 

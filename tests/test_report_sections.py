@@ -1,0 +1,70 @@
+"""What the report's sections show, read back from their data: figure 4.18 on the half structure's
+geometry with both series, section 4.1.10.1 aligned by event, the chapter 3 figures' numbering."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from golden import appendix_h as gh
+from golden import section_4_1_10_1 as golden
+
+pytest.importorskip("matplotlib")
+port = pytest.importorskip("legacy.pontoon")
+
+
+@pytest.fixture(scope="module")
+def fig_4_18():
+    from pontoon.reproduction.sections import appendix_h as ah
+
+    out, _ = port.run(ah.CASE.read_text(encoding="latin-1"), masks="appendix-h", arithmetic="x87")
+    return ah.cycles_figure_data(gh.load(), out)
+
+
+def test_fig_4_18_puts_the_axis_at_90_m_the_middle_of_unit_8(fig_4_18):
+    # Appendix H: 8 members, 12 m units, the last member half the centre unit (thesis 4.1.10.2)
+    assert list(fig_4_18["x"]) == [0, 12, 24, 36, 48, 60, 72, 84, 90]
+
+
+def test_fig_4_18_draws_the_port_beside_the_golden_values(fig_4_18):
+    assert len(fig_4_18["golden"]) == len(fig_4_18["port"]) == 5
+    # Appendix H's last cycle, joint 9 (thesis line 5171): 0.331376 m at the axis
+    assert fig_4_18["golden"][-1][-1] == pytest.approx(0.331376, abs=5e-7)
+    for g, p in zip(fig_4_18["golden"], fig_4_18["port"]):
+        assert len(g) == len(p) == 9
+        assert np.max(np.abs(g - p)) <= 5e-7            # half a unit of the 6 printed decimals
+
+
+@pytest.fixture(scope="module")
+def events_4_1_10_1():
+    from pontoon.reproduction.sections import section_4_1_10_1 as sec
+    from pontoon.reproduction.sections.common import script_module
+
+    fit = script_module("fit_4_1_10_1")
+    cycles = fit.port_events(sec.CASE.read_text(encoding="latin-1"), arithmetic="x87")
+    return sec._event_rows(cycles, fit.score(cycles))
+
+
+def _events(text: str) -> set[str]:
+    return {e.strip() for e in text.split(";") if e.strip()}
+
+
+def test_4_1_10_1_each_port_cycle_stands_under_the_step_whose_events_it_has(events_4_1_10_1):
+    rows, _ = events_4_1_10_1
+    steps = {st.step: st for st in golden.steps() if st.r is not None}
+    current = None
+    for step, _r, thesis_events, cycle, port_r, port_events, how in rows:
+        if step != "":
+            current = _events(thesis_events)
+            assert current == {f"{e.joint} {e.action} {e.direction}" for e in steps[step].events}
+        if cycle != "":
+            assert _events(port_events) <= current, (cycle, port_events, current)
+            assert "D" not in port_r and len(port_r.split(".")[1]) == 6   # 0.077540, not 7.75D-02
+    assert sum(1 for r in rows if r[3] != "") == 10               # every port cycle shown once
+
+
+def test_4_1_10_1_says_the_first_joint_of_a_pair_locks_12_to_15_percent_earlier(events_4_1_10_1):
+    _, early = events_4_1_10_1
+    pairs = {step: (round(a, 4), round(b, 4)) for a, b, step in early}
+    assert pairs == {4: (0.2887, 0.3296), 5: (0.5891, 0.6915)}
+    for a, b, _ in early:
+        assert 0.12 <= 1 - a / b <= 0.15
