@@ -146,7 +146,7 @@ def cycles_figure(data: dict) -> Figure:
     ax.set_title("Appendix H: deflection after each load cycle (cf. thesis fig 4.18)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2, loc="lower left")
-    return Figure("appendix_h_cycles", png(fig),
+    return Figure("appendix_h_fig_4_18", png(fig),
                   "Appendix H, the symmetric half with the load on unit 8: deflection of joints 1-9 "
                   "after each of the 5 load cycles, the printed values (circles) and the legacy "
                   "port (x87, lines) on top of each other. Members 1-7 are 12 m and member 8 is "

@@ -53,29 +53,56 @@ def run_program(name: str, w: float) -> dict[str, np.ndarray]:
     return {"DIS": both[:, 0], "TE": both[:, 1], "DTE": parse_block(fort1, "DTE(I)")}
 
 
+def mirror_style(i: int, n: int) -> dict:
+    """Line style of item ``i`` (1-based) of ``n`` in a symmetric case: an item and its mirror
+    image n+1-i share a colour; the left one is a solid line with dots, the right one a dashed
+    line with crosses drawn on top, so that a pair whose curves coincide shows both."""
+    import matplotlib.pyplot as plt
+
+    left = min(i, n + 1 - i)
+    colour = plt.get_cmap("tab10")(left - 1)
+    if i <= n + 1 - i:
+        return dict(color=colour, ls="-", marker=".", lw=2.2, zorder=2)
+    return dict(color=colour, ls="--", marker="x", ms=5, lw=1.1, zorder=3)
+
+
+def beyond_lock(runs, ep: float) -> list[int]:
+    """The joints (1-based, DTE numbering) whose relative pitch goes past +-EP at some load."""
+    dte = np.array([r["DTE"] for r in runs])
+    return [j + 1 for j in range(dte.shape[1]) if np.max(np.abs(dte[:, j])) > ep * (1 + 1e-3)]
+
+
 def _figure(name: str, thesis_fig: str, loads, runs, ep: float) -> Figure:
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), layout="constrained")
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.8), layout="constrained")
     panels = [("DIS", "heave of pontoon centre DIS (m, + down)", "pontoon"),
               ("TE", "pitch TE (rad)", "pontoon"),
               ("DTE", "relative pitch DTE = TE(I+1)-TE(I) (rad)", "joint")]
     for ax, (key, label, what) in zip(axes, panels):
         data = np.array([r[key] for r in runs])
-        for i in range(data.shape[1]):
-            ax.plot(loads, data[:, i], marker=".", label=f"{what} {i + 1}")
+        n = data.shape[1]
+        for i in range(n):
+            ax.plot(loads, data[:, i], label=f"{what} {i + 1}", **mirror_style(i + 1, n))
         if key == "DTE":
             for s in (ep, -ep):
-                ax.axhline(s, color="k", ls="--", lw=0.8)
+                ax.axhline(s, color="k", ls=":", lw=1)
         ax.set_xlabel("upward load at the centre of pontoon 5 (kg)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[2].legend(fontsize=7, ncol=2)
-    axes[0].legend(fontsize=7, ncol=2)
-    fig.suptitle(f"{name} on the Table 1 pontoons (cf. thesis {thesis_fig}); dashed: lock angle +/-EP")
+        ax.legend(fontsize=7, ncol=2)
+    fig.suptitle(f"{name} on the Table 1 pontoons (cf. thesis {thesis_fig}); dotted: lock angle "
+                 "+/-EP; mirror pairs share a colour (left solid, right dashed with crosses)")
+    past = beyond_lock(runs, ep)
+    note = (f" Joints {' and '.join(map(str, past))} run past the lock line -EP: RIGID1 locks "
+            "only at +EP, its MINM branch never locks a joint, so a rotation beyond -EP stays free "
+            "(legacy/QUIRKS.md, RIGID1 quirk 1)." if past else "")
     return Figure(f"chapter3_{name.lower()}", png(fig),
                   f"{name}, legacy port, Table 1 pontoons, load lifting pontoon 5: heave, pitch and "
-                  f"relative pitch against load (the kind of curves of thesis {thesis_fig}b-d)")
+                  f"relative pitch against load (the kind of curves of thesis {thesis_fig}b-d). "
+                  "Under this symmetric load pontoon i and 10-i, joint I and 9-I are mirror images "
+                  "and their curves coincide in heave and relative pitch: the right one is drawn "
+                  f"dashed with crosses over the left one.{note}")
 
 
 def build() -> Section:

@@ -117,20 +117,29 @@ def _chapter3(s: Section) -> None:
     result = solve(st, "rigid-modules")
     lf = np.array([0.0] + [st_.load_factor for st_ in result.steps])
     phi = np.array([np.zeros(n + 1)] + [st_.relative_rotation for st_ in result.steps])
-    fig, ax = plt.subplots(figsize=(9, 4.5), layout="constrained")
-    for j in range(1, n):
-        ax.plot(lf * 15, -phi[:, j], marker=".", label=f"joint {j}")
+    from pontoon.reproduction.sections.chapter3 import mirror_style
+
+    fig, ax = plt.subplots(figsize=(9, 4.8), layout="constrained")
+    inner = list(range(1, n))                      # joints between modules (0-based slots)
+    for k, j in enumerate(inner, 1):
+        ax.plot(lf * 15, phi[:, j], label=f"joint {j + 1}", **mirror_style(k, len(inner)))
     for v in (ep, -ep):
-        ax.axhline(v, color="k", ls="--", lw=0.8)
-    ax.set_xlabel("upward load at the centre of pontoon 5 (kg)")
-    ax.set_ylabel("relative pitch TE(I+1)-TE(I) (rad)")
+        ax.axhline(v, color="k", ls=":", lw=1)
+    ax.set_xlabel("upward load at the centre of module 5 (kg)")
+    ax.set_ylabel("relative rotation (rad, + sagging)")
     ax.set_title("Clean solver, rigid modules, Table 1: locking and unlocking (cf. thesis figs 3.4d, 3.5d)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     s.figures.append(Figure("clean_chapter3_relative_pitch", png(fig),
-                            "Relative pitch of each joint against load, Table 1 pontoons, load "
-                            "lifting pontoon 5, clean solver (rigid modules, hinged-rigid joints "
-                            "at +/-0.011765 rad): joints lock and unlock, unlike RIGID1/RIGID2"))
+                            "Relative rotation of each joint against load, Table 1 pontoons, load "
+                            "lifting module 5, clean solver (rigid modules, hinged-rigid joints at "
+                            "+/-0.011765 rad): joints lock and unlock, unlike RIGID1/RIGID2. In the "
+                            "clean solver's own numbering and sign, as `pontoon solve --json` "
+                            f"reports them: joint k between modules k-1 and k (joints 1 and {n + 1} "
+                            f"are the free ends, so the inner joints are 2-{n}), relative rotation "
+                            "positive sagging. RIGID1's DTE(I) of the figures above is this "
+                            "joint I+1 with the opposite sign. Mirror pairs (joint k and "
+                            f"{n + 2}-k) share a colour, the right one dashed with crosses."))
     unlocks = sum(1 for e in result.events if e.change.startswith("unlock"))
     s.summary.update(chapter3_events=len(result.events), chapter3_unlocks=unlocks)
     s.text.append(f"Table 1 as rigid modules under the 15 kg lifting pontoon 5: {len(result.events)} "
