@@ -68,3 +68,19 @@ def test_4_1_10_1_says_the_first_joint_of_a_pair_locks_12_to_15_percent_earlier(
     assert pairs == {4: (0.2887, 0.3296), 5: (0.5891, 0.6915)}
     for a, b, _ in early:
         assert 0.12 <= 1 - a / b <= 0.15
+
+
+def test_clean_solver_steps_are_set_beside_the_thesis_by_event_not_by_index():
+    from pontoon.reproduction.sections.clean_solver import align_by_event
+
+    thesis = [(1, 0.08, {(4, "lock -"), (7, "lock -")}), (2, 0.13, {(5, "lock +"), (6, "lock +")}),
+              (3, 1.0, {(4, "lock +"), (7, "lock +")})]
+    ours = [(0.07, [(7, "lock -")]), (0.075, [(4, "lock -")]),       # a pair in two events
+            (0.10, [(2, "lock -")]),                                  # no thesis step has it
+            (0.12, [(5, "lock +"), (6, "lock +")])]
+    rows = align_by_event(thesis, ours)
+    assert [r[0] for r in rows] == [1, "", 2, 3]
+    assert rows[0][3:5] == [0.075, "4 lock -, 7 lock -"] and "2 events" in rows[0][5]
+    assert rows[1][3:5] == [0.10, "2 lock -"] and rows[1][5].startswith("blank: the thesis prints")
+    assert rows[2][3:] == [0.12, "5 lock +, 6 lock +", ""]
+    assert rows[3][3] == "" and rows[3][5].startswith("blank: the load path reaches R = 1")

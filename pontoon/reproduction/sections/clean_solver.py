@@ -81,27 +81,84 @@ def _appendix_h(s: Section) -> None:
                   "are gone too (see Errata).")
 
 
+def align_by_event(thesis: list[tuple[int, float, set]], ours: list[tuple[float, list]]) -> list[list]:
+    """Thesis steps beside this solver's event steps, matched by their events, not by position.
+
+    ``thesis``: (step, R, {(joint, change)}); ``ours``: :func:`examples.event_steps`. Consecutive
+    steps of ours whose events together are a thesis step's events stand beside it (a mirror pair
+    that locks in two events); the R shown is that of the last. A row is blank on one side when
+    the other side has no step with those events, and its note says why.
+    Returns rows [step, thesis R, thesis events, our R, our events, note].
+    """
+    def text(events) -> str:
+        return ", ".join(f"{j} {c}" for j, c in sorted(events))
+
+    def group_at(k: int, want: set) -> tuple[int, set]:
+        """The end of the group of consecutive steps from k whose events make up ``want``."""
+        got = set()
+        while k < len(ours) and set(ours[k][1]) <= want - got:
+            got |= set(ours[k][1])
+            k += 1
+            if got == want:
+                break
+        return k, got
+
+    def extra(k: int) -> list:
+        return ["", "", "", round(ours[k][0], 4), text(ours[k][1]),
+                "blank: the thesis prints no step with these events"]
+
+    rows, pos = [], 0
+    for step, r, want in thesis:
+        found = next(((k, *group_at(k, want)) for k in range(pos, len(ours))
+                      if group_at(k, want)[1] == want), None)
+        if found is None:                     # no complete group: a partial one at pos?
+            end, got = group_at(pos, want)
+            if got and end == len(ours):
+                rows.append([step, r, text(want), round(ours[end - 1][0], 4), text(got),
+                             f"{text(want - got)}: no such event before R = 1"])
+                pos = end
+            else:
+                rows.append([step, r, text(want), "", "", "blank: the load path reaches R = 1 "
+                             "with no further event (the thesis's R = 1 step is PONTOON's cut of "
+                             "its last cycle, legacy/QUIRKS.md PONTOON quirk 4)"
+                             if pos == len(ours) else "blank: no event here has these joints"])
+            continue
+        start, end, got = found
+        rows += [extra(k) for k in range(pos, start)]
+        group = ours[start:end]
+        note = "" if len(group) == 1 else (f"in {len(group)} events at R = "
+                                           + ", ".join(f"{g[0]:.4f}" for g in group))
+        rows.append([step, r, text(want), round(group[-1][0], 4), text(got), note])
+        pos = end
+    rows += [extra(k) for k in range(pos, len(ours))]
+    return rows
+
+
 def _section_4_1_10_1(s: Section) -> None:
+    from golden import section_4_1_10_1 as golden
+    from pontoon import solve
     from pontoon.reproduction import examples
 
+    thesis = [(st.step, float(st.r), {(e.joint, f"{e.action} {'+' if e.direction == 'positive' else '-'}")
+                                      for e in st.events}) for st in golden.steps() if st.events]
     rows = []
     for formulation, coef in (("beams", "printed"), ("beams", "derived"), ("rigid-modules", "derived")):
         for load in ("uniform", "centre"):
-            for r in examples.compare_section_4_1_10_1(formulation, coef, load=load):
-                rows.append([formulation, coef if formulation == "beams" else "n/a", load, r["step"],
-                             "" if r["thesis_r"] is None else r["thesis_r"],
-                             "" if r["thesis_events"] is None else
-                             ", ".join(f"{j} {c}" for j, c in r["thesis_events"]),
-                             "" if r["r"] is None else round(r["r"], 4),
-                             "" if r["events"] is None else ", ".join(f"{j} {c}" for j, c in r["events"])])
+            ours = examples.event_steps(solve(examples.section_4_1_10_1(load=load), formulation, coef))
+            for row in align_by_event(thesis, ours):
+                rows.append([formulation, coef if formulation == "beams" else "n/a", load, *row])
     s.tables.append(Table("clean_section_4_1_10_1",
-                          ["formulation", "coefficients", "15 kg as", "step", "thesis R",
-                           "thesis events", "clean R", "clean events"], rows,
+                          ["formulation", "coefficients", "15 kg as", "thesis step", "thesis R",
+                           "thesis events", "clean R", "clean events", "note"], rows,
                           "Section 4.1.10.1 (EI = 17000 kgf m^2 for beams): the thesis's steps "
-                          "beside the clean solver's events (ties grouped)"))
-    s.text.append("The clean solver locks each mirror pair in one event, as the thesis describes; "
-                  "the printed program splits them (PONTOON-asymmetry). Its load factors are not "
-                  "the thesis's: they are those of the corrected model.")
+                          "beside the clean solver's events, matched by event (ties grouped)"))
+    s.text.append("The clean solver with the derived coefficients locks each mirror pair in one "
+                  "event, as the thesis describes; with the printed coefficients it splits them, "
+                  "as the printed program does (PONTOON-asymmetry), and the table groups the two "
+                  "events beside the thesis step. Its load factors are not the thesis's: they "
+                  "are those of the corrected model. Where the thesis has its step 6 (joints 4 and "
+                  "7 locking at R = 1) the corrected model has no event before R = 1: PONTOON's "
+                  "step 6 is the cut of its last cycle at R = 1 (joint 4 would lock at 1.0037).")
 
 
 def _chapter3(s: Section) -> None:
@@ -165,7 +222,7 @@ def _moving_load(s: Section) -> None:
 
 def build() -> Section:
     s = Section("clean_solver", "The clean solver on the thesis's examples")
-    s.text.append(__doc__.split("\n\n", 1)[1].replace("\n", " "))
+    s.text.append(__doc__.split("\n\n", 1)[1])
     for part in (_appendix_h, _section_4_1_10_1, _chapter3, _moving_load):
         part(s)
     return s
