@@ -284,3 +284,15 @@ def test_chromium_screenshot_of_a_blank_page_is_caught(tmp_path):
     shot = screenshot(blank, tmp_path / "blank.png", 400, 300)
     with Image.open(shot) as im:
         assert ImageStat.Stat(im.convert("L")).stddev[0] < 1
+
+
+def test_reproduced_report_has_the_rows_of_the_original_under_pcbasic(reproduced_report):
+    """The README's first command installs pcbasic, so the report has the original's rows: 294 of
+    Appendix H's 300 fields with Appendix H's masks (README; legacy/cases/appendix_h/README.md)."""
+    import json
+
+    from conftest import require_tool
+
+    require_tool("pcbasic")
+    summary = json.loads((reproduced_report / "summary.json").read_text())["appendix_h"]
+    assert summary["pcbasic_appendix_h_masks_matched"] == 294

@@ -138,7 +138,7 @@ h2{border-bottom:1px solid #ccc;padding-top:.5em}
 table{border-collapse:collapse;margin:.5em 0 1.5em;font-size:88%}
 th{background:#eee;position:sticky;top:0}
 td,th{border:1px solid #bbb;padding:3px 7px;vertical-align:top;text-align:left}
-td{min-width:3em;max-width:48em;overflow-wrap:anywhere}
+td{max-width:48em;overflow-wrap:break-word}
 td code{white-space:pre-wrap}
 code{font-size:92%;background:#f4f4f4;padding:0 2px}
 pre{background:#f4f4f4;padding:.5em;overflow-x:auto}

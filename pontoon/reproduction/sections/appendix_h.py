@@ -27,6 +27,8 @@ SPELLINGS = {
     "PONT-double.DAT": "as PONTINPUT1 writes it when its variables hold the double values",
     "PONT.DAT": "as PONTINPUT1 under pcbasic writes it (3.2 and .01 read as single precision)",
 }
+#: seconds one pcbasic run of PONTOON may take (a few on an idle machine; a loaded one is slower)
+PCBASIC_TIMEOUT = 900.0
 UNIT = 12.0
 #: joint positions of the symmetric half (m): members 1-7 of 12 m, member 8 the half unit of 6 m
 JOINT_X = np.array([*(UNIT * np.arange(8)), 7 * UNIT + UNIT / 2])
@@ -35,8 +37,9 @@ ARITHMETIC = {"x87": "x87 extended intermediates (QuickBASIC on an x87)",
               "mbf-double": "Microsoft Binary Format double with double SQR (GW-BASIC /D, as pcbasic)"}
 
 
-def _runs() -> list[tuple[str, str, str]]:
-    """(key, what was run, pont.out text) for every ingredient available here."""
+def _runs(notes: list[str]) -> list[tuple[str, str, str]]:
+    """(key, what was run, pont.out text) for every ingredient available here; what could not be
+    run is said in ``notes``."""
     runs = []
     port = optional("legacy.pontoon")
     if port is not None:
@@ -54,8 +57,14 @@ def _runs() -> list[tuple[str, str, str]]:
 
         inputs = {"PONT.DAT": CASE.read_bytes(), "PCBASIC.INI": (CASES / "PCBASIC.INI").read_bytes()}
         for masks in ("printed", "appendix-h"):
-            out = oracle.run_basic("PONTOON", inputs, source=oracle.pontoon_source(masks)
-                                   ).text("PONT.OUT")
+            try:
+                out = oracle.run_basic("PONTOON", inputs, source=oracle.pontoon_source(masks),
+                                       timeout=PCBASIC_TIMEOUT).text("PONT.OUT")
+            except oracle.OracleTimeout:
+                notes.append(f"pcbasic did not finish PONTOON ({masks} masks) within "
+                             f"{PCBASIC_TIMEOUT:.0f} s on this machine (it takes seconds on an idle "
+                             "one): that row of the original under the emulator is missing.")
+                continue
             runs.append((f"pcbasic_{masks.replace('-', '_')}_masks",
                          f"transcribed PONTOON.BAS under pcbasic 2.0.8 with /D (GW-BASIC, MBF "
                          f"double, double-precision SQR), {masks} output masks, on {CASE.name}", out))
@@ -74,7 +83,9 @@ def build() -> Section:
         s.text.append(f"The input {CASE} is not in this checkout: nothing was run.")
         return s
     rows = []
-    runs = _runs()
+    notes: list[str] = []
+    runs = _runs(notes)
+    s.text += notes
     for key, what, out in runs:
         cmp = gh.compare(golden, gh.parse_report(out))
         rows.append([key, what, cmp.matched, cmp.total, cmp.consistent])
