@@ -84,3 +84,31 @@ def test_clean_solver_steps_are_set_beside_the_thesis_by_event_not_by_index():
     assert rows[1][3:5] == [0.10, "2 lock -"] and rows[1][5].startswith("blank: the thesis prints")
     assert rows[2][3:] == [0.12, "5 lock +, 6 lock +", ""]
     assert rows[3][3] == "" and rows[3][5].startswith("blank: the load path reaches R = 1")
+
+
+def test_chapter3_mirror_pairs_share_a_colour_and_differ_in_line_and_marker():
+    from pontoon.reproduction.sections.chapter3 import mirror_style
+
+    n = 9
+    for i in range(1, n + 1):
+        a, b = mirror_style(i, n), mirror_style(n + 1 - i, n)
+        assert a["color"] == b["color"]
+        if i != n + 1 - i:
+            assert (a["ls"], a["marker"]) != (b["ls"], b["marker"])
+    assert len({mirror_style(i, n)["color"] for i in range(1, n + 1)}) == 5
+
+
+def test_chapter3_caption_names_the_joints_rigid1_lets_past_minus_ep():
+    """RIGID1 locks only at +EP (legacy/QUIRKS.md RIGID1 quirk 1): under the upward load joints 2
+    and 7 (DTE numbering) go far past -EP, and 3 and 6 just past it at 2 kg, as the port's fort.1
+    shows; none passes +EP."""
+    from pontoon.reproduction.sections import chapter3 as ch
+
+    runs = [ch.run_program("RIGID1", -float(w)) for w in ch.LOADS_KG]
+    ep = 0.011765
+    assert ch.beyond_lock(runs, ep) == [2, 3, 6, 7]
+    dte = np.array([r["DTE"] for r in runs])
+    assert dte[:, [1, 6]].min() < -2 * ep and dte.max() <= ep * (1 + 1e-3)
+    figure = ch._figure("RIGID1", "fig 3.4", ch.LOADS_KG, runs, ep)
+    assert "Joints 2, 3, 6 and 7 run past the lock line -EP" in figure.caption
+    assert "RIGID1 quirk 1" in figure.caption

@@ -94,7 +94,9 @@ def _figure(name: str, thesis_fig: str, loads, runs, ep: float) -> Figure:
     fig.suptitle(f"{name} on the Table 1 pontoons (cf. thesis {thesis_fig}); dotted: lock angle "
                  "+/-EP; mirror pairs share a colour (left solid, right dashed with crosses)")
     past = beyond_lock(runs, ep)
-    note = (f" Joints {' and '.join(map(str, past))} run past the lock line -EP: RIGID1 locks "
+    names = " and ".join(filter(None, [", ".join(map(str, past[:-1])), str(past[-1])])) if past else ""
+    note = (f" Joint{'s' * (len(past) > 1)} {names} run{'s' * (len(past) == 1)} past the lock "
+            "line -EP: RIGID1 locks "
             "only at +EP, its MINM branch never locks a joint, so a rotation beyond -EP stays free "
             "(legacy/QUIRKS.md, RIGID1 quirk 1)." if past else "")
     return Figure(f"chapter3_{name.lower()}", png(fig),
