@@ -181,8 +181,10 @@ def test_every_code_erratum_and_only_those_get_a_measured_effect(cheap_effects):
     from symbolic import audit
     items = audit.errata(True)
     with_effect = {e.id for e in items if isinstance(e.effect, dict)}
-    code = {e.id for e in items if e.cls == "code"}
-    # the code errata, and PONTOON:60 (undecidable: its solve is measured against an exact one)
+    code = {e.id for e in items if e.cls in ("code", "rounding")}
+    # the code errata (wrong coefficients and subroutines, and the correctly rounded decimals,
+    # whose rounding is measured too), and PONTOON:60 (undecidable: its solve is measured
+    # against an exact one)
     assert with_effect == code | {"PONTOON:60"}
     assert len(code) >= 33 and cheap_effects
 
@@ -202,14 +204,15 @@ def test_the_effect_column_of_errata_md_holds_each_code_erratum_s_effect(cheap_e
 
 
 def test_checked_in_errata_give_every_code_erratum_an_effect():
-    """docs/errata.md (generated with the real measurements): every code erratum's row has a
+    """docs/errata.md (generated with the real measurements): every code erratum's (and every
+    rounded decimal's) row has a
     measured effect, which starts with the first case it changes (Appendix H for the decimals,
     the continuous beam for line 486's subroutine)."""
     from symbolic import audit
     md = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
     rows = {r.split(" | ")[0].lstrip("| "): r for r in md.splitlines() if r.startswith("| ")}
-    code = [e for e in audit.errata(False) if e.cls == "code"]
-    assert code
+    code = [e for e in audit.errata(False) if e.cls in ("code", "rounding")]
+    assert len(code) >= 33
     for e in code:
         effect = rows[e.id].strip().strip("|").split(" | ")[-1].strip()
         assert effect.startswith(("Appendix H: R(1)", "4.1.10.1 (EI=17000): R(1)",

@@ -67,3 +67,20 @@ def test_end_state_hinge_force_difference_is_relative_to_the_uniform_load():
     res.final.end_shear[1, 0] += delta
     check = check_end_state(s, res)
     assert check.differences["hinge_force"] == pytest.approx(delta / (q * 3.0), rel=1e-6)
+
+
+def test_the_audit_lists_exactly_the_errata_of_the_checked_in_errata_md():
+    """docs/errata.md's errata table and audit.errata() name the same items, in both directions
+    (tests/test_symbolic_audit.py checks only that each current erratum is in the file), and the
+    file's count of checked items is the audit's.  Survivor: symbolic/audit_text.py:302, the
+    entries of the chapter 3 matrices (eq 3.27, 3.28, 3.33) dropped."""
+    from symbolic import audit
+    md = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+    # the errata tables: every section from the first after the findings up to the side-by-side
+    body = md.split("\n## PONTOON's decimal coefficients", 1)[0].split("\n## All corrections together", 1)[1]
+    listed = {row.split(" | ")[0].lstrip("| ").strip() for row in body.splitlines()
+              if row.startswith("| ") and not row.startswith("| id ")}
+    items = audit.build(False)
+    assert listed == {e.id for e in items if e.status == "differs"}
+    checked = int(re.search(r"Checked (\d+) items", md).group(1))
+    assert checked == len(items)
