@@ -8,7 +8,7 @@ turn; the input is Appendix H's PONT.DAT with only the structure type, the numbe
 the member loads changed, so every number is spelled as there. Beside it, the clean solver (beams,
 derived coefficients) runs the same 15 positions as a sweep (``pontoon sweep``,
 pontoon.sweep): its deflected shapes, its envelope, and its mirror symmetry, which the original
-lacks. Figure 4.18 (the load steps with the load on unit 8) is drawn from Appendix H itself.
+lacks. Figure 4.18 (the load steps with the load on unit 8) is in the Appendix H section.
 """
 from __future__ import annotations
 
@@ -99,7 +99,7 @@ def build() -> Section:
     from pontoon.sweep.envelope import envelope, per_joint
     from pontoon.sweep.outputs import moving_load_shapes
 
-    s = Section("moving_load", "Section 4.1.10.2: the load moved across the 15 units (figures 4.13-4.18)")
+    s = Section("moving_load", "Section 4.1.10.2: the load moved across the 15 units (figures 4.13-4.17)")
     s.text.append(__doc__.split("\n\n", 1)[1].replace("\n", " "))
     x = np.arange(UNITS + 1) * UNIT_LENGTH
     spec, table = clean_sweep()
@@ -175,16 +175,4 @@ def build() -> Section:
     s.summary.update(sweep_cases=int(table.num_rows), sweep_mirror_residual_m=float(f"{clean_mirror:.3g}"),
                      sweep_max_deflection_m=round(float(env.displacement_max.max()), 6),
                      sweep_locked_joints_at_end=locked_end)
-    # Figure 4.18: Appendix H's load cycles on the symmetric half.
-    golden = {}
-    for f in gh.load():
-        if f.kind == "DEFL.Y":
-            golden.setdefault(f.cycle, {})[f.joint] = float(f.value)
-    xh = np.arange(9) * UNIT_LENGTH
-    shapes = [np.array([golden[c][j] for j in range(1, 10)]) for c in sorted(golden)]
-    s.figures.append(shape_figure(
-        "appendix_h_cycles", "Load cycles with the load on unit 8 (cf. thesis fig 4.18)", xh,
-        shapes, [f"cycle {c} (Appendix H)" for c in sorted(golden)],
-        "Deflection of the symmetric half after each load cycle of Appendix H (golden values; "
-        "joint 9 is the axis of symmetry; cf. thesis figure 4.18)"))
     return s
