@@ -44,7 +44,10 @@ def chains(draw, kinds=("hinged", "elastic", "rigid", "hinged-rigid"), n_min=2, 
     n = draw(st.integers(n_min, n_max))
     mods = [draw(modules())] * n if draw(st.booleans()) else [draw(modules()) for _ in range(n)]
     cons = [draw(connections(kinds)) for _ in range(n - 1)]
-    vec = lambda k, scale: np.array(draw(st.lists(st.floats(-scale, scale), min_size=k, max_size=k)))  # noqa: E731
+    # a load below 1e-30 in magnitude is refused (pontoon/model/limits.py): it is drawn as 0
+    tiny = lambda x: x if abs(x) >= 1e-30 else 0.0  # noqa: E731
+    vec = lambda k, scale: np.array(draw(st.lists(st.floats(-scale, scale).map(tiny), min_size=k,  # noqa: E731
+                                                  max_size=k)))
     cf = vec(n, 100.0) + 50.0
     loads = Loads(n, joint_forces=vec(n + 1, 20.0), joint_moments=vec(n + 1, 5.0),
                   centre_forces=cf, centre_moments=vec(n, 5.0), uniform=vec(n, 20.0))
@@ -110,7 +113,8 @@ def test_mirror_symmetry(s, form):
 
 @pytest.mark.parametrize("form", FORMS)
 @settings(max_examples=EXAMPLES)
-@given(s=chains(kinds=("hinged", "elastic", "rigid")), k=st.floats(-3.0, 3.0))
+@given(s=chains(kinds=("hinged", "elastic", "rigid")),
+       k=st.floats(-3.0, 3.0).map(lambda k: k if abs(k) >= 1e-3 else 0.0))  # loads >= 1e-30
 def test_linearity_for_linear_connections(s, form, k):
     base = _solve(s, form).final
     scaled = Structure(s.modules, s.connections, s.loads.scaled(k), s.water, s.gap)
