@@ -71,7 +71,7 @@ def fortran_cases() -> list[tuple[str, str, dict[str, str], str, str]]:
 
 
 def _fortran_case(cid, program, files, dialogue, description, exes) -> tuple[dict, dict]:
-    run = oracle.run_fortran(exes[program], files, dialogue)
+    run = oracle.run_fortran(exes[program], files, dialogue, timeout=300.0)
     if run.returncode != 0:
         raise RuntimeError(f"{cid}: the compiled original failed: {run.stderr}")
     src = GFORTRAN.format(p=program)
@@ -117,7 +117,7 @@ def _pontoon_case(cid, description, pont_dat: bytes, double: bool, masks: str) -
     if double:
         inputs["PCBASIC.INI"] = (APPX_H / "PCBASIC.INI").read_bytes()
     source = oracle.pontoon_source(masks) if masks != "printed" else None
-    run = oracle.run_basic("PONTOON", inputs, "", source=source)
+    run = oracle.run_basic("PONTOON", inputs, "", source=source, timeout=900.0)
     src = PCBASIC.format(p="PONTOON", d=" with PCBASIC.INI double=True (GW-BASIC /D)" if double
                          else "") + (f", masks {masks}" if masks != "printed" else "")
     arith = "mbf-double" if double else "mbf"
@@ -149,7 +149,7 @@ def _pontoon_case(cid, description, pont_dat: bytes, double: bool, masks: str) -
 def _pontinput1_case() -> tuple[dict, dict]:
     from legacy import pontinput1
     dialogue = (APPX_H / "PONTINP1.in").read_bytes().decode("latin-1")
-    run = oracle.run_basic("PONTINP1", {}, dialogue)
+    run = oracle.run_basic("PONTINP1", {}, dialogue, timeout=900.0)
     data = {"input/stdin.txt": dialogue.encode("latin-1"),
             "expected/PONT.DAT": run.files["PONT.DAT"]}
     variants = []
