@@ -10,6 +10,7 @@ import numpy as np
 from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_connections, joint_modes
+from pontoon.path.fast import fast_load_path, supports as fast_supports
 from pontoon.path.loadpath import Path, load_path
 from pontoon.model import Structure
 from pontoon.model.results import MatResult, MatState, Result, State
@@ -21,6 +22,7 @@ from pontoon.model.mat import Mat
 
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
+PATHS = ("fast", "full")
 
 
 def build(structure: Structure, formulation: str = "rigid-modules",
@@ -37,7 +39,7 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
           keep_steps: bool = True, max_events: int | None = None,
-          rules: str = "physical", progress=None) -> Result:
+          rules: str = "physical", progress=None, path: str = "fast") -> Result:
     """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
     A pontoon.model.mat.Mat gives a pontoon.model.results.MatResult (rigid modules only).
@@ -45,7 +47,16 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     ``rules='pontoon'`` (beam formulation only) follows PONTOON's own event rules instead
     (pontoon.path.pontoon_rules: chord rotations, unlocking on them, its tolerances): for comparison
     with the program, not for design.  ``progress(events, load_factor)``, if given, is called
-    as the load path advances (pontoon.path.loadpath.Progress)."""
+    as the load path advances (pontoon.path.loadpath.Progress).
+
+    ``path='fast'`` (the default) follows the load by local updates (pontoon.path.fast: the same
+    events and end state as the full path, to round-off, at a cost per event that does not grow
+    with the structure) wherever the formulation supports it; printed beam coefficients (their
+    global matrix depends on the order of past events) and mats (no banded terms yet) take the
+    full path.  ``path='full'`` re-solves the whole structure at every increment
+    (pontoon.path.loadpath)."""
+    if path not in PATHS:
+        raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
         return solve_mat(structure, formulation, keep_steps, max_events, rules, progress)
     model = build(structure, formulation, coefficients)
@@ -53,16 +64,16 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
         if formulation != "beams":
             raise ValidationError("rules", rules, "'pontoon' applies to the beam formulation only")
         from pontoon.path.pontoon_rules import pontoon_path
-        path = pontoon_path(model)
-        result = to_result(model, path, formulation, coefficients, held_rule=False)
+        result = to_result(model, pontoon_path(model), formulation, coefficients, held_rule=False)
         result.notes.append("PONTOON's event rules (chord rotations; quirks 3, 4, 11, 12): "
                             "chord_rotation is the rotation these rules compare with the lock "
                             "angles (PONTOON's T(I), appendix G line 176)")
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
-    return to_result(model, path, formulation, coefficients)
+    follow = fast_load_path if path == "fast" and fast_supports(model) else load_path
+    steps = follow(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
+    return to_result(model, steps, formulation, coefficients)
 
 
 def to_result(model, path: Path, formulation: str, coefficients: str,

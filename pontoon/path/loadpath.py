@@ -21,9 +21,9 @@ budget stops with CyclingError.
 
 The rules are functions that both load paths call: this full path (one solve of the whole
 structure per increment) and the fast path (pontoon.path.fast: local updates).  The per-slot
-rules ``slot_step``, ``is_tied`` and ``contradicts`` are scalar arithmetic that numba compiles,
-once for arrays here (``event_steps``) and once inside the fast path's kernel: keep them scalar
-(no numpy calls, no Python objects).  ``arrive``, ``resolve``, ``record_events`` and ``Cycling``
+rules ``slot_step``, ``is_tied``, ``contradicts`` and ``cycles`` are scalar arithmetic that
+numba compiles, once for arrays here (``event_steps``) and once inside the fast path's kernel
+(pontoon.path.fast_kernel): keep them scalar (no numpy calls, no Python objects).  ``arrive``, ``resolve``, ``record_events`` and ``Cycling``
 work on the critical slots only, for both paths.
 """
 from __future__ import annotations
@@ -71,9 +71,14 @@ class Step:
 
 @dataclass
 class Path:
+    """A load path: its ``events``, the ``steps`` (the state after each event and at the end),
+    ``solves`` (increments solved: the first and one per trial of ``resolve``) and ``stats``
+    (path-specific counters: the fast path's windows and refreshes)."""
+
     events: list[Event] = field(default_factory=list)
     steps: list[Step] = field(default_factory=list)
     solves: int = 0
+    stats: dict = field(default_factory=dict)
 
     @property
     def final(self) -> Step:
@@ -255,6 +260,12 @@ def record_events(events: list[Event], load_factor: float, crit: list[int], stat
                                 + (" (held)" if j in now_held else "")))
 
 
+def cycles(revisit: bool, zero_steps: int, size: int, events: int, budget: int) -> bool:
+    """Whether the path must stop: it revisits (load factor, states), has taken more zero-length
+    steps in a row than there are slots, or has more events than its budget."""
+    return revisit or zero_steps > size or events > budget
+
+
 class Cycling:
     """The path's guard: it revisits (load factor to 12 digits, states), takes more zero-length
     steps than there are slots, or exceeds its event budget (default 20 per slot + 100)."""
@@ -270,7 +281,7 @@ class Cycling:
         identified by ``states_key``; raises CyclingError."""
         self.zero_steps = self.zero_steps + 1 if dmin <= 1e-14 else 0
         key = (round(load_factor, 12), states_key)
-        if key in self.seen or self.zero_steps > self.size or events > self.budget:
+        if cycles(key in self.seen, self.zero_steps, self.size, events, self.budget):
             raise CyclingError(f"the load path cycles at load factor {load_factor:.12g} after "
                                f"{events} events (states revisit or no progress)")
         self.seen.add(key)
