@@ -1,61 +1,136 @@
-"""Time the hinged-rigid load path for chains of 10 to 100 000 modules (both formulations).
+"""The hinged-rigid load path's cost against the size of the chain: fast path and full path.
 
-    python benchmarks/loadpath_scaling.py [--max 100000] [--formulation rigid-modules|beams|both]
-                                          [--distinct]
+    python benchmarks/loadpath_scaling.py [--max 100000] [--full-limit 60] [--repeat 3]
+                                          [--formulation rigid-modules|beams|both]
 
-Each chain is the Table 1 pontoon (beams: EI = 50 N m^2) with hinged-rigid joints (+-0.011765 rad)
-and 15 kg on every 20th module centre, so the number of events grows with the chain (the equal
-loads make many events simultaneous: few solves).  ``--distinct`` varies the loads (seeded) so
-that every event has its own load factor: one solve per event, the total grows as n^2 (default
---max 10000 then).  Printed: modules, events, linear solves, total seconds, seconds per solve and
-per solve per module.  The per-solve cost per module stays flat: each solve is one banded LU,
-O(n).  A first small run of each formulation (not timed) builds the symbolic element functions.
+The headline case of issue 11: chains of Table 1 pontoons (L 0.6 m, b 0.28 m, D 0.2 m,
+d 0.03 m; beams: EI = 50 N m^2) with hinged-rigid joints (+-0.011765 rad) and 15 kg times a
+seeded factor in [0.5, 1.5] on every 9th module centre, so that the ~1.1 N events come at
+distinct load factors (the general case: one increment per event).  For each N from 10^2 to
+10^5 both paths run in the same process, ``solve(..., keep_steps=False, path=...)`` timed
+whole (model, path, result): the full path (pontoon.path.loadpath: one solve of the whole
+structure per increment) only while its previous run took under ``--full-limit`` seconds, the
+fast one (pontoon.path.fast: local updates) always.  Printed per run: modules, events, seconds,
+microseconds per event, the ratio full / fast, the fast path's mean window (unknowns) and its
+full refreshes, and whether both paths gave the same events (joint, change, load factor to
+1e-10) when both ran.  The best of ``--repeat`` runs is reported (the machine is shared).  A
+first small run of each path and formulation (not timed) loads the compiled kernels (numba,
+cached on disk after the first compile) and symbolic's element functions.
+
+Why numba: an event touches a window of some 100-300 unknowns; in numpy each of the ~10 array
+operations per event costs a few microseconds of call overhead, more than the work itself, and
+the event loop (candidate tree, lazy rebasing) is scalar code.  Compiled, one event costs a few
+tens of microseconds; the rules stay the Python functions of pontoon.path.loadpath, compiled
+from the same source.  Why not a fixed factorization with Woodbury updates: after k events the
+capacitance matrix is k x k and each solve with it touches the whole structure (O(n) per event),
+which is the cost this path exists to avoid; the local window does not grow with n.
 """
 from __future__ import annotations
 
 import argparse
+import os
+import platform
 import time
 
 import numpy as np
+import scipy
 
 from pontoon.model import Connection, Loads, Module, Structure, Water
-from pontoon.solver import solve
+from pontoon.path.fast import fast_load_path
+from pontoon.path.loadpath import load_path
+from pontoon.solver import build, solve, to_result
+
+SIZES = (100, 300, 900, 2_700, 9_000, 30_000, 90_000, 100_000)
 
 
-def chain(n: int, EI: float | None = 50.0, distinct: bool = False) -> Structure:
+def chain(n: int, EI: float | None = 50.0, seed: int = 1) -> Structure:
+    """The issue's distinct-load chain of ``n`` Table 1 pontoons."""
     cf = np.zeros(n)
-    cf[n // 2 % 20::20] = 15 * 9.81
-    if distinct:
-        cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
-    if not cf.any():
-        cf[n // 2] = 15 * 9.81
+    cf[n // 2 % 9::9] = 15 * 9.81
+    cf *= np.random.default_rng(seed).uniform(0.5, 1.5, n)
     return Structure.uniform(Module(0.6, 0.28, 0.2, 0.03, 5.04, EI=EI), n,
                              Connection.hinged_rigid(0.011765), Loads(n, centre_forces=cf),
                              Water(1000.0, 9.81))
 
 
+CLOCK = {"wall": time.perf_counter, "cpu": time.process_time}
+
+
+def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_counter):
+    """Best time of ``repeat`` runs of what ``solve(st, form, keep_steps=False, path=path)``
+    does (build the model, follow the path, make the Result), and the path."""
+    follow = fast_load_path if path == "fast" else load_path
+    best, res = np.inf, None
+    for _ in range(repeat):
+        t0 = clock()
+        model = build(st, form)
+        res = follow(model, keep_steps=False)
+        to_result(model, res, form, "derived")
+        best = min(best, clock() - t0)
+    return best, res
+
+
+def same_events(a, b) -> bool:
+    if [(e.joint, e.change) for e in a.events] != [(e.joint, e.change) for e in b.events]:
+        return False
+    la = np.array([e.load_factor for e in a.events])
+    lb = np.array([e.load_factor for e in b.events])
+    return bool(np.all(np.abs(la - lb) <= 1e-10 * np.abs(lb)))
+
+
+def machine() -> str:
+    cpu = "?"
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    import numba
+    load = os.getloadavg() if hasattr(os, "getloadavg") else ("?",)
+    return (f"nproc {os.cpu_count()}, {cpu}; Python {platform.python_version()}, numpy "
+            f"{np.__version__}, scipy {scipy.__version__}, numba {numba.__version__}; "
+            f"load average {load[0]:.1f}")
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--max", type=int, default=None)
-    ap.add_argument("--distinct", action="store_true", help="unequal loads: no simultaneous events")
-    ap.add_argument("--formulation", default="both", choices=["rigid-modules", "beams", "both"])
+    ap.add_argument("--max", type=int, default=100_000, help="largest chain (modules)")
+    ap.add_argument("--full-limit", type=float, default=60.0,
+                    help="run the full path while its previous size took under this (s)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per point; the best is shown")
+    ap.add_argument("--clock", default="wall", choices=sorted(CLOCK),
+                    help="wall seconds, or CPU seconds of this process (a shared machine)")
+    ap.add_argument("--formulation", default="rigid-modules",
+                    choices=["rigid-modules", "beams", "both"])
     args = ap.parse_args(argv)
     forms = ["rigid-modules", "beams"] if args.formulation == "both" else [args.formulation]
-    top = args.max or (10_000 if args.distinct else 100_000)
-    sizes = [n for n in (10, 100, 1_000, 10_000, 100_000) if n <= top]
+    for form in forms:                  # warm-up: compiled kernels, symbolic's element functions
+        for path in ("fast", "full"):
+            solve(chain(30), form, path=path)
+    print(machine() + f"; {args.clock} seconds")
+    print(f"{'formulation':14s} {'modules':>8s} {'events':>7s} {'full s':>9s} {'fast s':>9s} "
+          f"{'full us/ev':>11s} {'fast us/ev':>11s} {'ratio':>7s} {'window':>7s} {'refr':>5s} "
+          f"{'same':>5s}")
     for form in forms:
-        solve(chain(10), form)          # warm-up: symbolic's lambdified element functions
-    print(f"{'formulation':14s} {'modules':>8s} {'events':>7s} {'solves':>7s} {'seconds':>9s} "
-          f"{'s/solve':>10s} {'us/solve/module':>16s}")
-    for form in forms:
-        for n in sizes:
-            st = chain(n, distinct=args.distinct)
-            t0 = time.perf_counter()
-            res = solve(st, form, keep_steps=False)
-            dt = time.perf_counter() - t0
-            per = dt / res.solves
-            print(f"{form:14s} {n:8d} {len(res.events):7d} {res.solves:7d} {dt:9.3f} "
-                  f"{per:10.2e} {1e6 * per / n:16.3f}", flush=True)
+        full_ok = True
+        for n in (s for s in SIZES if s <= args.max):
+            st = chain(n)
+            tf, fast = timed(st, form, "fast", args.repeat, CLOCK[args.clock])
+            ev = max(len(fast.events), 1)
+            row = f"{form:14s} {n:8d} {len(fast.events):7d} "
+            if full_ok:
+                tp, full = timed(st, form, "full", 1 if n > 1000 else args.repeat,
+                                 CLOCK[args.clock])
+                full_ok = tp < args.full_limit
+                row += (f"{tp:9.3f} {tf:9.3f} {1e6 * tp / ev:11.1f} {1e6 * tf / ev:11.1f} "
+                        f"{tp / tf:7.1f} ")
+                same = "yes" if same_events(full, fast) else "NO"
+            else:
+                row += f"{'-':>9s} {tf:9.3f} {'-':>11s} {1e6 * tf / ev:11.1f} {'-':>7s} "
+                same = "-"
+            stats = fast.stats
+            row += f"{stats.get('mean_window', 0):7.0f} {stats.get('refreshes', 0):5d} {same:>5s}"
+            print(row, flush=True)
 
 
 if __name__ == "__main__":

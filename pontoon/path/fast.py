@@ -40,7 +40,7 @@ from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, re
 
 CHANGES = ("lock +", "lock -", "unlock +", "unlock -")
 #: a window is exact when its edge values are below TOL times its largest one
-TOL = 1e-15
+TOL = 1e-14
 
 
 def supports(model) -> bool:
@@ -62,8 +62,9 @@ def _pairs(keys, values, n):
     """Unique (key, value) pairs as (ptr by key, values)."""
     if len(keys) == 0:
         return np.zeros(n + 1, np.int64), np.zeros(0, np.int64)
-    u = np.unique(np.stack([keys, values], 1), axis=0)
-    return _by(u[:, 0], n, u[:, 1].astype(np.int64))
+    m = int(values.max()) + 1
+    u = np.unique(np.asarray(keys, np.int64) * m + values)     # sorted by key, then value
+    return _by(u // m, n, u % m)
 
 
 def _map_tables(M, M0, size):

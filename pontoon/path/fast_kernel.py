@@ -12,8 +12,8 @@ import numpy as np
 from numba import njit
 
 from pontoon.model.states import LOCKED
-from pontoon.path.kernels import (local_update, rebase, row_rate, rows_touched, tree_below,
-                                  tree_set, value_at)
+from pontoon.path.kernels import (local_update, present, rebase, row_rate, rows_touched,
+                                  tree_below, tree_set)
 from pontoon.path.loadpath import REL_RATE, TIE, TOL_FACTOR, contradicts, cycles, is_tied, slot_step
 
 _slot_step = njit(cache=True)(slot_step)
@@ -34,31 +34,34 @@ def thresholds(S):
     return tp[1] * REL_RATE + 1e-300, tm[1] * REL_RATE + 1e-300
 
 
-@njit(cache=True, inline='always')
-def candidate(T, S, j):
-    """Recompute slot j's next event load factor (``slot_step`` from the current one) and its
-    marginal flag (a rate within 100x of the zero-rate threshold of the reference)."""
+@njit(cache=True)
+def candidates(T, S, slots, k):
+    """Recompute the next event load factor (``slot_step`` from the current one) of the first
+    ``k`` of ``slots``, and their marginal flags (a rate within 100x of the zero-rate threshold
+    of the reference).  O(k log n)."""
     hr, up, lo = T[12], T[13], T[14]
     states, held = S[2], S[3]
     pb, pl, pr = S[4]
     mb, ml, mr = S[5]
     cand, tc, marg, mlist, F, I = S[7], S[8], S[11], S[12], S[14], S[15]
-    lam = F[LAM]
-    phi = value_at(pb, pl, pr, j, lam)
-    mu = value_at(mb, ml, mr, j, lam)
-    step = _slot_step(hr[j], states[j], held[j], phi, mu, pr[j], mr[j], up[j], lo[j], F[SP], F[SM])
-    c = lam + step
-    if c != cand[j]:
-        cand[j] = c
-        tree_set(tc, j, c, True)
-    ap, am = abs(pr[j]), abs(mr[j])
-    m = hr[j] and ((0.01 * F[SPREF] <= ap <= 100 * F[SPREF])
-                   or (0.01 * F[SMREF] <= am <= 100 * F[SMREF]))
-    if m and not marg[j]:
-        if I[NMARG] < len(mlist):
+    lam, sp, sm = F[LAM], F[SP], F[SM]
+    p_lo, p_hi, m_lo, m_hi = 0.01 * F[SPREF], 100 * F[SPREF], 0.01 * F[SMREF], 100 * F[SMREF]
+    nm = len(mlist)
+    for t in range(k):
+        j = slots[t]
+        phi = pb[j] + (lam - pl[j]) * pr[j]
+        mu = mb[j] + (lam - ml[j]) * mr[j]
+        step = _slot_step(hr[j], states[j], held[j], phi, mu, pr[j], mr[j], up[j], lo[j], sp, sm)
+        c = lam + step
+        if c != cand[j]:
+            cand[j] = c
+            tree_set(tc, j, c, True)
+        ap, am = abs(pr[j]), abs(mr[j])
+        m = hr[j] and ((p_lo <= ap <= p_hi) or (m_lo <= am <= m_hi))
+        if m and not marg[j] and I[NMARG] < nm:
             mlist[I[NMARG]] = j
             I[NMARG] += 1
-    marg[j] = m
+        marg[j] = m
 
 
 @njit(cache=True)
@@ -69,19 +72,29 @@ def all_candidates(T, S):
     F[SPREF], F[SMREF] = F[SP], F[SM]
     I[NMARG] = 0
     marg[:] = False
-    for j in range(len(S[2])):
-        candidate(T, S, j)
+    candidates(T, S, np.arange(len(S[2])), len(S[2]))
 
 
 @njit(cache=True)
 def update_map(M, Mc, Ms, lazy, stamp, buf, tick, a, b, changed, x, mode, lam):
     """Rates of one map's rows that depend on x[a:b] or on the ``changed`` slots restart at
-    ``lam``; returns how many rows (in ``buf``)."""
+    ``lam``; returns how many rows (in ``buf``).  O(entries of those rows)."""
     base, lam0, rate = lazy
+    ptr, col, val, slot, mask, optr, oval, oslot, omask = M
     n = rows_touched(Mc, Ms, a, b, changed, stamp, tick, buf)
     for t in range(n):
         i = buf[t]
-        rebase(base, lam0, rate, i, lam, row_rate(M, i, x, mode))
+        r = 0.0
+        for e in range(ptr[i], ptr[i + 1]):
+            if present(slot, mask, e, mode):
+                r += val[e] * x[col[e]]
+        for e in range(optr[i], optr[i + 1]):
+            if present(oslot, omask, e, mode):
+                r += oval[e]
+        if r != rate[i]:
+            base[i] += (lam - lam0[i]) * rate[i]
+            lam0[i] = lam
+            rate[i] = r
     return n
 
 
@@ -126,14 +139,13 @@ def new_candidates(T, S, affected, k):
     if not (0.1 <= sp / F[SPREF] <= 10 and 0.1 <= sm / F[SMREF] <= 10) or I[NMARG] >= len(mlist):
         all_candidates(T, S)
         return
-    for t in range(k):
-        candidate(T, S, affected[t])
+    candidates(T, S, affected, k)
     if moved:
         n = I[NMARG]
         for t in range(n):
             j = mlist[t]
             if marg[j]:
-                candidate(T, S, j)
+                candidates(T, S, mlist[t:t + 1], 1)
 
 
 @njit(cache=True)
@@ -239,7 +251,7 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
         I[SOLVES] += 1
         I[WINDOWS] += 1
         I[WIDTH] += b - a
-        I[MARGIN] = max(T[23], (3 * margin) // 4)
+        I[MARGIN] = max(T[23], (7 * margin) // 8)
         F[LAM] = lam_next
         if old == 0:                       # arrive: at its stop exactly
             pb[j], pl[j] = target, lam_next

@@ -101,8 +101,10 @@ def window_system(a, b, A, rhs, mode, x, kl, ku):
 def local_update(t0, t1, margin, A, rhs, mode, x, kl, ku, edge, tol):
     """The exact change ``delta`` of the increment ``x`` on a window around the unknowns t0..t1
     that a mode change touched: solve the window's system for its residual with delta = 0
-    outside, doubling the margin until delta at both inner edges (``edge`` unknowns) is below
-    ``tol`` times its largest value (or 1e-14 of the unknown there): below round-off.  Returns
+    outside, growing the margin until delta at both inner edges (``edge`` unknowns) is below
+    ``tol`` times its largest value (or 1e-14 of the unknown there): below round-off (grown by
+    half each time: the decay is geometric, so the last window is at most 1.5x the needed one).
+    Returns
     (a, b, delta, margin used, status: 0 local, 1 the whole structure, -1 singular).
     O(window): the window does not grow with the structure, only with the decay length."""
     size = len(x)
@@ -130,7 +132,7 @@ def local_update(t0, t1, margin, A, rhs, mode, x, kl, ku, edge, tol):
                     ok = False
         if ok:
             return a, b, d, margin, 0
-        margin *= 2
+        margin = margin * 3 // 2 + 1
 
 
 @njit(cache=True, inline='always')
