@@ -48,8 +48,9 @@ def both_paths(structure: Structure, formulation: str):
 
 def assert_same_path(full, fast, structure, rtol=RTOL):
     """Events: same joint and change, load factor to ``rtol`` relative; end state to ``rtol`` of
-    each field's physical scale (phi: at least the smallest stop; mu: at least the loads times
-    the longest module, so that round-off zeros compare as zeros)."""
+    each field's physical scale (phi: at least the smallest stop and the modules' rotations,
+    of which it is a difference; mu: at least the loads times the longest module, so that
+    round-off zeros compare as zeros)."""
     got = [(e.joint, e.change) for e in fast.events]
     want = [(e.joint, e.change) for e in full.events]
     assert got == want
@@ -62,7 +63,9 @@ def assert_same_path(full, fast, structure, rtol=RTOL):
     moment = force * structure.lengths.max() + np.abs(ld.joint_moments).max()
     stops = np.r_[[c.lock_positive for c in structure.connections if c.lock_positive],
                   [c.lock_negative for c in structure.connections if c.lock_negative], 1.0]
-    floors = {"phi": stops.min(), "mu": moment, "vector": 0.0}
+    w = full.final.vector[:structure.n + 1]        # both formulations: joint displacements first
+    turn = np.abs(np.diff(w)).max(initial=0.0) / structure.lengths.min()   # module rotations
+    floors = {"phi": max(stops.min(), turn), "mu": moment, "vector": 0.0}
     for name in ("phi", "mu", "vector"):
         a, b = getattr(fast.final, name), getattr(full.final, name)
         scale = max(np.abs(b).max(initial=0.0), floors[name], 1e-300)
