@@ -241,3 +241,14 @@ def test_ei_scan_supports_what_the_audit_text_cites():
     assert matched[17000.0] == k
     printed = effect.ei_scan([17000.0])
     assert printed[0][1] == 5 > k
+
+
+def test_a_measured_erratum_that_appendix_h_shows_says_so_in_its_evidence(cheap_effects):
+    """With fewer golden fields matched once corrected (294 -> 200 in the stand-in), the evidence
+    says Appendix H contains the erratum.  Survivor: symbolic/audit.py:101 (the comparison
+    deleted, every erratum read 'Appendix H does not show it')."""
+    from symbolic import audit
+    measured = [e for e in audit.errata(True) if isinstance(e.effect, dict)]
+    assert measured
+    for e in measured:
+        assert "Appendix H itself contains it" in e.evidence and "corrected only 200" in e.evidence
