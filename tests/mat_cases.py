@@ -40,14 +40,20 @@ def mat_connections(kinds=KINDS, symmetric_twist=False):
     return one()
 
 
+def _value(lo: float, hi: float):
+    """A float in [lo, hi] rounded to 9 decimals (no subnormal magnitudes: input values must be
+    0 or at least 1e-30 in magnitude, pontoon/model/limits.py)."""
+    return st.floats(lo, hi).map(lambda v: min(max(round(v, 9), lo), hi))
+
+
 @st.composite
 def mat_loads(draw, n: int, module: Module, points: int = 3):
-    vec = lambda scale: np.array(draw(st.lists(st.floats(-scale, scale), min_size=n, max_size=n)))  # noqa: E731
+    vec = lambda scale: np.array(draw(st.lists(_value(-scale, scale), min_size=n, max_size=n)))  # noqa: E731
     k = draw(st.integers(0, points))
     pm = draw(st.lists(st.integers(0, n - 1), min_size=k, max_size=k))
-    px = draw(st.lists(st.floats(-module.length / 2, module.length / 2), min_size=k, max_size=k))
-    py = draw(st.lists(st.floats(-module.breadth / 2, module.breadth / 2), min_size=k, max_size=k))
-    pf = draw(st.lists(st.floats(-200.0, 400.0), min_size=k, max_size=k))
+    px = draw(st.lists(_value(-module.length / 2, module.length / 2), min_size=k, max_size=k))
+    py = draw(st.lists(_value(-module.breadth / 2, module.breadth / 2), min_size=k, max_size=k))
+    pf = draw(st.lists(_value(-200.0, 400.0), min_size=k, max_size=k))
     return MatLoads(n, force=vec(100.0) + 50.0, pitch_moment=vec(10.0), roll_moment=vec(10.0),
                     pressure=vec(20.0), point_module=pm, point_x=px, point_y=py, point_force=pf)
 
