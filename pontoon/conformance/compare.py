@@ -162,6 +162,9 @@ def compare_result(expected: dict, got: object, tolerances: dict) -> list[Check]
                                 ("joints", "relative_rotation")])
     s_mom = _scale(expected, [("joints", "moment"), ("members", "end_moments")])
     s_shear = _scale(expected, [("members", "end_shears")])
+    # where every slope is round-off (a rigid chain under a central load), 1e-9 of the largest
+    # slope would hold round-off to round-off: the floor is the displacement scale per unit length
+    s_slope = max(s_slope, s_disp)
     t_slope = "joints[].slope_left/slope_right/rotation/relative_rotation"
     out.append(_numeric("joints[].displacement", ej, gj, "displacement",
                         rel("joints[].displacement") * s_disp, "joint"))
