@@ -38,27 +38,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
 
-def _write(path: str, text: str) -> None:
-    """Write ``text`` whole or not at all (a temporary file beside it, then a rename), with the
-    usual permissions (0666 less the umask)."""
-    import os
-    import tempfile
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def run(args: argparse.Namespace) -> int:
+    from pontoon.commands.solve import _write_all
     from pontoon.conformance import report
+    from pontoon.errors import ValidationError
     from pontoon.conformance.runner import command_runner, run_suite
     from pontoon.conformance.suite import load_suite
     kinds = tuple(k.strip() for k in args.kind.split(",") if k.strip())
@@ -85,10 +68,14 @@ def run(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     results = run_suite(cases, command_runner(args.exe, args.timeout), say, args.jobs)
-    if args.json:
-        _write(args.json, report.to_json(results, args.exe))
-    if args.md:
-        _write(args.md, report.to_markdown(results, args.exe))
+    files = [(opt, Path(target), render(results, args.exe)) for opt, target, render in
+             (("--json", args.json, report.to_json), ("--md", args.md, report.to_markdown))
+             if target]
+    try:      # both reports whole, or neither (the writer of pontoon solve)
+        _write_all(files)
+    except ValidationError as exc:
+        print(f"pontoon conformance: error: {exc}", file=sys.stderr)
+        return 2
     s = report.summary(results)
     print(f"{s['passed']} of {s['cases']} cases pass, {s['failed']} fail "
           f"({s['failed'] - s['failed_unexplained']} explained by a known difference)")

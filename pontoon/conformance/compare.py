@@ -73,10 +73,6 @@ def compare_bytes(name: str, expected: bytes, got: bytes | None) -> list[Check]:
                   got=b[first] if first < len(b) else "<end of file>", note=note)]
 
 
-def _values(rows: list[dict], key: str) -> list:
-    return [r.get(key) for r in rows]
-
-
 def _scale(exp: dict, keys: list[tuple[str, str]]) -> float:
     vals = []
     for group, key in keys:
