@@ -23,7 +23,7 @@ def _close(a, b, what, ref=0.0):
     assert np.abs(np.asarray(a) - np.asarray(b)).max(initial=0.0) <= 1e-12 * scale, what
 
 
-def _same(chain_result, mat_result, n, arm=1.0):
+def _same(chain_result, mat_result, n, arm=1.0, force_scale=0.0):
     """Every event, every step and the end state of the chain in the mat's slots (joint j is
     the bending slot 2(j-1))."""
     ce = [(e.load_factor, 2 * (e.joint - 1), e.change) for e in chain_result.events]
@@ -32,7 +32,9 @@ def _same(chain_result, mat_result, n, arm=1.0):
     assert np.allclose([x[0] for x in ce], [x[0] for x in me], rtol=1e-12, atol=0)
     assert len(chain_result.steps) == len(mat_result.steps)
     w = max(np.abs(s.displacement).max() for s in chain_result.steps)
-    mu = max(np.abs(s.moment).max() for s in chain_result.steps)
+    # the moment scale: the largest moment, or the loads' own moment scale (total |force| times
+    # the arm) when every moment is round-off (a chain whose joints carry no moment)
+    mu = max(max(np.abs(s.moment).max() for s in chain_result.steps), force_scale * arm)
     for cs, ms in zip(chain_result.steps, mat_result.steps):
         assert np.array_equal(ms.states[0::2], cs.states[1:n])
         assert not ms.states[1::2].any(), "the twist of a chain never locks"
@@ -52,7 +54,10 @@ def test_one_row_mat_equals_chain_every_kind_and_load_sign_load_path_included(s,
     s = Structure(s.modules, s.connections, s.loads.scaled(sign), s.water, s.gap)
     chain = solve(s, "rigid-modules")
     mat = solve(mat_from_chain(s))
-    _same(chain, mat, s.n, max(m.length for m in s.modules))
+    L = s.loads
+    force = (np.abs(L.joint_forces).sum() + np.abs(L.centre_forces).sum()
+             + np.abs(L.uniform * np.array([m.length for m in s.modules])).sum())
+    _same(chain, mat, s.n, max(m.length for m in s.modules), force)
 
 
 def test_symmetric_half_chain_is_mirrored_into_the_whole_row():

@@ -44,8 +44,9 @@ def chains(draw, kinds=("hinged", "elastic", "rigid", "hinged-rigid"), n_min=2, 
     n = draw(st.integers(n_min, n_max))
     mods = [draw(modules())] * n if draw(st.booleans()) else [draw(modules()) for _ in range(n)]
     cons = [draw(connections(kinds)) for _ in range(n - 1)]
-    # a real input is 0 or within 1e-30..1e30 in magnitude (pontoon/model/limits.py)
-    value = lambda scale: st.floats(-scale, scale).map(lambda x: 0.0 if abs(x) < 1e-30 else x)  # noqa: E731
+    # a real input is 0 or within 1e-30..1e30 in magnitude (pontoon/model/limits.py); values below
+    # 1e-20 are drawn as 0, so that a test that scales the loads stays inside that range
+    value = lambda scale: st.floats(-scale, scale).map(lambda x: 0.0 if abs(x) < 1e-20 else x)  # noqa: E731
     vec = lambda k, scale: np.array(draw(st.lists(value(scale), min_size=k, max_size=k)))  # noqa: E731
     cf = vec(n, 100.0) + 50.0
     loads = Loads(n, joint_forces=vec(n + 1, 20.0), joint_moments=vec(n + 1, 5.0),
@@ -113,7 +114,9 @@ def test_mirror_symmetry(s, form):
 @pytest.mark.parametrize("form", FORMS)
 @settings(max_examples=EXAMPLES)
 @given(s=chains(kinds=("hinged", "elastic", "rigid")),
-       k=st.floats(-3.0, 3.0).map(lambda x: 0.0 if abs(x) < 1e-20 else x))
+       # |k| below 1e-3 is drawn as 0: k times a load near 1e-27 would fall below the smallest
+       # magnitude the input rule accepts (pontoon/model/limits.py), which is not linearity's business
+       k=st.floats(-3.0, 3.0).map(lambda x: 0.0 if abs(x) < 1e-3 else x))
 def test_linearity_for_linear_connections(s, form, k):
     base = _solve(s, form).final
     scaled = Structure(s.modules, s.connections, s.loads.scaled(k), s.water, s.gap)

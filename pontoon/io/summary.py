@@ -33,6 +33,28 @@ def _event(e) -> str:
     return f"  load factor {e.load_factor:.6f}  joint {e.joint + 1:d}  {e.change}"
 
 
+#: values within this fraction of the largest are tied (printed to 6 digits: a round-off
+#: difference between mirror-image joints must not decide which one is named)
+TIE = 1e-9
+
+
+def _largest(values: np.ndarray) -> list[int]:
+    """Indices of the largest |value|, the first one first, with every other one tied to it."""
+    a = np.abs(values)
+    top = a.max(initial=0.0)
+    return [int(i) for i in np.flatnonzero(a >= top * (1 - TIE))]
+
+
+def _place(kind: str, tied: list[int], labels) -> str:
+    j = tied[0]
+    text = f"at {kind} {j + 1} ({labels[j]})"
+    others = tied[1:]
+    if others:
+        text += f"; the same at {kind}{'s' if len(others) > 1 else ''} " + ", ".join(
+            str(i + 1) for i in others[:5]) + (" ..." if len(others) > 5 else "")
+    return text
+
+
 def summary(structure: Structure, result: Result, rules: str = "physical") -> str:
     """The summary text (lines end with newlines)."""
     f = result.final
@@ -60,18 +82,19 @@ def summary(structure: Structure, result: Result, rules: str = "physical") -> st
     lines.append("end state (load factor 1): "
                  + ", ".join(f"{counts[s]} {s}" for s in order))
     w = np.asarray(f.displacement, float)
-    j = int(np.argmax(np.abs(w)))
+    tied = _largest(w)
+    j = tied[0]
     direction = "down" if w[j] >= 0 else "up"
-    lines.append(f"largest displacement: {abs(w[j]):.6g} {length} {direction}, at joint {j + 1}"
-                 f" ({labels[j]})")
+    lines.append(f"largest displacement: {abs(w[j]):.6g} {length} {direction}, "
+                 + _place("joint", tied, labels))
     mu = np.asarray(f.moment, float)
-    k = int(np.argmax(np.abs(mu)))
+    tied = _largest(mu)
+    k = tied[0]
     if mu[k] == 0:
         lines.append("largest joint moment: 0 (every joint is free)")
     else:
         lines.append(f"largest joint moment: {abs(mu[k]):.6g} {force} {length} "
-                     f"{'sagging' if mu[k] > 0 else 'hogging'}, at joint {k + 1} "
-                     f"({labels[k]})")
+                     f"{'sagging' if mu[k] > 0 else 'hogging'}, " + _place("joint", tied, labels))
     warnings = [n for n in result.notes if n.startswith("warning:")]
     lines += [f"note: {n}" for n in result.notes if not n.startswith("warning:")]
     if warnings:
