@@ -1,18 +1,26 @@
 """Run the input fuzz of tests/test_fuzz_inputs.py for many examples and record the result.
 
-    nice python scripts/fuzz_inputs.py --examples 10000 [--seed 0] [--record docs/fuzz.md]
+    nice -n 10 python scripts/fuzz_inputs.py --examples 10000 --state /tmp/fuzz-state \
+        [--seed 0] [--chunk 500] [--record docs/fuzz.md]
 
 Every example is one generated (and usually mutated) TOML case file, PONT.DAT or pair of
 Fortran files with command-line options, run through ``pontoon solve`` in this process; the
 invariant is tests/fuzz_inputs.py's ``check_run``.  Unlike the test, a violation does not stop
-the run: all are counted, and the first few are printed with their input.  With ``--record`` the
-counts go into the given Markdown file (docs/fuzz.md holds the last 10 000-example run).
+the run: all are counted, and the first few are printed with their input.
+
+The examples are drawn in chunks of ``--chunk``; chunk ``k`` is hypothesis's draw with seed
+``seed * 1_000_003 + k`` (``hypothesis.seed``: the same command draws the same examples).  Each
+finished chunk is written to ``--state DIR/chunk-K.json``; the same command run again skips the
+chunks already there, so a killed run resumes where it stopped.  With ``--record`` the totals of
+all chunks go into the given Markdown file (docs/fuzz.md holds the last 10 000-example run).
 """
 from __future__ import annotations
 
 import argparse
 import collections
+import json
 import platform
+import subprocess
 import sys
 import tempfile
 import time
@@ -22,26 +30,27 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import HealthCheck, given, seed, settings  # noqa: E402
 
 import fuzz_inputs as F  # noqa: E402
 import test_fuzz_inputs as T  # noqa: E402
 
+BANDS = ("1-12", "13-200", "1000-10000")
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--examples", type=int, default=1000)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--record", type=Path, help="write the result to this Markdown file")
-    ap.add_argument("--show", type=int, default=5, help="print this many violations in full")
-    args = ap.parse_args(argv)
 
+def band(n: int) -> str:
+    return BANDS[0] if n <= 12 else BANDS[1] if n <= 200 else BANDS[2]
+
+
+def run_chunk(k: int, examples: int, base_seed: int, show: int) -> dict:
+    """Draw and run ``examples`` examples with chunk ``k``'s seed; the chunk's counts."""
     tally: collections.Counter = collections.Counter()
-    slowest: dict[str, tuple[float, int]] = {}
+    slowest: dict[str, tuple[float, int, str]] = {}
     violations: list[str] = []
     start = time.time()
 
-    @settings(max_examples=args.examples, deadline=None, database=None, derandomize=False,
+    @seed(base_seed * 1_000_003 + k)
+    @settings(max_examples=examples, deadline=None, database=None, derandomize=False,
               suppress_health_check=list(HealthCheck))
     @given(T.RUNS)
     def sweep(run):
@@ -52,56 +61,125 @@ def main(argv: list[str] | None = None) -> int:
             full = argv_ + T._prepare(folder, files, outputs) + ["--progress", "never"]
             result = F.run_in_process(full, folder)
             bad = F.check_run(result, folder, set(files), outputs, n)
-        tally[(kind, result.rc)] += 1
-        band = "1-12" if n <= 12 else "13-200" if n <= 200 else "1000-10000"
-        if result.seconds > slowest.get(band, (0.0, 0))[0]:
-            slowest[band] = (result.seconds, n)
+        tally[f"{kind} exit {result.rc}"] += 1
+        command = f"pontoon solve {' '.join(full)}"
+        if result.seconds > slowest.get(band(n), (0.0, 0, ""))[0]:
+            slowest[band(n)] = (result.seconds, n, command)
         if result.seconds > 2:
             print(f"slow: {result.seconds:.1f} s CPU, {n} modules, rc {result.rc}: "
-                  f"{' '.join(full)[:200]}", flush=True)
+                  f"{command[:200]}", flush=True)
         if bad:
-            tally["violations"] += 1
-            text = f"{bad} for pontoon solve {' '.join(full)}\n" + "\n".join(
-                f"--- {k}\n{v}" for k, v in files.items())
+            text = f"{bad} for {command}\n" + "\n".join(
+                f"--- {name}\n{body}" for name, body in files.items())
             violations.append(text)
-            if len(violations) <= args.show:
+            if len(violations) <= show:
                 print(text, flush=True)
-        done = sum(v for k, v in tally.items() if isinstance(k, tuple))
-        if done % 100 == 0:
-            print(f"{done} examples, {tally['violations']} violations, "
-                  f"{time.time() - start:.0f} s", flush=True)
-        if args.record and done % 250 == 0 and done < args.examples:   # a killed run leaves
-            record(args.record, args, summary(tally, slowest, start, f"partial: {done} of "
-                                               f"{args.examples} so far"), violations)
 
-    import random
-    random.seed(args.seed)
     sweep()
-    lines = summary(tally, slowest, start, "complete")
+    return {"chunk": k, "examples": sum(tally.values()), "tally": dict(tally),
+            "slowest": slowest, "violations": violations, "wall": time.time() - start,
+            "commit": commit(), "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
+
+
+def commit() -> str:
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def warm_up() -> float:
+    """Compile the fast path's numba kernels (or load them from their on-disk cache) before the
+    first chunk, so that a one-off compile (about 80 s of CPU on a fresh clone of the shared
+    machine, once per installation) is not counted as the first long case's time; the CPU
+    seconds it took."""
+    t0 = time.process_time()
+    for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml", "chain_rigid.toml"):
+        with tempfile.TemporaryDirectory(prefix="fuzz-warm-") as tmp:
+            F.run_in_process([str(ROOT / "examples" / case), "--progress", "never"], Path(tmp))
+    return time.process_time() - t0
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--examples", type=int, default=1000)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--chunk", type=int, default=500, help="examples per resumable chunk")
+    ap.add_argument("--state", type=Path, help="folder of the finished chunks (resume from it)")
+    ap.add_argument("--record", type=Path, help="write the result to this Markdown file")
+    ap.add_argument("--show", type=int, default=5, help="print this many violations in full")
+    args = ap.parse_args(argv)
+    if args.state:
+        args.state.mkdir(parents=True, exist_ok=True)
+
+    print(f"warm-up (numba kernels compiled or loaded): {warm_up():.1f} s of CPU", flush=True)
+    sizes = [min(args.chunk, args.examples - s) for s in range(0, args.examples, args.chunk)]
+    chunks = []
+    for k, size in enumerate(sizes):
+        path = args.state / f"chunk-{k}.json" if args.state else None
+        if path and path.exists():
+            done = json.loads(path.read_text())
+            if done["examples"] == size and done.get("seed") == args.seed:
+                chunks.append(done)
+                print(f"chunk {k}: already done ({done['finished']}, commit {done['commit']})",
+                      flush=True)
+                continue
+        done = run_chunk(k, size, args.seed, args.show) | {"seed": args.seed}
+        chunks.append(done)
+        if path:
+            tmp = path.with_suffix(".part")
+            tmp.write_text(json.dumps(done, indent=1))
+            tmp.replace(path)
+        total = sum(c["examples"] for c in chunks)
+        print(f"chunk {k}: {done['examples']} examples, {len(done['violations'])} violations, "
+              f"{done['wall']:.0f} s; {total} of {args.examples} so far", flush=True)
+        if args.record:
+            record(args.record, args, summary(chunks, args.examples), chunks)
+    lines = summary(chunks, args.examples)
     print("\n".join(lines))
     if args.record:
-        record(args.record, args, lines, violations)
-    return 1 if violations else 0
+        record(args.record, args, lines, chunks)
+    return 1 if any(c["violations"] for c in chunks) else 0
 
 
-def summary(tally, slowest, start: float, state: str) -> list[str]:
-    total = sum(v for k, v in tally.items() if isinstance(k, tuple))
-    lines = [f"run: {state}", f"examples: {total}", f"violations: {tally['violations']}",
-             f"wall time: {time.time() - start:.0f} s on {platform.node()} (Python "
-             f"{platform.python_version()}; a machine shared with other jobs)"]
+def summary(chunks: list[dict], wanted: int) -> list[str]:
+    """The totals over the finished chunks, as the lines docs/fuzz.md shows."""
+    tally: collections.Counter = collections.Counter()
+    slowest: dict[str, list] = {}
+    for c in chunks:
+        tally.update(c["tally"])
+        for b, entry in c["slowest"].items():
+            if entry[0] > slowest.get(b, [0.0])[0]:
+                slowest[b] = entry
+    total = sum(c["examples"] for c in chunks)
+    commits = sorted({c["commit"] for c in chunks})
+    state = "complete" if total == wanted else f"partial: {total} of {wanted} so far"
+    lines = [f"run: {state}", f"examples: {total}",
+             f"violations: {sum(len(c['violations']) for c in chunks)}",
+             f"wall time: {sum(c['wall'] for c in chunks):.0f} s in {len(chunks)} chunks on "
+             f"{platform.node()} (Python {platform.python_version()}; a machine shared with "
+             f"other jobs)", f"commit: {', '.join(commits)}",
+             f"finished: {chunks[-1]['finished'] if chunks else '-'}"]
     for kind in ("toml", "pont.dat", "fortran"):
-        codes = {key[1]: c for key, c in tally.items() if isinstance(key, tuple) and key[0] == kind}
-        lines.append(f"{kind}: " + ", ".join(f"exit {rc}: {c}" for rc, c in sorted(codes.items())))
-    for band, (sec, n) in sorted(slowest.items()):
-        lines.append(f"slowest run with {band} modules: {sec:.2f} s of CPU ({n} modules)")
+        codes = sorted((key.split(" exit ")[1], c) for key, c in tally.items()
+                       if key.startswith(kind + " "))
+        lines.append(f"{kind}: " + ", ".join(f"exit {rc}: {c}" for rc, c in codes))
+    for b in BANDS:
+        if b in slowest:
+            sec, n, command = slowest[b]
+            lines.append(f"slowest run with {b} modules: {sec:.2f} s of CPU ({n} modules): "
+                         f"{command[:300]}")
     return lines
 
 
-def record(path: Path, args, lines: list[str], violations: list[str]) -> None:
+def record(path: Path, args, lines: list[str], chunks: list[dict]) -> None:
     head = (path.read_text().split("## Last run")[0] if path.exists() else "# Input fuzz\n\n")
-    body = [f"## Last run\n", f"`nice python scripts/fuzz_inputs.py --examples {args.examples} "
-            f"--record {path}` ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}):\n", "```"]
+    body = ["## Last run\n", f"`nice -n 10 python scripts/fuzz_inputs.py --examples "
+            f"{args.examples} --seed {args.seed} --chunk {args.chunk} --state DIR --record "
+            f"{path}`:\n", "```"]
     body += lines + ["```", ""]
+    violations = [v for c in chunks for v in c["violations"]]
     if violations:
         body += ["First violations:", "", "```"] + violations[:args.show] + ["```", ""]
     path.write_text(head.rstrip() + "\n\n" + "\n".join(body))
