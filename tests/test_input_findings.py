@@ -163,6 +163,27 @@ def test_inputs_at_the_ends_of_the_range_solve_without_a_warning(tmp_path, capsy
             assert rc == 0, (edit, formulation, err)
 
 
+@pytest.mark.parametrize("file,line,value,field", [
+    ("L", 1, "1e308", "LOADS F(1) = 1e+308"),      # times G overflowed in numpy (fuzz, 08:15)
+    ("P", 9, "1e31", "PARAMS G = 1e+31"),
+    ("L", 2, "1e-31", "LOADS F(2) = 1e-31"),
+], ids=["load 1e308", "G 1e31", "load 1e-31"])
+def test_fortran_values_are_range_checked_before_arithmetic(tmp_path, capsys, file, line, value,
+                                                            field):
+    texts = {"P": (T1 / "T1PARAM").read_text(), "L": (T1 / "T1LOAD").read_text()}
+    lines = texts[file].splitlines()
+    lines[line - 1] = value
+    texts[file] = "\n".join(lines) + "\n"
+    for name, text in texts.items():
+        (tmp_path / name).write_text(text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rc, err = _solve(["--fortran", tmp_path / "P", tmp_path / "L", "--pontoons", 9,
+                          "--connection", "hinged"], capsys)
+    assert rc == 2 and err.count("\n") == 1
+    assert f"{field}: must be 0 or between 1e-30 and 1e+30" in err
+
+
 def test_range_rule_applies_to_numpy_load_arrays():
     with pytest.raises(ValidationError, match=r"loads.uniform\[2\] = 1e-300: must be 0 or between"):
         Loads(3, uniform=np.array([0.0, 1e-300, 0.0]))

@@ -225,11 +225,13 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
     if len(values) != 10:
         raise ValidationError("PARAMS", len(values), f"must hold exactly the 10 values {names}, "
                               "one a line")
-    p = {k: number(f"PARAMS {k}", v) for k, v in zip(names, values)}
+    # every value within the input range before any arithmetic (pontoon/model/limits.py): a
+    # load of 1e308 times G overflowed in numpy with a RuntimeWarning (found by the fuzz)
+    p = {k: finite(f"PARAMS {k}", number(f"PARAMS {k}", v)) for k, v in zip(names, values)}
     if isinstance(pontoons, bool) or not isinstance(pontoons, (int, np.integer)) or pontoons < 1:
         raise ValidationError("--pontoons", pontoons, "must be a positive integer")
     check_modules("--pontoons", pontoons, "pontoons")
-    f = np.array([number(f"LOADS F({i + 1})", v) for i, v in
+    f = np.array([finite(f"LOADS F({i + 1})", number(f"LOADS F({i + 1})", v)) for i, v in
                   enumerate(_one_a_line("LOADS", loads))])
     if len(f) != 2 * pontoons:
         raise ValidationError("LOADS", len(f), f"must hold 2*NP = {2 * pontoons} values for "
