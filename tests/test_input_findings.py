@@ -1,5 +1,5 @@
 """Issue 12's findings 2-5, 9-11, each with the input the issue describes (finding 1:
-tests/test_output_dir.py; finding 6: tests/test_locked_beam_rule.py; 7 and 8 belong to the
+tests/test_output_dir.py; finding 6: tests/test_cycling_rule.py; 7 and 8 belong to the
 output engineer).  Each test was seen to fail before its fix."""
 from __future__ import annotations
 
@@ -288,3 +288,38 @@ def test_a_gap_longer_than_a_module_is_refused(tmp_path, capsys):
     assert rc == 2 and "structure.gap = 1e+30: must not exceed the shortest module length 0.6" in err
     assert _solve([_case(tmp_path, _edit(CASE, "modules = 3", "modules = 3\ngap = 0.6"))],
                   capsys)[0] == 0
+
+
+# --- the PONT.DAT stand-in module: no warning that rests on a draft or height it lacks ------
+
+APPENDIX_H_DAT = ROOT / "legacy" / "cases" / "appendix_h" / "PONT-exact.DAT"
+
+
+def test_pont_dat_gets_no_water_line_warning_only_a_note(tmp_path, capsys):
+    """Appendix H's PONT.DAT: its stand-in modules (draft = height = 1, freeboard 0) made every
+    sinking module 'submerge its deck'; PONT.DAT gives no draft or height, so the water-line
+    checks are not made and the notes say so."""
+    out = tmp_path / "r.json"
+    rc = main(["solve", "--pont-dat", str(APPENDIX_H_DAT), "--json", str(out), "--progress", "never"])
+    captured = capsys.readouterr()
+    assert rc == 0 and captured.err == ""
+    import json
+    notes = json.loads(out.read_text())["notes"]
+    assert any("water-line checks" in n and "PONT.DAT gives no module draft or height" in n
+               for n in notes)
+    assert "water-line checks" in captured.out and "warning" not in captured.out
+
+
+def test_pont_dat_slopes_are_still_checked(tmp_path, capsys):
+    """The small-angle check needs no draft or height: a PONT.DAT loaded 1000 times harder
+    still warns of it."""
+    lines = APPENDIX_H_DAT.read_text().splitlines()
+    loads_from = next(k for k, line in enumerate(lines) if line.startswith("; Load-Codes")) + 1
+    for k in range(loads_from, len(lines)):
+        if lines[k].strip() not in ("", "\x1a"):
+            lines[k] = f" {float(lines[k].split()[0]) * 1000:g}"
+    dat = tmp_path / "PONT.DAT"
+    dat.write_text("\n".join(lines) + "\n")
+    rc, err = _solve(["--pont-dat", dat], capsys)
+    assert rc == 0 and "beyond the small-angle limit 0.1 rad" in err
+    assert "submerge their deck" not in err and "leave the water" not in err

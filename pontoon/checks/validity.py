@@ -37,9 +37,22 @@ def _modules(idx: np.ndarray, one: str, many: str) -> str:
     return (f"module {names} {one}" if len(idx) == 1 else f"modules {names}{more} {many}")
 
 
-def validity_warnings(structure: Structure, result: Result) -> list[str]:
+#: The note of a structure whose modules' draft and height the input does not give (a PONT.DAT:
+#: appendix G gives each member's length, foundation modulus K and EI only, and its modules stand
+#: in with draft = height = 1, pontoon.io.pont_dat): the checks that need them are not made.
+NO_DEPTHS_NOTE = ("validity: the water-line checks (bottom leaves the water, deck submerged) were "
+                  "not made: a PONT.DAT gives no module draft or height (appendix G); the slopes "
+                  f"were checked against the small-angle limit {SMALL_ANGLE} rad")
+
+
+def validity_warnings(structure: Structure, result: Result, depths: bool = True) -> list[str]:
     """One warning per kind of violation (leaves the water, deck submerged, large rotation), each
-    naming the worst module, its value and the limit it breaks; [] when the state is valid."""
+    naming the worst module, its value and the limit it breaks; [] when the state is valid.
+
+    ``depths``: whether the modules' draft and height are the input's; when False (a PONT.DAT's
+    stand-in modules) only the slopes are checked (a warning must be true or absent: with the
+    stand-in's freeboard of 0 every sinking module would be 'submerged'), and the caller adds
+    :data:`NO_DEPTHS_NOTE` to the notes."""
     shapes = module_shapes(structure, result)
     t = np.array([0.0, 0.5, 1.0])
     z = shapes.at(t)                                  # (n, 3) downward positive
@@ -58,14 +71,14 @@ def validity_warnings(structure: Structure, result: Result) -> list[str]:
     slope = np.max(np.abs(np.stack([shapes.s0, shapes.s1, s_mid], 1)), axis=1)
     out = []
     rise = -z.min(axis=1)
-    bad = np.flatnonzero(rise > draft)
+    bad = np.flatnonzero(rise > draft) if depths else np.zeros(0, int)
     if bad.size:
         w = bad[np.argmax(rise[bad] - draft[bad])]
         out.append(f"warning: {_modules(bad, 'leaves', 'leave')} the water: module {w + 1} rises "
                    f"{rise[w]:.4g}, more than its draft {draft[w]:.4g} (the model keeps the "
                    "waterplane; its answer is not valid there)")
     sink = z.max(axis=1)
-    bad = np.flatnonzero(sink > free)
+    bad = np.flatnonzero(sink > free) if depths else np.zeros(0, int)
     if bad.size:
         w = bad[np.argmax(sink[bad] - free[bad])]
         out.append(f"warning: {_modules(bad, 'submerges its', 'submerge their')} deck: module {w + 1} sinks "

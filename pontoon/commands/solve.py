@@ -228,7 +228,7 @@ def _checks(structure, result, rules: str) -> tuple[list[str], bool]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pontoon.checks.validity import validity_warnings
+    from pontoon.checks.validity import NO_DEPTHS_NOTE, validity_warnings
     from pontoon.io.progress import Progress
     from pontoon.io.report import report
     from pontoon.io.summary import summary
@@ -243,8 +243,8 @@ def run(args: argparse.Namespace) -> int:
         progress.start(f"{structure.n} modules ({formulation})")
         result = _solve(structure, formulation, coefficients, args.rules, progress)
         progress.done(len(result.events), result.solves)
-        warnings = validity_warnings(structure, result)
-        result.notes.extend(warnings)
+        warnings = validity_warnings(structure, result, depths=not args.pont_dat)
+        result.notes.extend(([] if not args.pont_dat else [NO_DEPTHS_NOTE]) + warnings)
         check_lines, checks_ok = _checks(structure, result, args.rules) if args.check else ([], True)
         from pontoon.io.result_json import to_json
         from pontoon.io.plots import chain_png
