@@ -11,7 +11,7 @@ from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_connections, joint_modes
 from pontoon.path.fast import fast_load_path, supports as fast_supports
-from pontoon.path.loadpath import Path, load_path
+from pontoon.path.loadpath import Path, load_path, rule_notes
 from pontoon.model import Structure
 from pontoon.model.results import MatResult, MatState, Result, State
 from pontoon.formulations.mat_statics import connector_forces
@@ -105,6 +105,7 @@ def to_result(model, path: Path, formulation: str, coefficients: str,
         notes.append("rigid modules: the element coefficients do not apply")
     elif model.structure.gap:
         notes.append(f"beams: the gap {model.structure.gap} between modules is not modelled")
+    notes += rule_notes(path)
     return Result(formulation, coefficients, path.events, states, path.solves,
                   model.structure.symmetric_half, heave, pitch, notes)
 

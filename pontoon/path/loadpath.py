@@ -69,13 +69,23 @@ class Step:
     vector: np.ndarray
 
 
+class Events(list):
+    """The events of a path (a list of Event), and ``settled``: (load factor, slot, stop) of
+    every held joint that ``resolve`` settled (its pulling moment returned to 0 and it stays
+    locked), for the result's notes (:func:`rule_notes`)."""
+
+    def __init__(self, *args):
+        super().__init__(*args)
+        self.settled: list[tuple[float, int, int]] = []
+
+
 @dataclass
 class Path:
     """A load path: its ``events``, the ``steps`` (the state after each event and at the end),
     ``solves`` (increments solved: the first and one per trial of ``resolve``) and ``stats``
     (path-specific counters: the fast path's windows and refreshes)."""
 
-    events: list[Event] = field(default_factory=list)
+    events: list[Event] = field(default_factory=Events)
     steps: list[Step] = field(default_factory=list)
     solves: int = 0
     stats: dict = field(default_factory=dict)
@@ -160,13 +170,23 @@ def event_steps(slots: Slots, states: np.ndarray, held: np.ndarray, phi: np.ndar
 
 
 # -- the event: critical slots, their new states, the record ------------------------------------
+class Stops(dict):
+    """The stop each critical slot is at (+1 or -1), by slot, as ``arrive`` finds them;
+    ``returned``: the locked slots whose moment has returned to 0 at this event (for ``resolve``:
+    a held joint among them is settled, see there)."""
+
+    returned: frozenset = frozenset()
+    #: set by ``resolve``: the held slots it settled at this event
+    settled: frozenset = frozenset()
+
+
 def arrive(states: np.ndarray, crit: list[int], step_tied: np.ndarray, dphi: np.ndarray,
-           up: np.ndarray, lo: np.ndarray) -> tuple[dict[int, int], dict[int, float], list[int]]:
-    """The critical slots at their stops: ``at`` (the stop each is at, +1 or -1), ``phi_at``
+           up: np.ndarray, lo: np.ndarray) -> tuple[Stops, dict[int, float], list[int]]:
+    """The critical slots at their stops: ``at`` (Stops: the stop each is at, +1 or -1), ``phi_at``
     (the exact stop rotation of a free slot that reached it) and the locked slots whose moment
     reached 0 (``mu_zero``).  ``step_tied``, ``dphi``: per critical slot (in ``crit`` order),
     whether its own step is tied with the event, and its rotation rate."""
-    at: dict[int, int] = {}
+    at = Stops()
     phi_at: dict[int, float] = {}
     mu_zero: list[int] = []
     for i, j in enumerate(crit):
@@ -178,6 +198,7 @@ def arrive(states: np.ndarray, crit: list[int], step_tied: np.ndarray, dphi: np.
             if step_tied[i]:
                 mu_zero.append(j)
             at[j] = int(states[j])
+    at.returned = frozenset(mu_zero)
     return at, phi_at, mu_zero
 
 
@@ -209,10 +230,23 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
     the beam formulation), every critical joint is held at its stop; those whose stop would pull
     are 'held': they keep their stop, do not unlock on their moment while it pulls, and are
     offered release at every later event.
+
+    A held joint whose pulling moment has returned to 0 (``at.returned``) is *settled*: it is an
+    ordinary locked joint again, and the first trial keeps it locked, so it unlocks only if its
+    moment would now pull (a closed stop opens only when it must, as at every other unlock).
+    Releasing it at zero moment although staying locked is consistent (the beam model can
+    admit both) made soft-beam paths chatter without end: two joints locking and unlocking in
+    turn with geometrically shrinking steps towards a point where both are at their stops with
+    zero moment and only both locked is consistent (issue 12, finding 6; docs/method.md
+    section 5).
     """
     tol_phi, tol_mu = TOL_FACTOR * sp, TOL_FACTOR * sm
     k = len(crit)
-    flip = np.ones(k, bool)
+    returned = getattr(at, "returned", frozenset())
+    settled = {j for j in crit if held[j] and states[j] != 0 and j in returned}
+    hold = held.copy()
+    hold[list(settled)] = False
+    flip = np.array([j not in settled for j in crit], bool)
     seen: set = set()
     single = False
     where = {j: i for i, j in enumerate(crit)}
@@ -231,11 +265,11 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
             bad = crit[:1]
         else:
             dphi, dmu, payload = trial(new)
-            bad = violations(new, crit, at, dphi, dmu, tol_phi, tol_mu, held)
+            bad = violations(new, crit, at, dphi, dmu, tol_phi, tol_mu, hold)
             if not bad:
-                keep = {j for j in crit if held[j] and new[j] != 0}
-                return new, payload, {j for j in keep
-                                      if new[j] * dmu[where[j]] < -tol_mu or held[j]}
+                if isinstance(at, Stops):
+                    at.settled = frozenset(j for j in settled if new[j] != 0)
+                return new, payload, {j for j in crit if hold[j] and new[j] != 0}
         for j in (bad[:1] if single else bad):
             flip[where[j]] ^= True
     new = states.copy()
@@ -246,18 +280,36 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
     if not pulls:
         raise CyclingError(f"no consistent joint states for joints {[j + 1 for j in crit]} "
                            "(1-based): the path cannot continue")
-    return new, payload, pulls | {j for j in crit if held[j]}
+    return new, payload, pulls | {j for j in crit if hold[j]}
 
 
 def record_events(events: list[Event], load_factor: float, crit: list[int], states: np.ndarray,
                   new_states: np.ndarray, at: dict[int, int], now_held: set[int]) -> None:
-    """Append an Event for every critical joint whose state changed (in ``crit`` order)."""
+    """Append an Event for every critical joint whose state changed (in ``crit`` order), and
+    note the held joints that ``resolve`` settled (``Events.settled``)."""
+    if getattr(at, "settled", None) and hasattr(events, "settled"):
+        events.settled += [(load_factor, j, at[j]) for j in sorted(at.settled)]
     for j in crit:
         if new_states[j] != states[j]:
             sign = "+" if at[j] > 0 else "-"
             change = "lock" if new_states[j] != 0 else "unlock"
             events.append(Event(load_factor, j, f"{change} {sign}"
                                 + (" (held)" if j in now_held else "")))
+
+
+def rule_notes(path: Path, shown: int = 3) -> list[str]:
+    """The result's note on the settling rule of ``resolve``, when the path used it (joints
+    1-based as in the chain view; at most ``shown`` named, the rest counted)."""
+    settled = getattr(path.events, "settled", [])
+    if not settled:
+        return []
+    items = [f"joint {j + 1} at its {'+' if stop > 0 else '-'} stop at load factor {lam:.6g}"
+             for lam, j, stop in settled[:shown]]
+    more = f" and {len(settled) - shown} more" if len(settled) > shown else ""
+    return [f"load path: held joints settled ({', '.join(items)}{more}): the pulling moment "
+            "of a joint held at its stop returned to 0 and the joint stays locked, since its "
+            "moment then grows into the stop; it is released only where staying locked "
+            "contradicts its rates (docs/method.md section 5)"]
 
 
 def cycles(revisit: bool, zero_steps: int, size: int, events: int, budget: int) -> bool:
