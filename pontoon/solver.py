@@ -10,7 +10,6 @@ import numpy as np
 from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_connections, joint_modes
-from pontoon.path.fast import fast_load_path, supports as fast_supports
 from pontoon.path.loadpath import Path, load_path
 from pontoon.model import Structure
 from pontoon.model.results import MatResult, MatState, Result, State
@@ -22,7 +21,13 @@ from pontoon.model.mat import Mat
 
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
-PATHS = ("fast", "full")
+PATHS = ("auto", "fast", "full")
+#: ``path='auto'`` takes the fast path from this many joints up.  Below it the full path is as
+#: fast or faster end to end: the fast path's compiled kernels (numba) cost about 2 CPU s to load
+#: from their cache in a new process (77 s to compile on a fresh install), while the full path
+#: of a 100-joint chain takes about 0.6 CPU s in all (benchmarks/README.md, the load-path
+#: section); both give the same events and end state to round-off.
+AUTO_FAST_FROM = 200
 
 
 def build(structure: Structure, formulation: str = "rigid-modules",
@@ -39,7 +44,7 @@ def build(structure: Structure, formulation: str = "rigid-modules",
 
 def solve(structure: Structure, formulation: str = "rigid-modules", coefficients: str = "derived",
           keep_steps: bool = True, max_events: int | None = None,
-          rules: str = "physical", progress=None, path: str = "fast") -> Result:
+          rules: str = "physical", progress=None, path: str = "auto") -> Result:
     """Solve ``structure`` from load factor 0 to 1; see pontoon.path.loadpath for the events.
 
     A pontoon.model.mat.Mat gives a pontoon.model.results.MatResult (rigid modules only).
@@ -49,12 +54,13 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     with the program, not for design.  ``progress(events, load_factor)``, if given, is called
     as the load path advances (pontoon.path.loadpath.Progress).
 
-    ``path='fast'`` (the default) follows the load by local updates (pontoon.path.fast: the same
-    events and end state as the full path, to round-off, at a cost per event that does not grow
-    with the structure) wherever the formulation supports it; printed beam coefficients (their
-    global matrix depends on the order of past events) and mats (no banded terms yet) take the
-    full path.  ``path='full'`` re-solves the whole structure at every increment
-    (pontoon.path.loadpath)."""
+    ``path='fast'`` follows the load by local updates (pontoon.path.fast: the same events and
+    end state as the full path, to round-off, at a cost per event that does not grow with the
+    structure) wherever the formulation supports it; printed beam coefficients (their global
+    matrix depends on the order of past events) and mats (no banded terms yet) take the full
+    path.  ``path='full'`` re-solves the whole structure at every increment
+    (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' from AUTO_FAST_FROM joints
+    up and 'full' below, where the full path costs less than loading the fast one."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
@@ -71,9 +77,20 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
-    follow = fast_load_path if path == "fast" and fast_supports(model) else load_path
+    follow = _fast_or(load_path, model) if _wants_fast(path, structure) else load_path
     steps = follow(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     return to_result(model, steps, formulation, coefficients)
+
+
+def _wants_fast(path: str, structure: Structure) -> bool:
+    return path == "fast" or (path == "auto" and structure.n + 1 >= AUTO_FAST_FROM)
+
+
+def _fast_or(full, model):
+    """The fast path where ``model`` supports it, else ``full`` (imported here: numba loads
+    only when the fast path runs)."""
+    from pontoon.path.fast import fast_load_path, supports
+    return fast_load_path if supports(model) else full
 
 
 def to_result(model, path: Path, formulation: str, coefficients: str,

@@ -62,6 +62,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        help="event rules of the load path: physical (default: lock at the stop "
                             "angle, unlock at zero moment) or PONTOON's own (beams only, for "
                             "comparison with the program)")
+    model.add_argument("--path", choices=["auto", "fast", "full"], default="auto",
+                       help="how the load path is followed: auto (default: fast from 200 joints "
+                            "up), fast (local updates, compiled), full (a whole solve per "
+                            "increment); the same events and end state to round-off")
     out = parser.add_argument_group("output (stdout always gets a short summary)")
     out.add_argument("--json", metavar="FILE",
                      help="write the results as JSON (every field: docs/results.md)")
@@ -197,10 +201,11 @@ def load(args: argparse.Namespace):
     return structure, formulation, coefficients
 
 
-def _solve(structure, formulation: str, coefficients: str, rules: str, progress):
+def _solve(structure, formulation: str, coefficients: str, rules: str, progress,
+           path: str = "auto"):
     """pontoon.solver.solve, reporting to ``progress`` as the load path advances."""
     from pontoon.solver import solve
-    return solve(structure, formulation, coefficients, rules=rules, progress=progress)
+    return solve(structure, formulation, coefficients, rules=rules, progress=progress, path=path)
 
 
 def _checks(structure, result, rules: str) -> tuple[list[str], bool]:
@@ -241,7 +246,8 @@ def run(args: argparse.Namespace) -> int:
             return run_mat(args, structure, formulation, outputs, _write_all)
         progress = Progress(args.progress)
         progress.start(f"{structure.n} modules ({formulation})")
-        result = _solve(structure, formulation, coefficients, args.rules, progress)
+        result = _solve(structure, formulation, coefficients, args.rules, progress,
+                        getattr(args, "path", "auto"))
         progress.done(len(result.events), result.solves)
         warnings = validity_warnings(structure, result)
         result.notes.extend(warnings)

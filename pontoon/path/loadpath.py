@@ -22,13 +22,15 @@ budget stops with CyclingError.
 The rules are functions that both load paths call: this full path (one solve of the whole
 structure per increment) and the fast path (pontoon.path.fast: local updates).  The per-slot
 rules ``slot_step``, ``is_tied``, ``contradicts`` and ``cycles`` are scalar arithmetic that
-numba compiles, once for arrays here (``event_steps``) and once inside the fast path's kernel
+numba compiles, once for arrays here (``event_steps``, from COMPILED_FROM slots up; numpy's
+vectorize of the same functions below it) and once inside the fast path's kernel
 (pontoon.path.fast_kernel): keep them scalar (no numpy calls, no Python objects).  ``arrive``, ``resolve``, ``record_events`` and ``Cycling``
 work on the critical slots only, for both paths.
 """
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable, Hashable, Protocol
@@ -135,13 +137,28 @@ def contradicts(new_state: int, side: int, held: bool, dphi: float, dmu: float,
     return side * dphi > tol_phi
 
 
+#: from this many slots up ``event_steps`` runs the rules compiled by numba; below it numpy's
+#: vectorize of the same Python functions costs less than loading numba (about 2 CPU s in a new
+#: process, more on a fresh install while it compiles)
+COMPILED_FROM = 200
+
+
 @lru_cache(maxsize=None)
-def _ufuncs():
-    """``slot_step`` and ``contradicts`` compiled as numpy ufuncs (on first use; cached on disk)."""
+def _ufuncs(compiled: bool):
+    """``slot_step`` and ``contradicts`` as numpy ufuncs: compiled by numba (on first use;
+    cached on disk) or numpy's vectorize of the same functions."""
+    if not compiled:
+        return (np.vectorize(slot_step, otypes=[np.float64]),
+                np.vectorize(contradicts, otypes=[np.bool_]))
     import numba
     steps = numba.vectorize(["f8(b1, i8, b1, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
     bad = numba.vectorize(["b1(i8, i8, b1, f8, f8, f8, f8)"], cache=True)
     return steps(slot_step), bad(contradicts)
+
+
+def _compiled(size: int) -> bool:
+    """Compiled rules for large arrays, or where numba is loaded anyway (the fast path)."""
+    return size >= COMPILED_FROM or "numba" in sys.modules
 
 
 def rate_thresholds(dphi: np.ndarray, dmu: np.ndarray) -> tuple[float, float]:
@@ -155,7 +172,7 @@ def rate_thresholds(dphi: np.ndarray, dmu: np.ndarray) -> tuple[float, float]:
 def event_steps(slots: Slots, states: np.ndarray, held: np.ndarray, phi: np.ndarray,
                 mu: np.ndarray, inc: Increment, sp: float, sm: float) -> np.ndarray:
     """``slot_step`` of every slot."""
-    return _ufuncs()[0](slots.hinged_rigid, states.astype(np.int64), held, phi, mu, inc.phi,
+    return _ufuncs(_compiled(len(phi)))[0](slots.hinged_rigid, states.astype(np.int64), held, phi, mu, inc.phi,
                         inc.mu, slots.lock_positive, slots.lock_negative, sp, sm)
 
 
@@ -192,7 +209,7 @@ def violations(new: np.ndarray, crit: list[int], at: dict[int, int], dphi: np.nd
     contradict (``contradicts``)."""
     c = np.asarray(crit, dtype=np.int64)
     side = np.fromiter((at[j] for j in crit), dtype=np.int64, count=len(crit))
-    bad = _ufuncs()[1](new[c].astype(np.int64), side, held[c], dphi, dmu, tol_phi, tol_mu)
+    bad = _ufuncs(_compiled(len(c)))[1](new[c].astype(np.int64), side, held[c], dphi, dmu, tol_phi, tol_mu)
     return [int(j) for j in c[bad]]
 
 
