@@ -11,7 +11,7 @@ from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_connections, joint_modes
 from pontoon.path.loadpath import Path, load_path
-from pontoon.model import Structure
+from pontoon.model import Kind, Structure
 from pontoon.model.results import MatResult, MatState, Result, State
 from pontoon.formulations.mat_statics import connector_forces
 from pontoon.formulations.rigid_mat import RigidMat
@@ -60,7 +60,8 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     matrix depends on the order of past events) and mats (no banded terms yet) take the full
     path.  ``path='full'`` re-solves the whole structure at every increment
     (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' from AUTO_FAST_FROM joints
-    up and 'full' below, where the full path costs less than loading the fast one."""
+    up (where the structure has a hinged-rigid joint) and 'full' below, where the full path
+    costs less than loading the fast one."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
@@ -83,7 +84,12 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
 
 
 def _wants_fast(path: str, structure: Structure) -> bool:
-    return path == "fast" or (path == "auto" and structure.n + 1 >= AUTO_FAST_FROM)
+    """'fast', or 'auto' on a large structure with a hinged-rigid joint (without one the
+    path is a single solve, which the full path does at no extra cost)."""
+    if path != "auto":
+        return path == "fast"
+    return (structure.n + 1 >= AUTO_FAST_FROM
+            and any(c.kind == Kind.HINGED_RIGID for c in structure.connections))
 
 
 def _fast_or(full, model):
