@@ -69,9 +69,25 @@ def run_basic():
 
 @pytest.fixture(scope="session")
 def reproduced_report(tmp_path_factory) -> Path:
-    """The folder ``pontoon reproduce --out`` wrote, once per session (about a minute)."""
+    """The folder ``pontoon reproduce --out`` wrote, once per test run (about a minute).
+
+    Under pytest-xdist each worker has its own session: the first worker to get here writes
+    the report into the run's shared temporary folder under a lock, the others wait and reuse
+    it (the recipe of pytest-xdist's documentation, with fcntl for the lock)."""
+    import fcntl
+
     from pontoon.cli import main
 
-    out = tmp_path_factory.mktemp("repro") / "report"
-    assert main(["reproduce", "--out", str(out)]) == 0
+    shared = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        shared = shared.parent                  # the folder every worker's basetemp is in
+    out = shared / "repro" / "report"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(shared / "repro.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if not (out / "summary.json").exists():
+                assert main(["reproduce", "--out", str(out)]) == 0
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
     return out
