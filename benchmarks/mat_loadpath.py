@@ -51,11 +51,11 @@ class Budget(RigidMat):
         self.deadline = time.perf_counter() + seconds
         self.solves = 0
 
-    def increment(self, mode, compliance):
+    def increment_for(self, states, mu):
         if time.perf_counter() > self.deadline:
             raise TimeoutError
         self.solves += 1
-        return super().increment(mode, compliance)
+        return super().increment_for(states, mu)
 
 
 def run(size: int, seconds: float) -> str:

@@ -143,25 +143,8 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
         notes.append(f"{int((~steps[-1].determined).sum())} connector moments are statically "
                      "indeterminate (locked loops): the minimum-norm choice is reported; "
                      "resultants across cuts are unique")
-    blind = _unlocks_in_loops(path.events, steps)
-    if blind:
-        notes.append(f"{blind} unlock events were decided on a minimum-norm moment inside a "
-                     "locked loop (not fixed by statics); the end state is verified by "
-                     "pontoon solve --check (the independent QP)")
     return MatResult(formulation, path.events, steps, path.solves, mat.row, mat.column,
                      e.a, e.b, e.direction, notes)
-
-
-def _unlocks_in_loops(events, steps: list[MatState]) -> int:
-    """How many unlock events happened on a slot whose moment was indeterminate just before."""
-    count = 0
-    for ev in events:
-        if not ev.change.startswith("unlock"):
-            continue
-        before = [s for s in steps if s.load_factor < ev.load_factor]
-        if before and before[-1].determined is not None and not before[-1].determined[ev.joint]:
-            count += 1
-    return count
 
 
 def mat_state(model: RigidMat, step) -> MatState:

@@ -112,11 +112,11 @@ def _mixed_loads_case(trial: int) -> Mat:
 
 @pytest.mark.parametrize("trial", [3, 4])
 def test_unlocks_inside_locked_loops_reach_the_qp_end_state(trial):
-    """The unlock of a slot whose moment is indeterminate is decided on the minimum-norm moment
-    (noted in the result); the end state still equals the independent QP's."""
+    """Unlocks of slots whose moment is indeterminate are decided by the admissible multiplier
+    rates (tests/test_mat_rates.py); the end state equals the independent QP's."""
     mat = _mixed_loads_case(trial)
     result = solve(mat)
     assert sum(e.change.startswith("unlock") for e in result.events) >= 4
-    assert any("unlock events were decided on a minimum-norm moment" in n for n in result.notes)
+    assert not any("minimum-norm moment inside" in n for n in result.notes)
     assert_at_stops_with_moments_that_push(mat, result)
     assert_equals_qp(mat, result)

@@ -29,12 +29,16 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from pontoon.formulations.mat_rates import admissible_rates
 from pontoon.formulations.schur import SchurSolve, min_norm_multipliers
 from pontoon.formulations.system import (BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms,
                                          Terms)
 from pontoon.model.mat import BENDING, ROW, TWIST, Mat
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment, Slots
 from pontoon.model.structure import Kind
+
+#: a slot rotation rate below this times the increment's rate scale is round-off (0)
+ROUND_OFF = 1e-12
 
 
 @dataclass
@@ -82,6 +86,7 @@ class RigidMat:
         self.arms = mat.arms()
         self.scale = float(self.arms.mean()) if self.E else 1.0
         self.heave_rows, self.slot_rows = self._rows()
+        self._rates = None
 
     def _rows(self) -> tuple[sp.csr_matrix, sp.csr_matrix]:
         """G for the heave constraints (E x 3n) and the slot rotations (2E x 3n, unscaled)."""
@@ -158,11 +163,67 @@ class RigidMat:
         return MatSolution(u[0::3], u[1::3], u[2::3], rotation, moment, lam[:self.E].copy())
 
     # -- the load-path interface (pontoon.path.loadpath.Formulation) ----------------------------
+    def rates(self, mode: np.ndarray, compliance: np.ndarray):
+        """The increment's unique displacement rate ``u`` (3n), one solution ``lam`` of its
+        multipliers, the active rows ``G``, the ``active`` slots and the factorized Schur
+        complement (its ``nullity`` says whether ``lam`` is unique); cached for the last slot
+        modes (the load path asks again for the same modes at an event)."""
+        mode = np.asarray(mode)
+        key = mode.tobytes()
+        if self._rates is not None and self._rates[0] == key:
+            return self._rates[1]
+        G, active, schur = self.factor(mode, compliance)
+        kinv = 1.0 / self.kdiag
+        lam = schur.solve(G @ (kinv * self.f))
+        u = kinv * (self.f - G.T @ lam)
+        out = (u, lam, G, active, schur)
+        self._rates = (key, out)
+        return out
+
     def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment:
         """The response to the whole load with locked slots held: phi, mu per slot; the vector
-        is (u, shear)."""
-        s = self.solve(mode, compliance)
-        u = np.stack([s.heave, s.pitch, s.roll], 1).ravel()
+        is (u, shear).  The multipliers are one solution (unique unless locked loops make the
+        rows dependent); the load path asks for ``increment_for`` instead."""
+        u, lam, _, active, _ = self.rates(mode, compliance)
+        return self._increment(u, lam, active)
+
+    def increment_for(self, states: np.ndarray, mu: np.ndarray) -> Increment:
+        """The increment for the load-path ``states`` whose multiplier rates keep the carried
+        slot moments ``mu`` admissible (a stop pushes) as long as any admissible set exists
+        (pontoon.formulations.mat_rates): where locked loops leave the moments free, an unlock
+        is decided by the displacements, not by one choice of multipliers."""
+        mode, comp = self.slots.modes(states)
+        u, lam, G, active, schur = self.rates(mode, comp)
+        if schur.nullity:
+            rows = schur.undetermined()
+            sign = np.zeros(len(lam))
+            st = np.asarray(states)[active]
+            sign[self.E:] = np.where(self.slots.hinged_rigid[active], np.sign(st), 0.0)
+            carried = np.zeros(len(lam))
+            carried[self.E:] = np.asarray(mu)[active] / self.scale
+            lam, _ = admissible_rates(G, lam, sign, carried, rows)
+        return self._increment(u, lam, active)
+
+    def keep_first(self, states: np.ndarray, crit: list[int]) -> np.ndarray:
+        """Per critical slot: whether the load path should first try keeping its state, i.e.
+        whether it is locked with a moment that statics does not fix (for the ``states`` the
+        last increment was solved for)."""
+        mode, comp = self.slots.modes(states)
+        _, lam, _, active, schur = self.rates(mode, comp)
+        rows = schur.undetermined()
+        undetermined = np.zeros(2 * self.E, bool)
+        undetermined[active[rows[rows >= self.E] - self.E]] = True
+        c = np.asarray(crit, dtype=np.int64)
+        return (np.asarray(states)[c] != 0) & undetermined[c]
+
+    def _increment(self, u: np.ndarray, lam: np.ndarray, active: np.ndarray) -> Increment:
+        """The Increment of (u, lam); rotation rates below ROUND_OFF times the rate scale
+        max(|theta|, |phi|, |z| / largest arm) are round-off (a mat that locked rigid turns
+        by 1e-16, which must not count as a rotation away from a stop) and are set to 0."""
+        s = self.fields(u, lam, active)
+        scale = max(float(np.abs(u[1::3]).max(initial=0.0)), float(np.abs(u[2::3]).max(initial=0.0)),
+                    float(np.abs(u[0::3]).max(initial=0.0)) / max(float(self.arms.max(initial=0.0)), 1e-300))
+        s.rotation[np.abs(s.rotation) <= ROUND_OFF * scale] = 0.0
         return Increment(s.rotation, s.moment, np.concatenate([u, s.shear]))
 
     def terms(self, compliance: np.ndarray) -> SystemTerms:

@@ -36,6 +36,8 @@ from pontoon.errors import SingularSystemError
 REGULARIZATION = 1e-10
 MAX_STEPS = 60
 NULL_PIVOT = 1e3
+#: a probe entry above this (relative) marks a multiplier that statics does not fix
+UNDETERMINED = 1e-7
 
 
 def _factor(M: sp.spmatrix, what: str):
@@ -95,6 +97,20 @@ class SchurSolve:
         lam, self.steps = _iterate(self.S, self.lu, b)
         return lam
 
+    def undetermined(self, probes: int = 3) -> np.ndarray:
+        """The rows whose multiplier S does not fix: the support of null(S), found by inverse
+        iteration with the regularized factor from ``probes`` seeded random vectors (each step
+        multiplies a null component by 1/delta, one of eigenvalue s by 1/(s + delta); three
+        steps).  Entries above UNDETERMINED of a probe's largest count; a row wrongly counted
+        only enlarges the programme of pontoon.formulations.mat_rates, never changes it."""
+        if not self.nullity:
+            return np.zeros(0, dtype=np.int64)
+        X = np.random.default_rng(0).standard_normal((self.S.shape[0], probes))
+        for _ in range(3):
+            X = self.lu.solve(X)
+            X /= np.abs(X).max(axis=0)
+        return np.flatnonzero(np.abs(X).max(axis=1) > UNDETERMINED)
+
 
 def min_norm_multipliers(G: sp.csr_matrix, r: np.ndarray, probes: int = 0):
     """The minimum-norm lam with G^T lam = r (r must lie in range(G^T): an equilibrium state),
@@ -111,3 +127,17 @@ def min_norm_multipliers(G: sp.csr_matrix, r: np.ndarray, probes: int = 0):
         y, _ = _iterate(H, lu, G.T @ w)
         out.append(w - G @ y)
     return G @ v, np.array(out).reshape(probes, G.shape[0])
+
+
+def independent_rows(A: sp.spmatrix) -> np.ndarray:
+    """Indices of a maximal set of linearly independent rows of ``A``: the rows whose pivot in
+    the regularized symmetric factorization of A A^T stays above NULL_PIVOT delta (elimination
+    with diagonal pivots is Cholesky: a pivot vanishes exactly when its row lies in the span of
+    the rows eliminated before it)."""
+    A = sp.csr_matrix(A)
+    if A.shape[0] == 0:
+        return np.zeros(0, dtype=np.int64)
+    M = (A @ A.T).tocsc()
+    lu, delta = _factor(M, "row independence (A A^T)")
+    small = np.abs(lu.U.diagonal()) < NULL_PIVOT * delta
+    return np.sort(np.argsort(lu.perm_r)[~small])

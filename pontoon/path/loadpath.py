@@ -197,7 +197,7 @@ def violations(new: np.ndarray, crit: list[int], at: dict[int, int], dphi: np.nd
 
 
 def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
-            trial: Trial, sp: float, sm: float):
+            trial: Trial, sp: float, sm: float, keep_first: np.ndarray | None = None):
     """Choose consistent new states for the critical joints (deterministic).
 
     The rate problem at an event is a linear complementarity problem over the critical joints,
@@ -209,10 +209,15 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
     the beam formulation), every critical joint is held at its stop; those whose stop would pull
     are 'held': they keep their stop, do not unlock on their moment while it pulls, and are
     offered release at every later event.
+
+    ``keep_first`` (per critical joint; a mat's locked slots whose moment statics does not
+    fix, pontoon.formulations.rigid_mat.RigidMat.keep_first): start those unchanged, so that
+    a slot is released only when the rates contradict keeping it (the formulation then
+    chooses multiplier rates that are admissible if any are).
     """
     tol_phi, tol_mu = TOL_FACTOR * sp, TOL_FACTOR * sm
     k = len(crit)
-    flip = np.ones(k, bool)
+    flip = np.ones(k, bool) if keep_first is None else ~np.asarray(keep_first, bool)
     seen: set = set()
     single = False
     where = {j: i for i, j in enumerate(crit)}
@@ -227,7 +232,7 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
                 break
             single = True
         seen.add(key)
-        if not flip.any() and not held.any():
+        if not flip.any() and not held.any() and keep_first is None:
             bad = crit[:1]
         else:
             dphi, dmu, payload = trial(new)
@@ -305,8 +310,15 @@ def load_path(model: Formulation, keep_steps: bool = True, max_events: int | Non
     guard = Cycling(size, max_events)
     held = np.zeros(size, bool)
 
+    # a formulation whose multipliers may not be unique (mats: locked loops) chooses their
+    # rates from the carried moments, and says which critical slots to try keeping first
+    increment_for = getattr(model, "increment_for", None)
+    keep_first = getattr(model, "keep_first", None)
+
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
+        if increment_for is not None:
+            return increment_for(s, mu)
         mode, comp = slots.modes(s)
         return model.increment(mode, comp)
 
@@ -343,7 +355,8 @@ def load_path(model: Formulation, keep_steps: bool = True, max_events: int | Non
         def trial(s: np.ndarray):
             i = solve(s)
             return i.phi[crit], i.mu[crit], i
-        new_states, inc, now_held = resolve(states, crit, at, held, trial, sp, sm)
+        first = None if keep_first is None else keep_first(states, crit)
+        new_states, inc, now_held = resolve(states, crit, at, held, trial, sp, sm, first)
         record_events(path.events, lam, crit, states, new_states, at, now_held)
         held = np.zeros(size, bool)
         held[list(now_held)] = True
