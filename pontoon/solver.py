@@ -136,7 +136,7 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
         raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
     model = RigidMat(mat)
     path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
-    steps = [mat_state(model, s) for s in path.steps]
+    steps = [mat_state(model, s) for s in _changed(path.steps)]
     e = mat.edges
     notes = list(mat.notes)
     if steps[-1].indeterminate:
@@ -145,6 +145,18 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
                      "resultants across cuts are unique")
     return MatResult(formulation, path.events, steps, path.solves, mat.row, mat.column,
                      e.a, e.b, e.direction, notes)
+
+
+def _changed(steps: list) -> list:
+    """The steps after which some slot changed state, and the last: an event at which every
+    critical slot kept its state (a locked loop's moments re-chosen, RigidMat.keep_first) is no
+    event of the result."""
+    out, before = [], np.zeros_like(steps[0].states)
+    for k, s in enumerate(steps):
+        if k == len(steps) - 1 or not np.array_equal(s.states, before):
+            out.append(s)
+            before = s.states
+    return out
 
 
 def mat_state(model: RigidMat, step) -> MatState:

@@ -105,7 +105,11 @@ def test_json_result_numbers_from_one_and_holds_every_connector(tmp_path):
     assert c["modules"] == [1, 2] and c["direction"] == "row"
     assert set(c["bending"]) == {"state", "rotation", "moment", "determined"}
     assert data["events"] and data["events"][0]["rotation"] in ("bending", "twist")
-    assert len(data["steps"]) == len(data["events"]) + 1
+    # a step after the events at each load factor (tied events share one) and at load factor 1
+    step_lfs = [s["load_factor"] for s in data["steps"]]
+    assert step_lfs[-1] == 1.0 and step_lfs == sorted(step_lfs)
+    assert {e["load_factor"] for e in data["events"]} == set(step_lfs[:-1])
+    assert len(data["steps"]) - 1 <= len(data["events"])
 
 
 def _cli(*args, cwd):

@@ -11,8 +11,8 @@ of a mat make them).  The polished point is kept only if its own KKT residuals a
 Clarabel's.  Nothing of a QP solver is trusted: ``kkt`` are the residuals of the point returned,
 computed here from P, q, G, h, C, d alone (``residuals``).
 
-This module knows nothing of pontoons; pontoon.checks.qp_chain and pontoon.checks.qp_mat assemble
-the problems from the structures' input data.
+This module knows nothing of pontoons; pontoon.checks.qp_chain and pontoon.checks.mat_end_state
+assemble the problems from the structures' input data.
 """
 from __future__ import annotations
 

@@ -16,8 +16,8 @@ plan geometry, not from the formulation's rows:
   -lock_negative <= r <= lock_positive (inequalities).
 
 Solved by pontoon.checks.convex (Clarabel, active-set polish, own KKT residuals; least squares
-where locked loops make the active constraints dependent).  ``check_mat_end_state`` compares it
-with a MatResult.
+where locked loops make the active constraints dependent).  It is the one mat QP:
+pontoon.checks.end_state.check_end_state compares it with a MatResult.
 """
 from __future__ import annotations
 

@@ -4,7 +4,8 @@ Called by pontoon.commands.solve once the case is read, inside its error handlin
 one line, exit 2, nothing written).  Outputs: ``--json`` (pontoon.io.mat_json), ``--plot``
 (pontoon.io.mat_plots); ``--report`` (the Appendix H text of a chain) does not apply to a mat;
 ``--check``: equilibrium of force and both moments and the independent QP end state
-(pontoon.checks.mat_end_state), exit 4 when either fails.
+(pontoon.checks.end_state.check_end_state, which assembles pontoon.checks.mat_end_state), exit 4
+when either fails.
 """
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ def summary(mat: Mat, result: MatResult) -> str:
 
 def checks(mat: Mat, result: MatResult) -> tuple[list[str], bool]:
     """--check: equilibrium from the loads as given, and the independent QP end state."""
-    from pontoon.checks.mat_end_state import end_state
+    from pontoon.checks.end_state import check_end_state
     f = result.final
     x, y = mat.centres()
     ld = mat.loads
@@ -56,15 +57,12 @@ def checks(mat: Mat, result: MatResult) -> tuple[list[str], bool]:
     scale = max(np.abs(F).sum() + np.abs(ld.point_force).sum(), 1e-300)
     worst = max(abs(load[0] - react[0]) / scale, abs(load[1] - react[1]) / (scale * size),
                 abs(load[2] - react[2]) / (scale * size))
-    qp = end_state(mat)
-    w = max(np.abs(f.heave).max(), 1e-300)
-    diff = float(np.abs(qp.heave - f.heave).max()) / w
-    kkt = max(qp.kkt.values())
-    ok_eq, ok_qp = worst <= CHECK_TOL, diff <= 1e-7 and kkt <= CHECK_TOL
+    qp = check_end_state(mat, result)
+    ok_eq = worst <= CHECK_TOL
     return [f"check equilibrium (force, moments about y and x): worst {worst:.2e} relative "
             f"({'ok' if ok_eq else 'FAILED'})",
-            f"check end state against the independent QP: heave differs by {diff:.2e} "
-            f"relative, KKT residual {kkt:.2e} ({'ok' if ok_qp else 'FAILED'})"], ok_eq and ok_qp
+            qp.summary().replace("end-state check", "check end state against the independent "
+                                 "QP:", 1)], ok_eq and qp.ok
 
 
 def run_mat(args: argparse.Namespace, mat: Mat, formulation: str, outputs, write_all) -> int:

@@ -80,6 +80,7 @@ class SchurSolve:
     delta: float
     nullity: int = 0
     steps: int = 0
+    _undetermined: np.ndarray | None = None
 
     @classmethod
     def factor(cls, G: sp.csr_matrix, kinv: np.ndarray, D: np.ndarray) -> "SchurSolve":
@@ -105,11 +106,13 @@ class SchurSolve:
         only enlarges the programme of pontoon.formulations.mat_rates, never changes it."""
         if not self.nullity:
             return np.zeros(0, dtype=np.int64)
-        X = np.random.default_rng(0).standard_normal((self.S.shape[0], probes))
-        for _ in range(3):
-            X = self.lu.solve(X)
-            X /= np.abs(X).max(axis=0)
-        return np.flatnonzero(np.abs(X).max(axis=1) > UNDETERMINED)
+        if self._undetermined is None:
+            X = np.random.default_rng(0).standard_normal((self.S.shape[0], probes))
+            for _ in range(3):
+                X = self.lu.solve(X)
+                X /= np.abs(X).max(axis=0)
+            self._undetermined = np.flatnonzero(np.abs(X).max(axis=1) > UNDETERMINED)
+        return self._undetermined
 
 
 def min_norm_multipliers(G: sp.csr_matrix, r: np.ndarray, probes: int = 0):
