@@ -105,3 +105,47 @@ def test_indeterminate_moments_are_the_minimum_norm_choice():
     n = null[0]
     assert np.abs(n).max() > 1e-3                      # a self-equilibrated set exists
     assert abs(lam @ n) <= 1e-10 * np.linalg.norm(lam) * np.linalg.norm(n)   # lam is orthogonal to it
+
+
+def _held_release_case() -> Mat:
+    """A 4 x 5 mat, hinged-rigid along the rows and rigid across (every row of five modules a
+    locked loop with its neighbours once two of its connectors lock), drawn by ``mats()`` at
+    commit 9837f51 under the ``mutation`` profile and written out here without its pressures
+    (the bug stays): 28 events, in which slot 8 is held at a stop that pulls (no consistent
+    choice of states, pontoon.path.loadpath.resolve, at load factor 0.467 and again at 0.539)
+    and released at other slots' events (0.508, 0.685) with its pulling moment (-0.654, -2.229)
+    still on it: the end state has a free hinge carrying -2.229."""
+    force = np.full(20, 50.0)
+    force[:10] = [50.0, 109.46215837, -8.2443518, 77.53590036, 149.0, 50.0, -34.1889147, -50.0,
+                  50.0, -39.49112964]
+    loads = MatLoads(20, force=force, point_module=[0, 0, 8], point_x=[0.0, -0.12427795, 0.0],
+                     point_y=[0.0, 0.0, 0.15348163], point_force=[0.0, -1.72994617, 147.48806421])
+    along = MatConnection("hinged-rigid", lock_positive=0.0036321, lock_negative=0.00924345,
+                          twist_lock_positive=0.00373318, twist_lock_negative=0.001)
+    return Mat.grid(4, 5, Module(0.864258, 0.51048943, 0.12372402, 0.06226426), along,
+                    MatConnection("rigid"), loads=loads, water=Water(1000, 9.81))
+
+
+@pytest.mark.xfail(strict=True, reason="known solver bug (reported to the lead, issue 15 work): "
+                   "a held slot released at another slot's event keeps its pulling moment, so "
+                   "the end state is not in equilibrium with a free hinge there and misses the "
+                   "QP minimiser by 3e-4 (pontoon solve --check catches it)")
+def test_a_held_slot_released_at_another_slot_s_event_keeps_equilibrium():
+    """The case that made ``test_resultants_across_every_cut_equal_the_statics_of_one_side``
+    fail unmutated at commit 9837f51 (the draws changed with tests/mat_cases.py since): the
+    cut resultants of the minimum-norm forces equal the statics of one side only when the
+    displacements are an equilibrium with the final joint states.  Strict: when the bug is
+    fixed this test passes, and the marker must go."""
+    from pontoon.checks.end_state import check_end_state
+    mat = _held_release_case()
+    result = solve(mat)
+    model = RigidMat(mat)
+    f = result.final
+    u = np.stack([f.heave, f.pitch, f.roll], 1).ravel()
+    scale = np.abs(model.f).max() * max(mat.length.max(), mat.breadth.max()) * mat.n
+    for direction, count in ((ROW, mat.columns), (COLUMN, mat.rows)):
+        for after in range(count - 1):
+            a = cut_resultants(model, f.moment, f.shear, direction, after)
+            b = side_resultants(model, u, direction, after)
+            assert np.allclose(a, b, rtol=0, atol=1e-9 * scale), (direction, after)
+    assert check_end_state(mat, result).ok
