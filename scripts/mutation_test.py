@@ -17,19 +17,26 @@ Docstrings, other strings and lines marked ``# pragma: no mutate`` are left alon
 seed and a commit name a sample.  The tree is copied to a temporary folder once (no .git, no
 caches, ``PYTHONDONTWRITEBYTECODE``); each mutant is written there, the tests that
 scripts/mutation.toml maps to its file run with ``pytest -x`` under the hypothesis profile
-``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored.  A mutant is
-*killed* when the tests fail or time out, *survives* when they pass.  A kill counts only when the
-test that failed passes on the unmutated tree (run once per failing test; otherwise the verdict is
-'baseline-fails' and the mutant is not counted), which costs far less than a baseline run of
-every selection.  Results go line by line to ``--out`` (JSON lines: a rerun with the same
-file skips mutants already there); the summary lists the survivors, which docs/verification.md
-classifies (equivalent, or the test that now kills it).
+``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored.  Each map
+entry has two stages: ``tests`` (the tests that exercise the module most directly) and
+``confirm`` (the rest of the tests that exercise it, slow ones among them), run only when the
+mutant survives the first, so that a kill is cheap and a survivor has met every test mapped to
+its file.  A stage's timeout is 3 x the entry's unmutated ``seconds`` + 60 s (``--timeout``
+overrides it).  A mutant is *killed* when a stage fails or times out, *survives* when both pass.
+A kill counts only when the test that failed passes on the unmutated tree (run once per failing
+test; otherwise the verdict is 'baseline-fails' and the mutant is not counted), which costs far
+less than a baseline run of every selection.  The packages' samples run interleaved (the first
+mutant of each, then the second, ...), so that a run cut short leaves a prefix of every sample.
+Results go line by line to ``--out`` (JSON lines: a rerun with the same file skips mutants
+already there); the summary lists the survivors, which docs/verification.md classifies
+(equivalent, or the test that now kills it).
 """
 from __future__ import annotations
 
 import argparse
 import ast
 import fnmatch
+import itertools
 import json
 import os
 import random
@@ -162,12 +169,27 @@ def load_config(path: Path = CONFIG) -> dict:
         return tomllib.load(fh)
 
 
-def tests_for(rel: str, config: dict) -> list[str]:
-    """The test files that scripts/mutation.toml maps to source file ``rel`` (first match)."""
+def entry_for(rel: str, config: dict) -> dict:
+    """The scripts/mutation.toml entry for source file ``rel`` (the first whose globs match)."""
     for entry in config["map"]:
         if any(fnmatch.fnmatch(rel, pat) for pat in entry["source"]):
-            return list(entry["tests"])
+            return entry
     raise SystemExit(f"scripts/mutation.toml maps no tests to {rel}")
+
+
+def tests_for(rel: str, config: dict) -> list[str]:
+    """The tests of both stages that scripts/mutation.toml maps to source file ``rel``."""
+    entry = entry_for(rel, config)
+    return list(entry["tests"]) + list(entry.get("confirm", []))
+
+
+def check_map(config: dict, packages: list[str]) -> None:
+    """Every source file of ``packages`` has an entry, and every entry its ``seconds``: refuse
+    to start a run that would stop at a file the map forgot."""
+    for package in packages:
+        for rel in sources(package, config):
+            if "seconds" not in entry_for(rel, config):
+                raise SystemExit(f"scripts/mutation.toml: the entry for {rel} has no seconds")
 
 
 def sources(package: str, config: dict) -> list[str]:
@@ -211,17 +233,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("mutation-results.jsonl"),
                     help="JSON lines, one per mutant (appended; done mutants are skipped)")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
-    ap.add_argument("--timeout", type=float, default=1200.0,
-                    help="seconds per mutant's test run; a run over it kills the mutant (1200)")
+    ap.add_argument("--timeout", type=float, default=None,
+                    help="seconds per stage of a mutant's tests; a run over it kills the mutant "
+                         "(default: 3 x the map entry's seconds + 60)")
     args = ap.parse_args(argv)
     config = load_config()
-    plan: list[tuple[str, Mutant]] = []
+    check_map(config, args.package)
+    samples: list[list[tuple[str, Mutant]]] = []
     for package in args.package:
         every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)]
         every.sort(key=lambda m: (m.path, m.start, m.kind, m.what))
         sample = random.Random(args.seed).sample(every, min(args.sample, len(every)))
         print(f"{package}: {len(every)} mutation sites, {len(sample)} sampled (seed {args.seed})")
-        plan += [(package, m) for m in sample]
+        samples.append([(package, m) for m in sample])
+    plan = [pm for group in itertools.zip_longest(*samples) for pm in group if pm is not None]
     if args.list:
         for package, m in plan:
             print(f"{package}  {m.path}:{m.line}  {m.kind}  {m.what}")
@@ -240,11 +265,15 @@ def main(argv: list[str] | None = None) -> int:
             for i, (package, m) in enumerate(plan, 1):
                 if m.key in done:
                     continue
+                entry = entry_for(m.path, config)
+                timeout = args.timeout or 3 * entry["seconds"] + 60
+                stages = [list(entry["tests"])] + ([list(entry["confirm"])]
+                                                   if entry.get("confirm") else [])
                 tests = tuple(tests_for(m.path, config))
                 target = tree / m.path
                 original = target.read_bytes()
                 mutated = apply(original, m)
-                failed = ""
+                failed, stage = "", 0
                 try:
                     compile(mutated, m.path, "exec")
                 except SyntaxError:
@@ -252,19 +281,24 @@ def main(argv: list[str] | None = None) -> int:
                 else:
                     target.write_bytes(mutated)
                     try:
-                        status, secs, failed = run_tests(tree, list(tests), timeout=args.timeout)
+                        secs = 0.0
+                        for stage, selection in enumerate(stages, 1):
+                            status, s, failed = run_tests(tree, selection, timeout=timeout)
+                            secs += s
+                            if status != "survived":
+                                break
                     finally:
                         target.write_bytes(original)
                 if status == "killed" and failed:
                     # the kill counts only if the failing test passes without the mutant
                     if failed not in confirmed:
-                        confirmed[failed] = run_tests(tree, [failed], args.timeout)[0] == "survived"
+                        confirmed[failed] = run_tests(tree, [failed], timeout)[0] == "survived"
                     if not confirmed[failed]:
                         status = "baseline-fails"
                 text = mutated.split(b"\n")[m.line - 1].decode(errors="replace").strip()
                 rec = dict(asdict(m), key=m.key, package=package, status=status,
-                           seconds=round(secs, 1), tests=list(tests), killed_by=failed,
-                           mutated_line=text)
+                           seconds=round(secs, 1), tests=list(tests), stage=stage,
+                           killed_by=failed, mutated_line=text)
                 log.write(json.dumps(rec) + "\n")
                 log.flush()
                 done[m.key] = rec
