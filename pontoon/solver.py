@@ -136,32 +136,27 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
         raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
     model = RigidMat(mat)
     path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
-    steps = [mat_state(model, s) for s in path.steps]
+    steps = [mat_state(model, s) for s in _changed(path.steps)]
     e = mat.edges
     notes = list(mat.notes)
     if steps[-1].indeterminate:
         notes.append(f"{int((~steps[-1].determined).sum())} connector moments are statically "
                      "indeterminate (locked loops): the minimum-norm choice is reported; "
                      "resultants across cuts are unique")
-    blind = _unlocks_in_loops(path.events, steps)
-    if blind:
-        notes.append(f"{blind} unlock events were decided on a minimum-norm moment inside a "
-                     "locked loop (not fixed by statics); the end state is verified by "
-                     "pontoon solve --check (the independent QP)")
     return MatResult(formulation, path.events, steps, path.solves, mat.row, mat.column,
                      e.a, e.b, e.direction, notes)
 
 
-def _unlocks_in_loops(events, steps: list[MatState]) -> int:
-    """How many unlock events happened on a slot whose moment was indeterminate just before."""
-    count = 0
-    for ev in events:
-        if not ev.change.startswith("unlock"):
-            continue
-        before = [s for s in steps if s.load_factor < ev.load_factor]
-        if before and before[-1].determined is not None and not before[-1].determined[ev.joint]:
-            count += 1
-    return count
+def _changed(steps: list) -> list:
+    """The steps after which some slot changed state, and the last: an event at which every
+    critical slot kept its state (a locked loop's moments re-chosen, RigidMat.keep_first) is no
+    event of the result."""
+    out, before = [], np.zeros_like(steps[0].states)
+    for k, s in enumerate(steps):
+        if k == len(steps) - 1 or not np.array_equal(s.states, before):
+            out.append(s)
+            before = s.states
+    return out
 
 
 def mat_state(model: RigidMat, step) -> MatState:
