@@ -111,10 +111,10 @@ def _held_release_case() -> Mat:
     """A 4 x 5 mat, hinged-rigid along the rows and rigid across (every row of five modules a
     locked loop with its neighbours once two of its connectors lock), drawn by ``mats()`` at
     commit 9837f51 under the ``mutation`` profile and written out here without its pressures
-    (the bug stays): 28 events, in which slot 8 is held at a stop that pulls (no consistent
-    choice of states, pontoon.path.loadpath.resolve, at load factor 0.467 and again at 0.539)
-    and released at other slots' events (0.508, 0.685) with its pulling moment (-0.654, -2.229)
-    still on it: the end state has a free hinge carrying -2.229."""
+    (the failure stayed): up to 98fb965, 28 events, in which slot 8 was held at a stop that
+    pulls (no consistent choice of states, pontoon.path.loadpath.resolve, at load factor 0.467
+    and again at 0.539) and released at other slots' events (0.508, 0.685) with its pulling
+    moment (-0.654, -2.229) still on it: the end state had a free hinge carrying -2.229."""
     force = np.full(20, 50.0)
     force[:10] = [50.0, 109.46215837, -8.2443518, 77.53590036, 149.0, 50.0, -34.1889147, -50.0,
                   50.0, -39.49112964]
@@ -126,16 +126,14 @@ def _held_release_case() -> Mat:
                     MatConnection("rigid"), loads=loads, water=Water(1000, 9.81))
 
 
-@pytest.mark.xfail(strict=True, reason="known solver bug (reported to the lead, issue 15 work): "
-                   "a held slot released at another slot's event keeps its pulling moment, so "
-                   "the end state is not in equilibrium with a free hinge there and misses the "
-                   "QP minimiser by 3e-4 (pontoon solve --check catches it)")
 def test_a_held_slot_released_at_another_slot_s_event_keeps_equilibrium():
     """The case that made ``test_resultants_across_every_cut_equal_the_statics_of_one_side``
     fail unmutated at commit 9837f51 (the draws changed with tests/mat_cases.py since): the
     cut resultants of the minimum-norm forces equal the statics of one side only when the
-    displacements are an equilibrium with the final joint states.  Strict: when the bug is
-    fixed this test passes, and the marker must go."""
+    displacements are an equilibrium with the final joint states.  Up to commit 98fb965 the
+    path released a held slot with its pulling moment on it and missed the QP end state by
+    3e-4 (seen failing there); d68e9cf (unlocks in locked loops decided by admissible
+    multiplier rates) fixed it, and this test keeps it fixed."""
     from pontoon.checks.end_state import check_end_state
     mat = _held_release_case()
     result = solve(mat)
