@@ -22,13 +22,15 @@ budget stops with CyclingError.
 The rules are functions that both load paths call: this full path (one solve of the whole
 structure per increment) and the fast path (pontoon.path.fast: local updates).  The per-slot
 rules ``slot_step``, ``is_tied``, ``contradicts`` and ``cycles`` are scalar arithmetic that
-numba compiles, once for arrays here (``event_steps``) and once inside the fast path's kernel
+numba compiles, once for arrays here (``event_steps``, from COMPILED_FROM slots up; numpy's
+vectorize of the same functions below it) and once inside the fast path's kernel
 (pontoon.path.fast_kernel): keep them scalar (no numpy calls, no Python objects).  ``arrive``, ``resolve``, ``record_events`` and ``Cycling``
 work on the critical slots only, for both paths.
 """
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable, Hashable, Protocol
@@ -145,13 +147,28 @@ def contradicts(new_state: int, side: int, held: bool, dphi: float, dmu: float,
     return side * dphi > tol_phi
 
 
+#: from this many slots up ``event_steps`` runs the rules compiled by numba; below it numpy's
+#: vectorize of the same Python functions costs less than loading numba (about 2 CPU s in a new
+#: process, more on a fresh install while it compiles)
+COMPILED_FROM = 200
+
+
 @lru_cache(maxsize=None)
-def _ufuncs():
-    """``slot_step`` and ``contradicts`` compiled as numpy ufuncs (on first use; cached on disk)."""
+def _ufuncs(compiled: bool):
+    """``slot_step`` and ``contradicts`` as numpy ufuncs: compiled by numba (on first use;
+    cached on disk) or numpy's vectorize of the same functions."""
+    if not compiled:
+        return (np.vectorize(slot_step, otypes=[np.float64]),
+                np.vectorize(contradicts, otypes=[np.bool_]))
     import numba
     steps = numba.vectorize(["f8(b1, i8, b1, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
     bad = numba.vectorize(["b1(i8, i8, b1, f8, f8, f8, f8)"], cache=True)
     return steps(slot_step), bad(contradicts)
+
+
+def _compiled(size: int) -> bool:
+    """Compiled rules for large arrays, or where numba is loaded anyway (the fast path)."""
+    return size >= COMPILED_FROM or "numba" in sys.modules
 
 
 def rate_thresholds(dphi: np.ndarray, dmu: np.ndarray) -> tuple[float, float]:
@@ -165,7 +182,7 @@ def rate_thresholds(dphi: np.ndarray, dmu: np.ndarray) -> tuple[float, float]:
 def event_steps(slots: Slots, states: np.ndarray, held: np.ndarray, phi: np.ndarray,
                 mu: np.ndarray, inc: Increment, sp: float, sm: float) -> np.ndarray:
     """``slot_step`` of every slot."""
-    return _ufuncs()[0](slots.hinged_rigid, states.astype(np.int64), held, phi, mu, inc.phi,
+    return _ufuncs(_compiled(len(phi)))[0](slots.hinged_rigid, states.astype(np.int64), held, phi, mu, inc.phi,
                         inc.mu, slots.lock_positive, slots.lock_negative, sp, sm)
 
 
@@ -213,12 +230,12 @@ def violations(new: np.ndarray, crit: list[int], at: dict[int, int], dphi: np.nd
     contradict (``contradicts``)."""
     c = np.asarray(crit, dtype=np.int64)
     side = np.fromiter((at[j] for j in crit), dtype=np.int64, count=len(crit))
-    bad = _ufuncs()[1](new[c].astype(np.int64), side, held[c], dphi, dmu, tol_phi, tol_mu)
+    bad = _ufuncs(_compiled(len(c)))[1](new[c].astype(np.int64), side, held[c], dphi, dmu, tol_phi, tol_mu)
     return [int(j) for j in c[bad]]
 
 
 def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.ndarray,
-            trial: Trial, sp: float, sm: float):
+            trial: Trial, sp: float, sm: float, keep_first: np.ndarray | None = None):
     """Choose consistent new states for the critical joints (deterministic).
 
     The rate problem at an event is a linear complementarity problem over the critical joints,
@@ -230,6 +247,11 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
     the beam formulation), every critical joint is held at its stop; those whose stop would pull
     are 'held': they keep their stop, do not unlock on their moment while it pulls, and are
     offered release at every later event.
+
+    ``keep_first`` (per critical joint; a mat's locked slots whose moment statics does not
+    fix, pontoon.formulations.rigid_mat.RigidMat.keep_first): start those unchanged, so that
+    a slot is released only when the rates contradict keeping it (the formulation then
+    chooses multiplier rates that are admissible if any are).
 
     A held joint whose pulling moment has returned to 0 (``at.returned``) is *settled*: it is an
     ordinary locked joint again, and the first trial keeps it locked, so it unlocks only if its
@@ -246,7 +268,8 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
     settled = {j for j in crit if held[j] and states[j] != 0 and j in returned}
     hold = held.copy()
     hold[list(settled)] = False
-    flip = np.array([j not in settled for j in crit], bool)
+    flip = np.ones(k, bool) if keep_first is None else ~np.asarray(keep_first, bool)
+    flip &= np.array([j not in settled for j in crit], bool)
     seen: set = set()
     single = False
     where = {j: i for i, j in enumerate(crit)}
@@ -261,7 +284,7 @@ def resolve(states: np.ndarray, crit: list[int], at: dict[int, int], held: np.nd
                 break
             single = True
         seen.add(key)
-        if not flip.any() and not held.any():
+        if not flip.any() and not held.any() and keep_first is None:
             bad = crit[:1]
         else:
             dphi, dmu, payload = trial(new)
@@ -357,8 +380,15 @@ def load_path(model: Formulation, keep_steps: bool = True, max_events: int | Non
     guard = Cycling(size, max_events)
     held = np.zeros(size, bool)
 
+    # a formulation whose multipliers may not be unique (mats: locked loops) chooses their
+    # rates from the carried moments, and says which critical slots to try keeping first
+    increment_for = getattr(model, "increment_for", None)
+    keep_first = getattr(model, "keep_first", None)
+
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
+        if increment_for is not None:
+            return increment_for(s, mu)
         mode, comp = slots.modes(s)
         return model.increment(mode, comp)
 
@@ -395,7 +425,8 @@ def load_path(model: Formulation, keep_steps: bool = True, max_events: int | Non
         def trial(s: np.ndarray):
             i = solve(s)
             return i.phi[crit], i.mu[crit], i
-        new_states, inc, now_held = resolve(states, crit, at, held, trial, sp, sm)
+        first = None if keep_first is None else keep_first(states, crit)
+        new_states, inc, now_held = resolve(states, crit, at, held, trial, sp, sm, first)
         record_events(path.events, lam, crit, states, new_states, at, now_held)
         held = np.zeros(size, bool)
         held[list(now_held)] = True
