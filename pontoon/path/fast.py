@@ -30,9 +30,11 @@ order of past events (PrintedHistory), and PONTOON's rules (pontoon.path.pontoon
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 from numba import typed, types
 
 from pontoon.errors import CyclingError, SingularSystemError
+from pontoon.formulations.system import ALWAYS
 from pontoon.model.states import Event
 from pontoon.path import fast_kernel as K
 from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, record_events,
@@ -60,30 +62,68 @@ def _by(index, n, *arrays):
 
 def _pairs(keys, values, n):
     """Unique (key, value) pairs as (ptr by key, values)."""
+    keys, values = np.asarray(keys, np.int64), np.asarray(values, np.int64)
     if len(keys) == 0:
         return np.zeros(n + 1, np.int64), np.zeros(0, np.int64)
     m = int(values.max()) + 1
-    u = np.unique(np.asarray(keys, np.int64) * m + values)     # sorted by key, then value
+    u = np.unique(keys * m + values)     # sorted by key, then value
     return _by(u // m, n, u % m)
 
 
-def _map_tables(M, M0, size):
-    rows = M.shape[0]
-    main = _by(M.rows, rows, M.cols, M.values, M.slot, M.mask)
-    off = _by(M0.rows, rows, M0.values, M0.slot, M0.mask)
-    table = main + off
-    by_col = _pairs(M.cols, M.rows, size)
+def _cond(t) -> np.ndarray:
+    """A Terms' conditions as one (nnz, 2k) array of (slot, mask) pairs (pontoon.path.kernels)."""
+    c = np.empty((len(t.rows), 2 * t.slot.shape[1]), np.int64)
+    c[:, 0::2], c[:, 1::2] = t.slot, t.mask
+    return c
+
+
+def _conditioned(t):
+    """Per entry of a Terms: whether it depends on a mode (a condition that is not ALWAYS)."""
+    return ((t.slot >= 0) & ((t.mask & ALWAYS) != ALWAYS)).any(axis=1)
+
+
+def _table(M, M0, rows):
+    """A map with its offsets as one table by row: (ptr, col (-1: an offset), value, cond)."""
+    cm, c0 = _cond(M), _cond(M0)
+    k = max(cm.shape[1], c0.shape[1])
+    cond = np.full((len(M.rows) + len(M0.rows), k), -1, np.int64)
+    cond[:, 1::2] = ALWAYS
+    cond[:len(M.rows), :cm.shape[1]] = cm
+    cond[len(M.rows):, :c0.shape[1]] = c0
+    return _by(np.r_[M.rows, M0.rows], rows, np.r_[M.cols, np.full(len(M0.rows), -1)],
+               np.r_[M.values, M0.values], cond)
+
+
+def _map_tables(M, M0, size, n, keep=None):
+    """A map's tables: by row, rows by column, rows by slot (of the rows in ``keep``, default
+    all)."""
+    on = np.ones(len(M.rows), bool) if keep is None else keep[M.rows]
+    by_col = _pairs(M.cols[on], M.rows[on], size)
     ks, kr = [], []
     for t in (M, M0):
+        sel = np.ones(len(t.rows), bool) if keep is None else keep[t.rows]
+        for k in range(t.slot.shape[1]):
+            hit = sel & (t.slot[:, k] >= 0)
+            ks.append(t.slot[hit, k])
+            kr.append(t.rows[hit])
+    return _table(M, M0, M.shape[0]), by_col, _pairs(np.concatenate(ks), np.concatenate(kr), n)
+
+
+def _spans(terms, n):
+    """Per slot, the first and last unknown its matrix and right-hand-side terms touch."""
+    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
+    for t, idx in ((terms.A, (terms.A.rows, terms.A.cols)), (terms.b, (terms.b.rows,))):
         for k in range(t.slot.shape[1]):
             on = t.slot[:, k] >= 0
-            ks.append(t.slot[on, k])
-            kr.append(t.rows[on])
-    return table, by_col, (np.concatenate(ks), np.concatenate(kr))
+            for ix in idx:
+                np.minimum.at(tlo, t.slot[on, k], ix[on])
+                np.maximum.at(thi, t.slot[on, k], ix[on])
+    return tlo, thi
 
 
 class Engine:
-    """The fast path's tables (T) and state (S) for ``model``; see the module docstring."""
+    """The fast path's tables (T) and state (S) for ``model``; see the module docstring and
+    pontoon.path.fast_kernel for their fields."""
 
     def __init__(self, model: Formulation, max_events: int | None = None,
                  refresh_every: int | None = None):
@@ -93,43 +133,61 @@ class Engine:
         n, size = slots.size, terms.size
         kl, ku = terms.band
         A, b = terms.A, terms.b
-        At = _by(A.cols, size, A.rows, A.values, A.slot, A.mask)
-        Rt = _by(b.rows, size, b.cols, b.values, b.slot, b.mask)
-        maps = [_map_tables(terms.phi, terms.phi0, size), _map_tables(terms.mu, terms.mu0, size),
-                _map_tables(terms.out, terms.out0, size)]
-        nrows = [n, n, terms.out.shape[0]]
-        by_slot = [_pairs(s, r, n) for _, _, (s, r) in maps]
-        tlo, thi = np.full(n, size, np.int64), np.full(n, -1, np.int64)
-        for t, idx in ((A, (A.rows, A.cols)), (b, (b.rows,))):
-            for k in range(t.slot.shape[1]):
-                on = t.slot[:, k] >= 0
-                for ix in idx:
-                    np.minimum.at(tlo, t.slot[on, k], ix[on])
-                    np.maximum.at(thi, t.slot[on, k], ix[on])
+        At = _by(A.cols, size, A.rows, A.values, _cond(A))
+        Rt = _by(b.rows, size, b.cols, b.values, _cond(b))
+        nout = terms.out.shape[0]
+        # output rows that depend on the modes are kept per row; the others come from X
+        kept = np.zeros(nout, bool)
+        kept[terms.out.rows[_conditioned(terms.out)]] = True
+        kept[terms.out0.rows[_conditioned(terms.out0)]] = True
+        self.out_rows = np.flatnonzero(kept).astype(np.int64)
+        fixed = ~kept
+        on = fixed[terms.out.rows]
+        self.out_fixed = sp.csr_matrix((terms.out.values[on], (terms.out.rows[on],
+                                                               terms.out.cols[on])),
+                                       shape=terms.out.shape)
+        on0 = fixed[terms.out0.rows]
+        self.out0_fixed = np.bincount(terms.out0.rows[on0], terms.out0.values[on0],
+                                      minlength=nout)
+        self.fixed = fixed
+        maps = [_map_tables(terms.phi, terms.phi0, size, n),
+                _map_tables(terms.mu, terms.mu0, size, n),
+                _map_tables(terms.out, terms.out0, size, n, kept)]
+        tlo, thi = _spans(terms, n)
         base = slots.base.astype(np.int64)
         mode0 = model.forced(base) if hasattr(model, "forced") else base
         zob = np.random.default_rng(20261217).integers(-2**62, 2**62, (n, 3), dtype=np.int64)
         per = max(1, size // max(n, 1))
         self.min_margin = 8 * per
+        # the twisted block factorization (pontoon.path.twisted) needs p unknowns per slot
+        # and a block-tridiagonal matrix
+        bp = per if size == per * n and max(kl, ku) < 2 * per and per == 2 else 0
+        q = max(bp, 1)
+        span = int(max(1, (thi // q - tlo // q).max(initial=0) + 1))
+        par = np.array([kl, ku, 2 * max(kl, ku), self.min_margin, bp], np.int64)
         T = (At, Rt, maps[0][0], maps[1][0], maps[2][0], maps[0][1], maps[1][1], maps[2][1],
-             by_slot[0], by_slot[1], by_slot[2], np.zeros(0), slots.hinged_rigid.astype(bool),
-             slots.lock_positive.astype(float), slots.lock_negative.astype(float), zob, mode0,
-             int(kl), int(ku), int(2 * max(kl, ku)), TOL, tlo, thi, int(self.min_margin))
+             maps[0][2], maps[1][2], maps[2][2], slots.hinged_rigid.astype(bool),
+             np.stack([slots.lock_positive, slots.lock_negative]).astype(float), zob, mode0,
+             tlo, thi, par, TOL, np.arange(n, dtype=np.int64))
         p2 = 1 << max(1, int(np.ceil(np.log2(max(n, 2)))))
-
-        def lazy(m):
-            return (np.zeros(m), np.zeros(m), np.zeros(m))
         F = np.zeros(5)
-        I = np.zeros(12, np.int64)
+        I = np.zeros(16, np.int64)
         I[K.BUDGET] = max_events if max_events is not None else 20 * n + 100
         I[K.MARGIN] = self.min_margin
         I[K.HASH] = np.bitwise_xor.reduce(zob[:, 1])
-        S = (np.zeros(size), mode0.copy(), np.zeros(n, np.int64), np.zeros(n, bool),
-             lazy(n), lazy(n), lazy(nrows[2]), np.full(n, np.inf), np.full(2 * p2, np.inf),
-             np.zeros(2 * p2), np.zeros(2 * p2), np.zeros(n, bool), np.zeros(n, np.int64),
-             np.zeros(0), F, I, np.zeros(n, np.int64), np.zeros(n, np.int64),
-             np.zeros(nrows[2], np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64),
-             np.zeros(nrows[2], np.int64), np.zeros(3 * n + 8, np.int64), np.zeros(n, np.int64))
+        I[K.NMLIST] = n
+        SF = np.zeros((7, n))
+        SF[K.CAND] = np.inf
+        SI = np.zeros((7, n), np.int64)
+        SI[K.MODE] = mode0
+        trees = np.zeros((3, 2 * p2))
+        trees[K.TC] = np.inf
+        nb = size // q if bp else 1
+        S = (np.zeros((6, size)), SF, SI, np.zeros((3, nout)), np.zeros(nout, np.int64),
+             np.zeros((6, max(2 * n + 8, nout)), np.int64), trees, F, I,
+             np.zeros((size, kl + ku + 1)), np.zeros((size, 2 * kl + ku + 1)),
+             np.zeros((nb, q, q)), np.zeros((nb, q, q)), np.zeros((6, q, q)),
+             np.zeros((span, q, q)))
         self.T, self.S = T, S
         self.size, self.n = size, n
         self.refresh_every = refresh_every or max(1000, n)
@@ -137,22 +195,31 @@ class Engine:
         self.held: set[int] = set()
         self.refreshes = 0
         self.solves = 0
+        K.setup(T, S)
 
     # -- state --------------------------------------------------------------------------------
     @property
     def lam(self) -> float:
-        return float(self.S[14][K.LAM])
+        return float(self.S[K.S_F][K.LAM])
 
     def values(self, which: int, lam: float) -> np.ndarray:
-        base, lam0, rate = self.S[4 + which]
-        return base + (lam - lam0) * rate
+        """phi (0), mu (1) or the output vector (2) accumulated to load factor ``lam``."""
+        if which < 2:
+            base, lam0, rate = self.S[K.S_SF][3 * which:3 * which + 3]
+            return base + (lam - lam0) * rate
+        base, lam0, rate = self.S[K.S_OUTL]
+        v = base + (lam - lam0) * rate
+        XU = self.S[K.S_XU]
+        X = XU[K.XB] + (lam - XU[K.XL]) * XU[K.X]
+        v[self.fixed] = (self.out_fixed @ X + lam * self.out0_fixed)[self.fixed]
+        return v
 
     def step(self, lam: float) -> Step:
-        states = self.S[2].astype(int)
+        states = self.S[K.S_SI][K.STATES].astype(int)
         return Step(lam, states, self.values(0, lam), self.values(1, lam), self.values(2, lam))
 
     def refresh(self) -> None:
-        if not K.refresh(self.T, self.S):
+        if not K.refresh(self.T, self.S, self.out_rows):
             raise SingularSystemError(f"{self.model.__class__.__name__}: the system is singular")
         self.refreshes += 1
 
@@ -161,8 +228,8 @@ class Engine:
         """Local updates for the current modes around the changed slots: a list of
         (a, b, delta), clusters of nearby slots sharing one window."""
         T, S = self.T, self.S
-        tlo, thi = T[21], T[22]
-        kl, ku = T[17], T[18]
+        tlo, thi = T[K.T_TLO], T[K.T_THI]
+        kl, ku = T[K.T_PAR][K.KL], T[K.T_PAR][K.KU]
         groups = [[j] for j in sorted(changed, key=lambda j: tlo[j])]
         while True:
             out = []
@@ -170,12 +237,11 @@ class Engine:
                 t0, t1 = min(tlo[j] for j in g), max(thi[j] for j in g)
                 if t1 < t0:   # the slot's mode touches nothing (cannot happen for a hinged rigid)
                     t0 = t1 = 0
-                a, b, d, margin, status = K.local_update(t0, t1, S[15][K.MARGIN], T[0], T[1],
-                                                         S[1], S[0], kl, ku, T[19], T[20])
+                a, b, status = K.window(T, S, t0, t1)
                 if status < 0:
                     raise SingularSystemError(
                         f"{self.model.__class__.__name__}: the system is singular")
-                out.append((a, b, d))
+                out.append((a, b, S[K.S_XU][K.D][:b - a].copy()))
             merged = [groups[0]] if groups else []
             for (a0, b0, _), (a1, b1, _), g in zip(out, out[1:], groups[1:]):
                 if a1 < b0 + kl + ku:
@@ -189,26 +255,26 @@ class Engine:
     def trial(self, states_new: np.ndarray, crit: list[int]):
         """loadpath.resolve's trial: the rates of the critical slots for ``states_new``, by
         local updates (nothing committed).  Returns (dphi, dmu, payload)."""
-        S = self.S
-        states = S[2]
+        T, S = self.T, self.S
+        states = S[K.S_SI][K.STATES]
         changed = [j for j in crit if states_new[j] != states[j]]
         saved = [(j, int(states[j])) for j in changed]
-        hash0 = int(S[15][K.HASH])
+        hash0 = int(S[K.S_I][K.HASH])
         for j in changed:
-            K.set_state(self.T, S, j, int(states_new[j]))
+            K.set_state(T, S, j, int(states_new[j]))
         wins = self._windows(changed) if changed else []
-        x = S[0]
+        x = S[K.S_XU][K.X]
         keep = [x[a:b].copy() for a, b, _ in wins]
         for a, b, d in wins:
             x[a:b] += d
-        M, Mm = self.T[2], self.T[3]
-        dphi = np.array([K.row_rate(M, j, x, S[1]) for j in crit])
-        dmu = np.array([K.row_rate(Mm, j, x, S[1]) for j in crit])
+        mode = S[K.S_SI][K.MODE]
+        dphi = np.array([K.map_row(T, 0, j, x, mode) for j in crit])
+        dmu = np.array([K.map_row(T, 1, j, x, mode) for j in crit])
         for (a, b, _), k in zip(wins, keep):
             x[a:b] = k
         for j, st in saved:
-            K.set_state(self.T, S, j, st)
-        S[15][K.HASH] = hash0
+            K.set_state(T, S, j, st)
+        S[K.S_I][K.HASH] = hash0
         self.solves += 1
         return dphi, dmu, (np.array(states_new), changed, wins)
 
@@ -217,21 +283,20 @@ class Engine:
         T, S = self.T, self.S
         for j in changed:
             K.set_state(T, S, j, int(states_new[j]))
-        held = S[3]
+        held = S[K.S_SI][K.HELD]
         flips = set(now_held) ^ self.held
         for j in flips:
             held[j] = j in now_held
         self.held = set(now_held)
-        S[15][K.NHELD] = len(self.held)
+        S[K.S_I][K.NHELD] = len(self.held)
         ch = np.array(sorted(set(changed) | flips), np.int64)
-        aff = S[22]
         if wins:
             for i, (a, b, d) in enumerate(wins):
-                k = K.apply_window(T, S, a, b, d, ch if i == 0 else ch[:0], aff)
-                K.new_candidates(T, S, aff, k)
+                K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
+            for j in changed:
+                K.refactor(T, S, T[K.T_TLO][j], T[K.T_THI][j])
         elif len(ch):
-            aff[:len(ch)] = ch
-            K.new_candidates(T, S, aff, len(ch))
+            K.new_candidates_py(T, S, ch, len(ch))
         if wins and sum(b - a for a, b, _ in wins) >= self.size:
             self.refreshes += 1
 
@@ -244,27 +309,28 @@ class Engine:
         crit = sorted(tied | self.held)
         tied_c = np.array([j in tied for j in crit])
         lam = lam_next
-        S[14][K.LAM] = lam
-        pr = S[4][2]
-        states = S[2].astype(int)
-        held = S[3].copy()
-        at, phi_at, mu_zero = arrive(states, crit, tied_c, pr[crit], T[13], T[14])
-        pb, pl, _ = S[4]
-        mb, ml, mr = S[5]
+        S[K.S_F][K.LAM] = lam
+        SF = S[K.S_SF]
+        pr = SF[K.PR]
+        states = S[K.S_SI][K.STATES].astype(int)
+        held = S[K.S_SI][K.HELD].astype(bool)
+        stops = T[K.T_STOPS]
+        at, phi_at, mu_zero = arrive(states, crit, tied_c, pr[crit], stops[0], stops[1])
+        pb, pl, mb, ml = SF[K.PB], SF[K.PL], SF[K.MB], SF[K.ML]
         for j, v in phi_at.items():
             pb[j], pl[j] = v, lam
         for j in mu_zero:
             mb[j], ml[j] = 0.0, lam
-        sp, sm = float(S[14][K.SP]), float(S[14][K.SM])
+        sp, sm = float(S[K.S_F][K.SP]), float(S[K.S_F][K.SM])
         new_states, payload, now_held = resolve(states, crit, at, held,
                                                 lambda s: self.trial(s, crit), sp, sm)
         before = len(path.events)
         record_events(path.events, lam, crit, states, new_states, at, now_held)
         self.commit(payload, now_held)
         aff = np.array(crit, np.int64)      # snapped slots: their candidates from the new values
-        K.new_candidates(T, S, aff, len(aff))
-        S[15][K.EVENTS] += len(path.events) - before
-        S[15][K.SINCE] += 1
+        K.new_candidates_py(T, S, aff, len(aff))
+        S[K.S_I][K.EVENTS] += len(path.events) - before
+        S[K.S_I][K.SINCE] += 1
         if K.guard(S, lam, dmin, self.seen):
             raise _cycling(lam, len(path.events))
         return lam
@@ -286,10 +352,11 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     eng.refresh()
     path.solves = 1
     T, S = eng.T, eng.S
+    I = S[K.S_I]
     limit = 1 if keep_steps else chunk
     ev_lam, ev_joint, ev_code = np.zeros(limit), np.zeros(limit, np.int64), np.zeros(limit, np.int64)
     while True:
-        room = max(1, min(limit, eng.refresh_every - int(S[15][K.SINCE])))
+        room = max(1, min(limit, eng.refresh_every - int(I[K.SINCE])))
         status, taken = K.run(T, S, eng.seen, room, ev_lam, ev_joint, ev_code)
         path.events.extend(Event(float(ev_lam[i]), int(ev_joint[i]), CHANGES[ev_code[i]])
                            for i in range(taken))
@@ -305,14 +372,15 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
             lam = eng.complex_event(path)
             if keep_steps:
                 path.steps.append(eng.step(lam))
-        if S[15][K.SINCE] >= eng.refresh_every:
+        if I[K.SINCE] >= eng.refresh_every:
             eng.refresh()
         if progress is not None and (status != K.LIMIT or taken):
             progress(len(path.events), eng.lam)
     path.steps.append(eng.step(1.0))
-    path.solves += int(S[15][K.SOLVES]) + eng.solves
-    path.stats = {"refreshes": eng.refreshes, "local_updates": int(S[15][K.WINDOWS]),
-                  "mean_window": float(S[15][K.WIDTH]) / max(1, int(S[15][K.WINDOWS]))}
+    path.solves += int(I[K.SOLVES]) + eng.solves
+    path.stats = {"refreshes": eng.refreshes, "local_updates": int(I[K.WINDOWS]),
+                  "mean_window": float(I[K.WIDTH]) / max(1, int(I[K.WINDOWS])),
+                  "windows_solved": int(I[K.TRIES]), "twisted": int(I[K.TWISTED])}
     if progress is not None:
         progress(len(path.events), 1.0)
     return path

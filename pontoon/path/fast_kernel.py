@@ -1,10 +1,23 @@
 """The event loop of the fast load path, compiled (numba); pontoon.path.fast drives it.
 
 ``T`` is the static tables tuple and ``S`` the mutable state tuple built by
-pontoon.path.fast.Engine (see there for their fields).  Per event the cost is that of one
-window (pontoon.path.kernels.local_update) plus O(window log n) for the candidate tree: it does
-not grow with the structure.  The rules are loadpath's (``slot_step``, ``is_tied``,
-``contradicts``, ``cycles``), compiled here from the same functions.
+pontoon.path.fast.Engine (their fields are the constants below).  Only the entry points
+(``run``, ``refresh``, ``setup`` and the ``*_py`` functions that pontoon.path.fast calls for
+the events it takes itself) receive T and S; they unpack them once and pass plain arrays on
+(numba reference-counts every array of a tuple at each call: passing T and S around cost
+more than the work).
+
+Per event the cost is that of the exact change (pontoon.path.twisted.change: O(p^2) per block
+of it, as far as it is above round-off), the factor update behind it, and O(window log n) for
+the candidate tree: it does not grow with the structure.  The rules are loadpath's
+(``slot_step``, ``is_tied``, ``contradicts``, ``cycles``), compiled here from the same
+functions.
+
+What is kept per entry, lazily as ``base + (lambda - lambda0) rate`` and rebased only where the
+rate changed: the accumulated unknowns X (their rate is the increment x: one rebase per unknown
+of a window), the slots' phi and mu (their rates are needed for the next events), and the rows
+of the output map that depend on the modes (beams).  The output rows that do not (all rows for
+rigid modules) are not kept: they are ``Out X + lambda out0`` when a step is reported.
 """
 from __future__ import annotations
 
@@ -12,197 +25,305 @@ import numpy as np
 from numba import njit
 
 from pontoon.model.states import LOCKED
-from pontoon.path.kernels import (local_update, present, rebase, row_rate, rows_touched,
-                                  tree_below, tree_set)
+from pontoon.path.kernels import (band_solve, local_update, row_rate, row_rate_with,
+                                  rows_touched, set_columns, set_rows, tree_below, tree_set,
+                                  window_system)
 from pontoon.path.loadpath import REL_RATE, TIE, TOL_FACTOR, contradicts, cycles, is_tied, slot_step
+from pontoon.path.twisted import change, factor
 
 _slot_step = njit(cache=True)(slot_step)
 _is_tied = njit(cache=True)(is_tied)
 _contradicts = njit(cache=True)(contradicts)
 _cycles = njit(cache=True)(cycles)
 
+# fields of the static tables T (a table: (ptr, other, value, cond), see pontoon.path.kernels;
+# *_C: (ptr, rows) by column, *_S: (ptr, rows) by slot)
+(T_A, T_B, T_PHI, T_MU, T_OUT, T_PHI_C, T_MU_C, T_OUT_C, T_PHI_S, T_MU_S, T_OUT_S, T_HR, T_STOPS,
+ T_ZOB, T_MODE0, T_TLO, T_THI, T_PAR, T_TOL, T_ALL) = range(20)
+# T_PAR: kl, ku, edge (unknowns), minimum margin, p (unknowns per block, 0: no blocks)
+KL, KU, EDGE, MIN_MARGIN, P = range(5)
+# fields of the mutable state S
+(S_XU, S_SF, S_SI, S_OUTL, S_OSTAMP, S_BUF, S_TREES, S_F, S_I, S_G, S_W, S_SL, S_SR, S_BW,
+ S_LS) = range(15)
+# rows of S_XU (per unknown): the increment, X's base and lambda0, the right-hand side of the
+# current modes, work (the twisted solve), the change of a window
+X, XB, XL, RHS, Y, D = range(6)
+# rows of S_SF (per slot): phi and mu (base, lambda0, rate) and the next event's load factor
+PB, PL, PR, MB, ML, MR, CAND = range(7)
+# rows of S_SI (per slot): load-path state, solver mode, held, marginal, stamps
+STATES, MODE, HELD, MARG, STAMP_PHI, STAMP_MU, STAMP_SLOT = range(7)
+# rows of S_BUF: touched rows of phi, mu, out; affected slots; critical slots; marginal list
+BUF_PHI, BUF_MU, BUF_OUT, AFFECTED, CRIT, MLIST = range(6)
+# rows of S_TREES: next event (min), largest |phi rate|, largest |mu rate| (max)
+TC, TP, TM = range(3)
 # indices into the float (F) and integer (I) scalars of the state
 LAM, SP, SM, SPREF, SMREF = 0, 1, 2, 3, 4
-EVENTS, SOLVES, ZERO, MARGIN, TICK, NMARG, HASH, BUDGET, NHELD, SINCE, WINDOWS, WIDTH = range(12)
+(EVENTS, SOLVES, ZERO, MARGIN, TICK, NMARG, HASH, BUDGET, NHELD, SINCE, WINDOWS, WIDTH,
+ TRIES, BLOCKS, TWISTED, NMLIST) = range(16)
 FINISH, COMPLEX, LIMIT, SINGULAR, CYCLE = 0, 1, 2, 3, 4
 
 
+# -- candidates ---------------------------------------------------------------------------------
 @njit(cache=True, inline='always')
-def thresholds(S):
-    """(sp, sm) of the current rates: REL_RATE times the largest hinged-rigid rate (max trees)."""
-    tp, tm = S[9], S[10]
-    return tp[1] * REL_RATE + 1e-300, tm[1] * REL_RATE + 1e-300
-
-
-@njit(cache=True)
-def candidates(T, S, slots, k):
-    """Recompute the next event load factor (``slot_step`` from the current one) of the first
-    ``k`` of ``slots``, and their marginal flags (a rate within 100x of the zero-rate threshold
-    of the reference).  O(k log n)."""
-    hr, up, lo = T[12], T[13], T[14]
-    states, held = S[2], S[3]
-    pb, pl, pr = S[4]
-    mb, ml, mr = S[5]
-    cand, tc, marg, mlist, F, I = S[7], S[8], S[11], S[12], S[14], S[15]
-    lam, sp, sm = F[LAM], F[SP], F[SM]
-    p_lo, p_hi, m_lo, m_hi = 0.01 * F[SPREF], 100 * F[SPREF], 0.01 * F[SMREF], 100 * F[SMREF]
-    nm = len(mlist)
-    for t in range(k):
-        j = slots[t]
-        phi = pb[j] + (lam - pl[j]) * pr[j]
-        mu = mb[j] + (lam - ml[j]) * mr[j]
-        step = _slot_step(hr[j], states[j], held[j], phi, mu, pr[j], mr[j], up[j], lo[j], sp, sm)
-        c = lam + step
-        if c != cand[j]:
-            cand[j] = c
-            tree_set(tc, j, c, True)
-        ap, am = abs(pr[j]), abs(mr[j])
-        m = hr[j] and ((p_lo <= ap <= p_hi) or (m_lo <= am <= m_hi))
-        if m and not marg[j] and I[NMARG] < nm:
-            mlist[I[NMARG]] = j
-            I[NMARG] += 1
-        marg[j] = m
-
-
-@njit(cache=True)
-def all_candidates(T, S):
-    """Every slot's candidate, the thresholds taken as the new reference.  O(n log n)."""
-    F, I, marg = S[14], S[15], S[11]
-    F[SP], F[SM] = thresholds(S)
-    F[SPREF], F[SMREF] = F[SP], F[SM]
-    I[NMARG] = 0
-    marg[:] = False
-    candidates(T, S, np.arange(len(S[2])), len(S[2]))
-
-
-@njit(cache=True)
-def update_map(M, Mc, Ms, lazy, stamp, buf, tick, a, b, changed, x, mode, lam):
-    """Rates of one map's rows that depend on x[a:b] or on the ``changed`` slots restart at
-    ``lam``; returns how many rows (in ``buf``).  O(entries of those rows)."""
-    base, lam0, rate = lazy
-    ptr, col, val, slot, mask, optr, oval, oslot, omask = M
-    n = rows_touched(Mc, Ms, a, b, changed, stamp, tick, buf)
-    for t in range(n):
-        i = buf[t]
-        r = 0.0
-        for e in range(ptr[i], ptr[i + 1]):
-            if present(slot, mask, e, mode):
-                r += val[e] * x[col[e]]
-        for e in range(optr[i], optr[i + 1]):
-            if present(oslot, omask, e, mode):
-                r += oval[e]
-        if r != rate[i]:
-            base[i] += (lam - lam0[i]) * rate[i]
-            lam0[i] = lam
-            rate[i] = r
-    return n
-
-
-@njit(cache=True)
-def update_rates(T, S, a, b, changed, affected):
-    """After x changed on a..b-1 (and the modes of ``changed``): the rates of every map row that
-    depends on them restart at the current load factor; the slots whose phi or mu rows changed
-    go to ``affected`` (returns their number).  O(window)."""
-    x, mode, F, I = S[0], S[1], S[14], S[15]
+def candidate(j, hr, stops, SI, SF, tc, mlist, F, I):
+    """Recompute slot j's next event load factor (``slot_step`` from the current one) and its
+    marginal flag: the rate that its step depends on (phi's for a free slot, mu's for a
+    locked one) within 100x of the zero-rate threshold of the reference.  O(log n)."""
+    if not hr[j]:
+        return
     lam = F[LAM]
-    hr = T[12]
-    tp, tm = S[9], S[10]
-    I[TICK] += 1
-    n0 = update_map(T[2], T[5], T[8], S[4], S[16], S[19], I[TICK], a, b, changed, x, mode, lam)
-    n1 = update_map(T[3], T[6], T[9], S[5], S[17], S[20], I[TICK], a, b, changed, x, mode, lam)
-    update_map(T[4], T[7], T[10], S[6], S[18], S[21], I[TICK], a, b, changed, x, mode, lam)
-    pr, mr = S[4][2], S[5][2]
-    k = 0
-    for t in range(n0):
-        i = S[19][t]
-        if hr[i]:
-            tree_set(tp, i, abs(pr[i]), False)
-        affected[k] = i
-        k += 1
-    for t in range(n1):
-        i = S[20][t]
-        if hr[i]:
-            tree_set(tm, i, abs(mr[i]), False)
-        affected[k] = i
-        k += 1
-    return k
+    pr, mr = SF[PR, j], SF[MR, j]
+    phi = SF[PB, j] + (lam - SF[PL, j]) * pr
+    mu = SF[MB, j] + (lam - SF[ML, j]) * mr
+    state = SI[STATES, j]
+    step = _slot_step(True, state, SI[HELD, j] != 0, phi, mu, pr, mr, stops[0, j], stops[1, j],
+                      F[SP], F[SM])
+    c = lam + step
+    if c != SF[CAND, j]:
+        SF[CAND, j] = c
+        tree_set(tc, j, c, True)
+    if state == 0:
+        m = 0.01 * F[SPREF] <= abs(pr) <= 100 * F[SPREF]
+    else:
+        m = 0.01 * F[SMREF] <= abs(mr) <= 100 * F[SMREF]
+    if m and SI[MARG, j] == 0 and I[NMARG] < I[NMLIST]:
+        mlist[I[NMARG]] = j
+        I[NMARG] += 1
+    SI[MARG, j] = 1 if m else 0
 
 
-@njit(cache=True)
-def new_candidates(T, S, affected, k):
-    """Candidates of the ``affected`` slots; if the zero-rate thresholds moved, also of the
-    marginal slots, or of all slots when they moved beyond 10x of the reference."""
-    F, I, marg, mlist = S[14], S[15], S[11], S[12]
-    sp, sm = thresholds(S)
+@njit(cache=True, inline='always')
+def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
+    """Candidates of the first k ``aff`` slots; if the zero-rate thresholds (REL_RATE times the
+    largest hinged-rigid rates: the max trees) moved, also of the marginal slots, or of all
+    slots (the thresholds taken as the new reference) when they moved beyond 10x of it.
+    O(k log n), O(n log n) for all."""
+    sp, sm = trees[TP, 1] * REL_RATE + 1e-300, trees[TM, 1] * REL_RATE + 1e-300
     moved = sp != F[SP] or sm != F[SM]
     F[SP], F[SM] = sp, sm
-    if not (0.1 <= sp / F[SPREF] <= 10 and 0.1 <= sm / F[SMREF] <= 10) or I[NMARG] >= len(mlist):
-        all_candidates(T, S)
+    tc = trees[TC]
+    if not (0.1 <= sp / F[SPREF] <= 10 and 0.1 <= sm / F[SMREF] <= 10) or I[NMARG] >= I[NMLIST]:
+        F[SPREF], F[SMREF] = sp, sm
+        I[NMARG] = 0
+        SI[MARG, :] = 0
+        for j in allslots:
+            candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
         return
-    candidates(T, S, affected, k)
+    for t in range(k):
+        candidate(aff[t], hr, stops, SI, SF, tc, mlist, F, I)
     if moved:
-        n = I[NMARG]
-        for t in range(n):
+        for t in range(I[NMARG]):
             j = mlist[t]
-            if marg[j]:
-                candidates(T, S, mlist[t:t + 1], 1)
+            if SI[MARG, j]:
+                candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
 
 
-@njit(cache=True)
-def apply_window(T, S, a, b, d, changed, affected):
-    """Commit a local update: x[a:b] += d, then rates and candidates.  O(window log n)."""
-    x = S[0]
-    for i in range(b - a):
-        x[a + i] += d[i]
-    k = update_rates(T, S, a, b, changed, affected)
-    for s in changed:
-        affected[k] = s
-        k += 1
+# -- rates after a change of x ---------------------------------------------------------------
+@njit(cache=True, inline='always')
+def update_slots(ptr, col, val, cond, cptr, crow, sptr, srow, SF, rb, stamp, buf, tick, a, b,
+                 changed, nc, x, mode, lam, hr, tree, sstamp, aff, k):
+    """Rates of the slot rows (phi: ``rb`` = PB, or mu: MB) that depend on x[a:b] or on the
+    ``changed`` slots restart at ``lam``; the slots whose rate changed are appended (once,
+    ``sstamp``) to ``aff`` from position k and their |rate| set in the max ``tree``.  Returns
+    the new count.  O(entries of those rows)."""
+    m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
+    for t in range(m):
+        i = buf[t]
+        r = row_rate(ptr, col, val, cond, i, x, mode)
+        old = SF[rb + 2, i]
+        if r != old:
+            SF[rb, i] += (lam - SF[rb + 1, i]) * old
+            SF[rb + 1, i] = lam
+            SF[rb + 2, i] = r
+            if hr[i]:
+                tree_set(tree, i, abs(r), False)
+            if sstamp[i] != tick:
+                sstamp[i] = tick
+                aff[k] = i
+                k += 1
     return k
 
 
+@njit(cache=True, inline='always')
+def update_out(ptr, col, val, cond, cptr, crow, sptr, srow, OL, stamp, buf, tick, a, b, changed,
+               nc, x, mode, lam):
+    """The same for the output rows that depend on the modes (the others are not kept)."""
+    m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
+    for t in range(m):
+        i = buf[t]
+        r = row_rate(ptr, col, val, cond, i, x, mode)
+        if r != OL[2, i]:
+            OL[0, i] += (lam - OL[1, i]) * OL[2, i]
+            OL[1, i] = lam
+            OL[2, i] = r
+
+
 @njit(cache=True)
-def state_key(S, lam):
-    """The cycling guard's key of (load factor to 12 digits, states): Zobrist hash of the states
-    mixed with the bits of the rounded load factor."""
-    r = np.empty(1)
-    r[0] = np.round(lam, 12)
-    return S[15][HASH] ^ (r.view(np.int64)[0] * 0x5851F42D4C957F2D)
+def commit(a, b, d, changed, nc, XU, SF, SI, OL, ost, BUF, trees, F, I, hr, stops, allslots,
+           pp, pc, pv, pk, pcp, pcr, psp, psr, mp, mc, mv, mk, mcp, mcr, msp, msr,
+           op, oc, ov, ok, ocp, ocr, osp, osr):
+    """Commit a local update at the current load factor: the accumulated unknowns restart,
+    x[a:b] += d, then the rates of every row that depends on them (or on the first ``nc``
+    ``changed`` slots) and the candidates of the slots whose rates changed (and of
+    ``changed``).  O(window log n)."""
+    lam = F[LAM]
+    for i in range(b - a):
+        c = a + i
+        XU[XB, c] += (lam - XU[XL, c]) * XU[X, c]
+        XU[XL, c] = lam
+        XU[X, c] += d[i]
+    I[TICK] += 1
+    tick = I[TICK]
+    x, mode, aff, ss = XU[X], SI[MODE], BUF[AFFECTED], SI[STAMP_SLOT]
+    k = update_slots(pp, pc, pv, pk, pcp, pcr, psp, psr, SF, PB, SI[STAMP_PHI], BUF[BUF_PHI],
+                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TP], ss, aff, 0)
+    k = update_slots(mp, mc, mv, mk, mcp, mcr, msp, msr, SF, MB, SI[STAMP_MU], BUF[BUF_MU],
+                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TM], ss, aff, k)
+    update_out(op, oc, ov, ok, ocp, ocr, osp, osr, OL, ost, BUF[BUF_OUT], tick, a, b, changed, nc,
+               x, mode, lam)
+    for t in range(nc):
+        s = changed[t]
+        if ss[s] != tick:
+            ss[s] = tick
+            aff[k] = s
+            k += 1
+    new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, BUF[MLIST], F, I)
+
+
+@njit(cache=True)
+def apply_window(T, S, a, b, d, changed, nc):
+    """``commit`` for pontoon.path.fast."""
+    pp, pc, pv, pk = T[T_PHI]
+    pcp, pcr = T[T_PHI_C]
+    psp, psr = T[T_PHI_S]
+    mp, mc, mv, mk = T[T_MU]
+    mcp, mcr = T[T_MU_C]
+    msp, msr = T[T_MU_S]
+    op, oc, ov, ok = T[T_OUT]
+    ocp, ocr = T[T_OUT_C]
+    osp, osr = T[T_OUT_S]
+    commit(a, b, d, changed, nc, S[S_XU], S[S_SF], S[S_SI], S[S_OUTL], S[S_OSTAMP], S[S_BUF],
+           S[S_TREES], S[S_F], S[S_I], T[T_HR], T[T_STOPS], T[T_ALL], pp, pc, pv, pk, pcp, pcr,
+           psp, psr, mp, mc, mv, mk, mcp, mcr, msp, msr, op, oc, ov, ok, ocp, ocr, osp, osr)
+
+
+@njit(cache=True)
+def new_candidates_py(T, S, aff, k):
+    """new_candidates for the events pontoon.path.fast takes itself."""
+    new_candidates(aff, k, T[T_ALL], T[T_HR], T[T_STOPS], S[S_SI], S[S_SF], S[S_TREES],
+                   S[S_BUF][MLIST], S[S_F], S[S_I])
+
+
+# -- modes, the exact change, the factors ----------------------------------------------------
+@njit(cache=True, inline='always')
+def set_mode(j, new, SI, I, zob, mode0, tlo, thi, G, g, aptr, arow, aval, acond, bptr, bval,
+             bcond, ku):
+    """Slot j's load-path state becomes ``new``: its mode, the state hash and the matrix and
+    right-hand side of the current modes (the unknowns ``tlo[j]..thi[j]`` its terms touch)
+    follow.  O(entries of those unknowns)."""
+    I[HASH] ^= zob[j, SI[STATES, j] + 1] ^ zob[j, new + 1]
+    SI[STATES, j] = new
+    m = LOCKED if new != 0 else mode0[j]
+    if m != SI[MODE, j]:
+        SI[MODE, j] = m
+        t0, t1 = tlo[j], thi[j]
+        if t0 <= t1:
+            mode = SI[MODE]
+            set_columns(G, aptr, arow, aval, acond, t0, t1, mode, ku)
+            set_rows(g, bptr, bval, bcond, t0, t1, mode)
 
 
 @njit(cache=True)
 def set_state(T, S, j, new):
-    """Slot j's load-path state becomes ``new`` (its mode and the state hash follow)."""
-    states, mode, I, zob, base = S[2], S[1], S[15], T[15], T[16]
-    I[HASH] ^= zob[j, states[j] + 1] ^ zob[j, new + 1]
-    states[j] = new
-    mode[j] = LOCKED if new != 0 else base[j]
+    """set_mode for pontoon.path.fast."""
+    ap, ar, av, ak = T[T_A]
+    bp, _, bv, bk = T[T_B]
+    set_mode(j, new, S[S_SI], S[S_I], T[T_ZOB], T[T_MODE0], T[T_TLO], T[T_THI], S[S_G],
+             S[S_XU][RHS], ap, ar, av, ak, bp, bv, bk, T[T_PAR][KU])
+
+
+@njit(cache=True)
+def window(T, S, t0, t1):
+    """kernels.local_update (a pivoted window) around the unknowns t0..t1 for the current
+    modes, from the adaptive margin (7/8 of the last one used, at least the minimum: the
+    needed margin changes slowly along the path).  Returns (a, b, status); the change in
+    S[S_XU][D][:b - a]."""
+    I, par, XU = S[S_I], T[T_PAR], S[S_XU]
+    a, b, margin, status, tries = local_update(t0, t1, I[MARGIN], S[S_G], XU[RHS], XU[X],
+                                               par[KL], par[KU], par[EDGE], T[T_TOL], S[S_W],
+                                               XU[D])
+    I[TRIES] += tries
+    if status == 0:
+        I[MARGIN] = max(par[MIN_MARGIN], (7 * margin) // 8)
+    return a, b, status
+
+
+@njit(cache=True)
+def refactor(T, S, t0, t1):
+    """Bring the twisted factors up to date after the matrix changed on the unknowns t0..t1:
+    from their blocks outward until they no longer change (a singular block disables the
+    factors until the next refresh).  O(blocks changed)."""
+    I, par = S[S_I], T[T_PAR]
+    p = par[P]
+    if I[BLOCKS] == 0:
+        return
+    lo, hi = t0 // p, t1 // p
+    G, kl, ku, W = S[S_G], par[KL], par[KU], S[S_BW]
+    if factor(G, S[S_SL], -1, lo, hi, p, kl, ku, W, True) < 0 or \
+            factor(G, S[S_SR], 1, hi, lo, p, kl, ku, W, True) < 0:
+        I[BLOCKS] = 0
+
+
+@njit(cache=True, inline='always')
+def state_key(I, lam):
+    """The cycling guard's key of (load factor to 12 digits, states): Zobrist hash of the states
+    mixed with the bits of the rounded load factor."""
+    r = np.empty(1)
+    r[0] = np.round(lam, 12)
+    return I[HASH] ^ (r.view(np.int64)[0] * 0x5851F42D4C957F2D)
 
 
 @njit(cache=True)
 def guard(S, lam, dmin, seen):
     """loadpath's cycling rule (``cycles``) on the fast path's state; True: stop."""
-    I = S[15]
+    I = S[S_I]
     I[ZERO] = I[ZERO] + 1 if dmin <= 1e-14 else 0
-    key = state_key(S, lam)
+    key = state_key(I, lam)
     revisit = key in seen
     seen[key] = 1
-    return _cycles(revisit, I[ZERO], len(S[2]), I[EVENTS], I[BUDGET])
+    return _cycles(revisit, I[ZERO], S[S_SI].shape[1], I[EVENTS], I[BUDGET])
 
 
+# -- the event loop ---------------------------------------------------------------------------
 @njit(cache=True)
 def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
     """Take simple events (one critical slot, nothing held, its obvious change consistent: the
     first trial of loadpath.resolve) until ``limit`` events, the end of the load, or an event
     the Python side must take (COMPLEX: ties, held joints, a contradicted change).  Events go to
     ev_*; code 0/1: lock +/-, 2/3: unlock +/-.  Returns (status, events taken)."""
-    A, R, kl, ku, edge, tol = T[0], T[1], T[17], T[18], T[19], T[20]
-    tlo, thi, up, lo = T[21], T[22], T[13], T[14]
-    x, mode, states = S[0], S[1], S[2]
-    pb, pl, pr = S[4]
-    mb, ml, mr = S[5]
-    cand, tc, F, I = S[7], S[8], S[14], S[15]
-    affected, crit = S[22], S[23]
+    tlo, thi, stops, zob, mode0, par = (T[T_TLO], T[T_THI], T[T_STOPS], T[T_ZOB], T[T_MODE0],
+                                        T[T_PAR])
+    ap, ar, av, ak = T[T_A]
+    bp, _, bv, bk = T[T_B]
+    pp, pc, pv, pk = T[T_PHI]
+    pcp, pcr = T[T_PHI_C]
+    psp, psr = T[T_PHI_S]
+    mp, mc, mv, mk = T[T_MU]
+    mcp, mcr = T[T_MU_C]
+    msp, msr = T[T_MU_S]
+    op, oc, ov, ok_ = T[T_OUT]
+    ocp, ocr = T[T_OUT_C]
+    osp, osr = T[T_OUT_S]
+    hr, allslots = T[T_HR], T[T_ALL]
+    OL, ost = S[S_OUTL], S[S_OSTAMP]
+    kl, ku, edge, p = par[KL], par[KU], par[EDGE], par[P]
+    tol = T[T_TOL]
+    XU, SF, SI, BUF, trees, F, I = (S[S_XU], S[S_SF], S[S_SI], S[S_BUF], S[S_TREES], S[S_F],
+                                    S[S_I])
+    G, SL, SR, BW, LS, W = S[S_G], S[S_SL], S[S_SR], S[S_BW], S[S_LS], S[S_W]
+    x, g, ywork, d = XU[X], XU[RHS], XU[Y], XU[D]
+    mode = SI[MODE]
+    tc, crit = trees[TC], BUF[CRIT]
     changed = np.empty(1, np.int64)
     taken = 0
     while taken < limit:
@@ -215,98 +336,142 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
         dmin = lam_next - lam
         nc = tree_below(tc, lam_next + TIE * lam_next + 2e-14, crit)
         k = 0
-        for t in range(nc):
-            if _is_tied(cand[crit[t]] - lam, dmin, lam_next):
-                k += 1
-        if k != 1:
-            return COMPLEX, taken
         j = crit[0]
         for t in range(nc):
-            if _is_tied(cand[crit[t]] - lam, dmin, lam_next):
+            if _is_tied(SF[CAND, crit[t]] - lam, dmin, lam_next):
+                k += 1
                 j = crit[t]
-        old = states[j]
+        if k != 1:
+            return COMPLEX, taken
+        old = SI[STATES, j]
         if old == 0:
-            target = up[j] if pr[j] > 0 else -lo[j]
+            target = stops[0, j] if SF[PR, j] > 0 else -stops[1, j]
             at = 1 if target > 0 else -1
             new = at
         else:
+            target = 0.0
             at = old
             new = 0
-        old_mode = mode[j]
         hash0 = I[HASH]
-        set_state(T, S, j, new)
-        a, b, d, margin, status = local_update(tlo[j], thi[j], I[MARGIN], A, R, mode, x, kl, ku,
-                                               edge, tol)
-        if status < 0:
-            states[j], mode[j], I[HASH] = old, old_mode, hash0
-            return SINGULAR, taken
-        keep = x[a:b].copy()
-        x[a:b] += d
-        M, Mm = T[2], T[3]
-        dphi, dmu = row_rate(M, j, x, mode), row_rate(Mm, j, x, mode)
-        x[a:b] = keep
+        set_mode(j, new, SI, I, zob, mode0, tlo, thi, G, g, ap, ar, av, ak, bp, bv, bk, ku)
+        ok = False
+        a, b = 0, 0
+        if I[BLOCKS] != 0:
+            blo, bhi, ok = change(G, g, x, SL, SR, tlo[j] // p, thi[j] // p, p, kl, ku, tol,
+                                  edge, BW, LS, ywork, d)
+            a, b = blo * p, (bhi + 1) * p
+            if ok:
+                I[TWISTED] += 1
+        if not ok:
+            a, b, margin, status, tries = local_update(tlo[j], thi[j], I[MARGIN], G, g, x, kl,
+                                                       ku, edge, tol, W, d)
+            I[TRIES] += tries
+            if status < 0:
+                set_mode(j, old, SI, I, zob, mode0, tlo, thi, G, g, ap, ar, av, ak, bp, bv, bk,
+                         ku)
+                I[HASH] = hash0
+                return SINGULAR, taken
+            if status == 0:
+                I[MARGIN] = max(par[MIN_MARGIN], (7 * margin) // 8)
+        dw = d[:b - a]
+        dphi = row_rate_with(pp, pc, pv, pk, j, x, a, dw, mode)
+        dmu = row_rate_with(mp, mc, mv, mk, j, x, a, dw, mode)
         if _contradicts(new, at, False, dphi, dmu, TOL_FACTOR * F[SP], TOL_FACTOR * F[SM]):
-            states[j], mode[j], I[HASH] = old, old_mode, hash0
+            set_mode(j, old, SI, I, zob, mode0, tlo, thi, G, g, ap, ar, av, ak, bp, bv, bk, ku)
+            I[HASH] = hash0
             return COMPLEX, taken
         I[SOLVES] += 1
         I[WINDOWS] += 1
         I[WIDTH] += b - a
-        I[MARGIN] = max(T[23], (7 * margin) // 8)
         F[LAM] = lam_next
         if old == 0:                       # arrive: at its stop exactly
-            pb[j], pl[j] = target, lam_next
+            SF[PB, j], SF[PL, j] = target, lam_next
         else:
-            mb[j], ml[j] = 0.0, lam_next
+            SF[MB, j], SF[ML, j] = 0.0, lam_next
         changed[0] = j
-        n = apply_window(T, S, a, b, d, changed, affected)
-        new_candidates(T, S, affected, n)
-        e = I[EVENTS]
+        commit(a, b, dw, changed, 1, XU, SF, SI, OL, ost, BUF, trees, F, I, hr, stops, allslots,
+               pp, pc, pv, pk, pcp, pcr, psp, psr, mp, mc, mv, mk, mcp, mcr, msp, msr,
+               op, oc, ov, ok_, ocp, ocr, osp, osr)
+        if I[BLOCKS] != 0:
+            lo, hi = tlo[j] // p, thi[j] // p
+            if factor(G, SL, -1, lo, hi, p, kl, ku, BW, True) < 0 or \
+                    factor(G, SR, 1, hi, lo, p, kl, ku, BW, True) < 0:
+                I[BLOCKS] = 0
         ev_lam[taken], ev_joint[taken] = lam_next, j
         ev_code[taken] = (0 if at > 0 else 1) if new != 0 else (2 if at > 0 else 3)
-        I[EVENTS] = e + 1
+        I[EVENTS] += 1
         I[SINCE] += 1
         taken += 1
-        if guard(S, lam_next, dmin, seen):
+        I[ZERO] = I[ZERO] + 1 if dmin <= 1e-14 else 0
+        key = state_key(I, lam_next)
+        revisit = key in seen
+        seen[key] = 1
+        if _cycles(revisit, I[ZERO], SI.shape[1], I[EVENTS], I[BUDGET]):
             return CYCLE, taken           # the Python side raises CyclingError
     return LIMIT, taken
 
 
+# -- refresh and set-up -----------------------------------------------------------------------
 @njit(cache=True)
-def all_rates(M, lazy, x, mode, lam):
-    """Every row of a map restarts at ``lam`` with its rate for x.  O(entries)."""
-    base, lam0, rate = lazy
-    for i in range(len(rate)):
-        rebase(base, lam0, rate, i, lam, row_rate(M, i, x, mode))
+def all_rates(ptr, col, val, cond, L, rb, x, mode, lam, rows):
+    """Every row of ``rows`` of a map (lazy values in L[rb:rb + 3]) restarts at ``lam`` with
+    its rate for x.  O(entries)."""
+    for i in rows:
+        r = row_rate(ptr, col, val, cond, i, x, mode)
+        if r != L[rb + 2, i]:
+            L[rb, i] += (lam - L[rb + 1, i]) * L[rb + 2, i]
+            L[rb + 1, i] = lam
+            L[rb + 2, i] = r
 
 
 @njit(cache=True)
-def refresh(T, S):
+def refresh(T, S, out_rows):
     """A full solve: x becomes the exact increment of the current modes (one step of
-    refinement from the current x: x + A^-1 (b - A x)), every rate and candidate follows.
-    O(n): done at the start, when a window would cover the structure, and every so many
-    events so that no drift can build up.  Returns False if the system is singular."""
-    x, mode, F = S[0], S[1], S[14]
+    refinement from the current x: x + A^-1 (b - A x), a pivoted band LU), every rate and
+    candidate follows (``out_rows``: the output rows that are kept), and the twisted factors
+    are computed afresh.  O(n): done at the start and every so many events so that no drift
+    can build up.  Returns False if the system is singular."""
+    XU, SF, SI, trees, F, I, par = (S[S_XU], S[S_SF], S[S_SI], S[S_TREES], S[S_F], S[S_I],
+                                    T[T_PAR])
+    x, d = XU[X], XU[D]
     size = len(x)
-    a, b, d, margin, status = local_update(0, size - 1, size, T[0], T[1], mode, x, T[17], T[18],
-                                           T[19], T[20])
-    if status < 0:
+    kl, ku = par[KL], par[KU]
+    G, W = S[S_G], S[S_W]
+    window_system(0, size, G, XU[RHS], x, kl, ku, W, d)
+    if not band_solve(W, d, size, kl, ku):
         return False
-    x += d
     lam = F[LAM]
-    all_rates(T[2], S[4], x, mode, lam)
-    all_rates(T[3], S[5], x, mode, lam)
-    all_rates(T[4], S[6], x, mode, lam)
-    hr = T[12]
-    pr, mr = S[4][2], S[5][2]
-    tp, tm = S[9], S[10]
+    for c in range(size):
+        XU[XB, c] += (lam - XU[XL, c]) * x[c]
+        XU[XL, c] = lam
+        x[c] += d[c]
+    mode = SI[MODE]
+    allslots = T[T_ALL]
+    pp, pc, pv, pk = T[T_PHI]
+    all_rates(pp, pc, pv, pk, SF, PB, x, mode, lam, allslots)
+    mp, mc, mv, mk = T[T_MU]
+    all_rates(mp, mc, mv, mk, SF, MB, x, mode, lam, allslots)
+    op, oc, ov, ok = T[T_OUT]
+    all_rates(op, oc, ov, ok, S[S_OUTL], 0, x, mode, lam, out_rows)
+    hr = T[T_HR]
+    tp, tm = trees[TP], trees[TM]
     tp[:] = 0.0
     tm[:] = 0.0
     for j in range(len(hr)):
         if hr[j]:
-            tree_set(tp, j, abs(pr[j]), False)
-            tree_set(tm, j, abs(mr[j]), False)
-    all_candidates(T, S)
-    S[15][SINCE] = 0
+            tree_set(tp, j, abs(SF[PR, j]), False)
+            tree_set(tm, j, abs(SF[MR, j]), False)
+    F[SPREF] = -1.0                         # all candidates, the thresholds the new reference
+    new_candidates(allslots, 0, allslots, hr, T[T_STOPS], SI, SF, trees, S[S_BUF][MLIST], F, I)
+    I[SINCE] = 0
+    p = par[P]
+    I[BLOCKS] = 0
+    if p > 0:
+        nb = S[S_SL].shape[0]
+        BW = S[S_BW]
+        if factor(G, S[S_SL], -1, 0, nb - 1, p, kl, ku, BW, False) >= 0 and \
+                factor(G, S[S_SR], 1, nb - 1, 0, p, kl, ku, BW, False) >= 0:
+            I[BLOCKS] = 1
     return True
 
 
@@ -314,7 +479,7 @@ def refresh(T, S):
 def tied_slots(S, out):
     """The slots tied with the next event (loadpath.is_tied), in index order, into ``out``;
     returns (count, next load factor, step).  O(k log n)."""
-    cand, tc, F = S[7], S[8], S[14]
+    SF, tc, F = S[S_SF], S[S_TREES][TC], S[S_F]
     lam = F[LAM]
     lam_next = tc[1]
     dmin = lam_next - lam
@@ -322,7 +487,25 @@ def tied_slots(S, out):
     k = 0
     for t in range(nc):
         j = out[t]
-        if _is_tied(cand[j] - lam, dmin, lam_next):
+        if _is_tied(SF[CAND, j] - lam, dmin, lam_next):
             out[k] = j
             k += 1
     return k, lam_next, dmin
+
+
+@njit(cache=True)
+def map_row(T, which, i, x, mode):
+    """Row i of the phi (0) or mu (1) map times x, plus its offsets."""
+    ptr, col, val, cond = T[T_PHI] if which == 0 else T[T_MU]
+    return row_rate(ptr, col, val, cond, i, x, mode)
+
+
+@njit(cache=True)
+def setup(T, S):
+    """The matrix and right-hand side of the starting modes (every column and row)."""
+    size = S[S_XU].shape[1]
+    ap, ar, av, ak = T[T_A]
+    bp, _, bv, bk = T[T_B]
+    mode = S[S_SI][MODE]
+    set_columns(S[S_G], ap, ar, av, ak, 0, size - 1, mode, T[T_PAR][KU])
+    set_rows(S[S_XU][RHS], bp, bv, bk, 0, size - 1, mode)
