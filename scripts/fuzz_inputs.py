@@ -94,10 +94,17 @@ def warm_up() -> float:
     first chunk, so that a one-off compile (about 80 s of CPU on a fresh clone of the shared
     machine, once per installation) is not counted as the first long case's time; the CPU
     seconds it took."""
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.solver import solve
     t0 = time.process_time()
     for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml", "chain_rigid.toml"):
         with tempfile.TemporaryDirectory(prefix="fuzz-warm-") as tmp:
             F.run_in_process([str(ROOT / "examples" / case), "--progress", "never"], Path(tmp))
+    n = 300            # the fast path (from 200 joints up, pontoon.solver) and its kernels
+    chain = Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), n,
+                              Connection.hinged_rigid(0.002), Loads(n, centre_forces=[50.0] * n))
+    for formulation in ("rigid-modules", "beams"):
+        solve(chain, formulation, keep_steps=False, path="fast")
     return time.process_time() - t0
 
 
