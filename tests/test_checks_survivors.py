@@ -84,3 +84,49 @@ def test_the_audit_lists_exactly_the_errata_of_the_checked_in_errata_md():
     assert listed == {e.id for e in items if e.status == "differs"}
     checked = int(re.search(r"Checked (\d+) items", md).group(1))
     assert checked == len(items)
+
+
+def test_a_pont_dat_half_structure_equals_the_whole_it_is_half_of():
+    """A symmetric half (M0 = 1, N joints) read from PONT.DAT solves to the first N - 1 joints
+    of the whole structure (M0 = 2, 2N - 2 joints, the centre member split by the axis) with
+    the mirrored joint loads, whichever joint carries them: here the joint next to the axis,
+    the one pontoon/io/pont_dat.py's half-structure branch must leave alone.  Survivor (run of
+    seed 1517): pontoon/io/pont_dat.py:145, ``jf[-1] = 0.0`` (the axis joint's force, moved
+    into the centre load) as ``jf[-2] = 0.0``, which dropped that load."""
+    import sys
+    from fractions import Fraction as F
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    import pontdat_cases as pc
+    from pontoon.io.pont_dat import read_pont_dat
+    from pontoon.solver import solve
+
+    N, a, ee, ai = 6, F(3), F(200000), F(1, 64)
+    half_loads = [F(0)] * N
+    half_loads[N - 2] = a
+    whole_loads = [F(0)] * (2 * N - 2)
+    whole_loads[N - 2] = whole_loads[N - 1] = a
+    half, whole = (pc.PontDat(m0, len(af), ee, (ai,), (F(1),), F(1), F(1), F(2), None,
+                              tuple(af), None)
+                   for m0, af in ((1, half_loads), (2, whole_loads)))
+    dh = solve(read_pont_dat(half.text()), "beams").final.displacement
+    dw = solve(read_pont_dat(whole.text()), "beams").final.displacement
+    assert np.abs(dw).max() > 1.0                              # the loads move it
+    np.testing.assert_allclose(dh[:N - 1], dw[:N - 1], rtol=0, atol=1e-9 * np.abs(dw).max())
+    np.testing.assert_allclose(dw, dw[::-1], rtol=0, atol=1e-9 * np.abs(dw).max())
+
+
+def test_no_effect_runs_no_legacy_port_and_says_so(monkeypatch):
+    """``pontoon audit --no-effect`` (audit.build(False)) measures nothing: the legacy port is
+    never run, and each code erratum's effect says the measurement was switched off.
+    Survivor (run of seed 1517): symbolic/audit.py:117, the ``return e`` after the switched-off
+    text deleted, which measured every effect anyway."""
+    from symbolic import audit
+
+    def no_port(key):
+        raise AssertionError(f"the effect of {key} was measured with measurement switched off")
+    monkeypatch.setattr(audit, "measured_effect", no_port)
+    items = audit.build.__wrapped__(False)          # not the cached build of another test
+    code = [e for e in items if e.cls == "code"]
+    assert code
+    assert all(e.effect == "not yet measured (effect measurement switched off)" for e in code)
