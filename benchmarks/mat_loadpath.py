@@ -5,7 +5,9 @@ with g = 1) has every connector hinged-rigid in both rotations (lock angles +-0.
 carries a uniform pressure of 10 kgf/m^2 with a point load of 40 R kgf at the centre module: the
 centre sags, its connectors lock, closed loops of locked connectors form (indeterminate moments)
 and some stops unlock as the load grows.  The load path is pontoon.path.loadpath.load_path on
-pontoon.formulations.rigid_mat.RigidMat (one sparse Schur-complement factorization per solve).
+pontoon.formulations.rigid_mat.RigidMat: one sparse Schur-complement factorization per solve
+and, where locked loops leave the moments free, the linear programme of admissible multiplier
+rates (pontoon.formulations.mat_rates) over the loops' rows.
 
     PYTHONPATH=. python benchmarks/mat_loadpath.py                 # 5, 10, 20, 40 and 100
     PYTHONPATH=. python benchmarks/mat_loadpath.py --sizes 5 10    # chosen sizes
@@ -14,9 +16,10 @@ pontoon.formulations.rigid_mat.RigidMat (one sparse Schur-complement factorizati
 Times: wall seconds and CPU seconds (``time.process_time``; on a shared machine the wall time
 is several times the CPU time).  A size whose path has not ended after ``--max-seconds`` (wall)
 is reported with the events it reached,
-the load factor and the seconds (marked 'stopped'), so the output always says how far it got.
-The time per solve is printed beside it: the cost of one event is one or more full solves
-here (the fast local-update path, issue 11, is measured against it in its own benchmark).
+the load factor and the seconds (marked 'stopped'; a path that stops with CyclingError is
+marked 'cycled'), so the output always says how far it got.  The CPU time per solve is printed
+beside it (an event costs one or more solves); ``--every N`` prints a progress line every N
+events.
 """
 from __future__ import annotations
 
@@ -25,6 +28,7 @@ import time
 
 import numpy as np
 
+from pontoon.errors import CyclingError
 from pontoon.formulations.rigid_mat import RigidMat
 from pontoon.model import Module, Water
 from pontoon.model.mat import Mat, MatConnection
@@ -58,19 +62,24 @@ class Budget(RigidMat):
         return super().increment_for(states, mu)
 
 
-def run(size: int, seconds: float) -> str:
+def run(size: int, seconds: float, every: int = 0) -> str:
     mat = case(size)
     t0, c0 = time.perf_counter(), time.process_time()
     model = Budget(mat, seconds)
     reached = [0, 0.0]
 
     def progress(events: int, load_factor: float, *_):
+        if every and events // every > reached[0] // every:
+            print(f"  {size} x {size}: {events} events at load factor {load_factor:.6f}, "
+                  f"{model.solves} solves, CPU {time.process_time() - c0:.1f} s", flush=True)
         reached[:] = [events, load_factor]
     try:
         load_path(model, keep_steps=False, progress=progress)
         status = "done"
     except TimeoutError:
         status = "stopped"
+    except CyclingError:
+        status = "cycled"
     dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     return (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
             f"{status:>7} at load factor {reached[1]:.4f}  events {reached[0]:>6}  "
@@ -83,10 +92,12 @@ def main() -> None:
     parser.add_argument("--sizes", type=int, nargs="+", default=[5, 10, 20, 40, 100])
     parser.add_argument("--max-seconds", type=float, default=1800.0,
                         help="stop a size's path after this many seconds (default 1800)")
+    parser.add_argument("--every", type=int, default=0,
+                        help="print a progress line every N events (default: none)")
     args = parser.parse_args()
     print(__doc__.split("\n")[0])
     for size in args.sizes:
-        print(run(size, args.max_seconds), flush=True)
+        print(run(size, args.max_seconds, args.every), flush=True)
 
 
 if __name__ == "__main__":

@@ -117,6 +117,16 @@ def test_rates_rule_reaches_the_qp_along_the_path_of_case_11():
     assert_equals_qp(mat, result)
 
 
+def test_a_mat_locked_rigid_has_no_rotation_rates_and_does_not_cycle():
+    """Case 8 locks every slot of some loops at load factor 0.047: the slots' rotation rates are
+    then round-off (1e-16, a mat that turns as one body), which must not count as a released
+    slot turning away from its stop (the path cycled at 0.0470374694 when it did)."""
+    mat = _mixed_loads_case(8)
+    result = solve(mat)
+    assert result.final.load_factor == 1.0
+    assert_equals_qp(mat, result)
+
+
 def test_minimum_norm_rule_misses_the_qp_on_case_11(monkeypatch):
     """The planted error the two tests above catch: multiplier rates of the minimum-norm choice
     (RigidMat.solve) and no keep-first preference, i.e. the rule before this one.  The path then
