@@ -55,11 +55,11 @@ class Budget(RigidMat):
         self.deadline = time.perf_counter() + seconds
         self.solves = 0
 
-    def increment_for(self, states, mu):
+    def increment_for(self, states, phi, mu):
         if time.perf_counter() > self.deadline:
             raise TimeoutError
         self.solves += 1
-        return super().increment_for(states, mu)
+        return super().increment_for(states, phi, mu)
 
 
 def run(size: int, seconds: float, every: int = 0) -> str:

@@ -25,12 +25,13 @@ from test_mat_loadpath import (_mixed_loads_case, assert_at_stops_with_moments_t
 
 pytest.importorskip("clarabel")
 
-#: the path and the QP between events.  The path is exact there (its state at the middle of a
-#: step equals a new path to that load to 1e-15); the QP is not always: where Clarabel's
-#: active-set polish does not take (a stop with a moment near 0), its answer is 5e-7 off
-#: (measured, with KKT residuals of 1e-13).  The rule this file guards against (unlocks on the
-#: minimum-norm moment) missed by 4e-3 to 7e-3 along the path of case 11.
-ALONG = 1e-6
+#: the path and the QP between events: both exact (the path's state at the middle of a step
+#: equals a new path to that load to 1e-15; the QP's polished point to 4e-13 measured, since its
+#: polish solves with an independent subset of the active rows where locked loops make them
+#: dependent; before that, Clarabel's unpolished points there were 5e-7 off).  The rule this
+#: file guards against (unlocks on the minimum-norm moment) missed by 4e-3 to 7e-3 along the
+#: path of case 11.
+ALONG = 1e-9
 
 
 def _scaled(mat: Mat, factor: float) -> Mat:
@@ -131,7 +132,7 @@ def test_minimum_norm_rule_misses_the_qp_on_case_11(monkeypatch):
     """The planted error the two tests above catch: multiplier rates of the minimum-norm choice
     (RigidMat.solve) and no keep-first preference, i.e. the rule before this one.  The path then
     misses the QP along the way by more than 1e-3."""
-    def minimum_norm(self, states, mu):
+    def minimum_norm(self, states, phi, mu):
         mode, comp = self.slots.modes(states)
         s = self.solve(mode, comp)
         u = np.stack([s.heave, s.pitch, s.roll], 1).ravel()

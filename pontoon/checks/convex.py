@@ -7,7 +7,8 @@
 Solved by Clarabel (an interior-point method), then *polished*: the inequalities that Clarabel
 leaves at their bound are taken as equalities and the equality-constrained KKT system is solved
 directly (sparse LU, or least squares when the active constraints are dependent, as locked loops
-of a mat make them).  The polished point is kept only if its own KKT residuals are no worse than
+of a mat make them; then the multipliers of that exact point are refitted with the inequalities'
+signs, by bounded least squares, since the minimum-norm ones may pull).  The polished point is kept only if its own KKT residuals are no worse than
 Clarabel's.  Nothing of a QP solver is trusted: ``kkt`` are the residuals of the point returned,
 computed here from P, q, G, h, C, d alone (``residuals``).
 
@@ -20,8 +21,10 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.optimize import lsq_linear
 
 
 @dataclass
@@ -119,13 +122,40 @@ def _polish(qp: QP, x: np.ndarray, z: np.ndarray):
             sol = None
     except (RuntimeError, ValueError):
         sol = None
-    if sol is None and n + m <= 4000:      # dependent active constraints: least squares
-        sol = np.linalg.lstsq(K.toarray(), rhs, rcond=None)[0]
+    if sol is None and n + m <= 4000:
+        # dependent active constraints (a mat's locked loops): solve with an independent subset
+        # of them (pivoted QR of A^T picks it); the point is the same, the multipliers of the
+        # rows left out are 0 and are refitted below
+        Ad = A.toarray()
+        _, R, piv = scipy.linalg.qr(Ad.T, mode="economic", pivoting=True)
+        rank = int((np.abs(np.diag(R)) > 1e-12 * abs(R[0, 0])).sum()) if R.size else 0
+        keep = np.sort(piv[:rank])
+        Ki = sp.bmat([[qp.P, A[keep].T], [A[keep], None]], format="csc")
+        try:
+            part = spla.spsolve(Ki, np.concatenate([-qp.q, b[keep]]))
+        except (RuntimeError, ValueError):
+            part = None
+        if part is not None and np.all(np.isfinite(part)):
+            sol = np.zeros(n + m)
+            sol[:n] = part[:n]
+            sol[n + keep] = part[n:]
+        else:
+            sol = np.linalg.lstsq(K.toarray(), rhs, rcond=None)[0]
     if sol is None:
         return None
+    ne = qp.G.shape[0]
+    x, y, za = sol[:n], sol[n:n + ne], sol[n + ne:]
+    if (za < 0).any() and n + m <= 4000:
+        # dependent active rows (a mat's locked loops): the least-squares multipliers are the
+        # minimum-norm ones and may pull; the stationary point x is exact, so take multipliers
+        # for it with the inequalities' signs (bounded least squares, an active-set method)
+        M = sp.hstack([qp.G.T, qp.C[act].T]).toarray()
+        lb = np.concatenate([np.full(ne, -np.inf), np.zeros(len(act))])
+        fit = lsq_linear(M, -(qp.P @ x + qp.q), bounds=(lb, np.full(m, np.inf)), method="bvls")
+        y, za = fit.x[:ne], fit.x[ne:]
     zz = np.zeros(qp.C.shape[0])
-    zz[act] = sol[n + qp.G.shape[0]:]
-    return sol[:n], sol[n:n + qp.G.shape[0]], zz
+    zz[act] = za
+    return x, y, zz
 
 
 def solve(qp: QP) -> QPSolution:

@@ -18,7 +18,9 @@ U the rows whose multiplier statics does not fix (pontoon.formulations.schur: th
 null(S)); the others are unique and keep nu0.  Then nu_U = w / t_max: the carried moments stay
 admissible up to t_max and one of them reaches 0 exactly there, which is the first load factor
 at which no admissible set exists with these slots locked (the set of admissible (t, lam) is a
-polyhedron, so every t in [0, t_max] is admissible too).  At t_max = 0 (the locked set cannot
+polyhedron, so every t in [0, t_max] is admissible too); of the solutions at t_max, one that
+keeps the other multipliers off 0 (``_spread``), so that only the slots that end the locked set
+reach 0 there.  At t_max = 0 (the locked set cannot
 go on at all: an event), a second programme picks the rates that the fewest sign conditions
 contradict (least total violation over the rows at zero moment), so that the load path's
 ``resolve`` releases a slot only where keeping it is inconsistent with every admissible choice.
@@ -82,7 +84,9 @@ def admissible_rates(G: sp.csr_matrix, nu0: np.ndarray, sign: np.ndarray, lam: n
     t = float(res.x[-1])
     nu = nu0.copy()
     if t > T_MIN:
-        nu[U] = res.x[:nU] / t * scale
+        x = _spread(At, b, s, carried, con, t) if t < 1.0 else None
+        x = res.x if x is None else x
+        nu[U] = x[:nU] / t * scale
         return nu, t
     # LP 2: the rates with the least violation at the rows at zero moment; x = (nu / scale, v)
     zero = con[carried[con] <= ZERO]
@@ -98,3 +102,22 @@ def admissible_rates(G: sp.csr_matrix, nu0: np.ndarray, sign: np.ndarray, lam: n
         raise SingularSystemError(f"mat multiplier rates: linear programme failed ({res.message})")
     nu[U] = res.x[:nU] * scale
     return nu, 0.0
+
+
+def _spread(At, b, s, carried, con, t_max: float) -> np.ndarray:
+    """Among the solutions of LP 1 (t = ``t_max``), one whose sign-constrained
+    multipliers stay as far from 0 as they can (each up to the multipliers' scale): LP 1's
+    vertex may bring many of them to 0 at t_max together, though only those that every
+    admissible set brings there (the ones that end the locked set) need to; the others would
+    make a crowd of critical slots at the event.  x = (w / scale, t, slack per row); None if
+    HiGHS does not solve it (then LP 1's vertex is used)."""
+    m, nU = At.shape
+    k = con.size
+    A_eq = sp.hstack([At, sp.csr_matrix(-b[:, None]), sp.csr_matrix((m, k))], format="csr")
+    A_ub = sp.hstack([sp.csr_matrix((-s[con], (np.arange(k), con)), shape=(k, nU)),
+                      sp.csr_matrix((k, 1)), sp.identity(k, format="csr")], format="csr")
+    c = np.concatenate([np.zeros(nU + 1), -np.ones(k)])
+    bounds = [(None, None)] * nU + [(t_max, t_max)] + [(0.0, 1.0)] * k
+    res = linprog(c, A_ub=A_ub, b_ub=np.maximum(carried[con], 0.0), A_eq=A_eq,
+                  b_eq=np.zeros(m), bounds=bounds, method="highs-ds", options=OPTIONS)
+    return res.x[:nU + 1] if res.status == 0 else None

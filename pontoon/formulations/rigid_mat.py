@@ -39,6 +39,9 @@ from pontoon.model.structure import Kind
 
 #: a slot rotation rate below this times the increment's rate scale is round-off (0)
 ROUND_OFF = 1e-12
+#: a free slot on its stop turning outward by at most this times the largest rate is not
+#: turning (pontoon.path.loadpath.TOL_FACTOR * REL_RATE; formulations do not import the path)
+SETTLE = 1e-9
 
 
 @dataclass
@@ -137,9 +140,14 @@ class RigidMat:
                load_factor: float = 1.0, probes: int = 0):
         """(moment per slot, shear per connector, null-space probes) in equilibrium with the
         displacements ``u``: springs carry k * rotation, the heave and locked rows the
-        minimum-norm multipliers with G^T lam = f - K u - (spring moments)
-        (pontoon.formulations.schur.min_norm_multipliers); ``probes`` rows of null-space
-        vectors over (shears, locked slots in order)."""
+        minimum-norm multipliers with G^T lam = f - K u - (spring moments); ``probes`` rows of
+        null-space vectors over (shears, locked slots in order).
+
+        A solution from the Schur complement fixes every multiplier that statics fixes; the
+        others (the rows U of the locked loops, SchurSolve.undetermined) are replaced by the
+        minimum-norm solution of their own rows, G_U^T lam_U = G_U^T lam0_U
+        (pontoon.formulations.schur.min_norm_multipliers on G_U): null(G^T) lies in U, so this
+        is the minimum-norm lam of the whole mat at the cost of the loops only."""
         mode = np.asarray(mode)
         moment = np.zeros(2 * self.E)
         spring = mode == SPRING
@@ -148,10 +156,14 @@ class RigidMat:
         G, d, active = self.constraints(np.where(spring, FREE, mode), compliance)
         kinv = 1.0 / self.kdiag
         schur = SchurSolve.factor(G, kinv, d)
+        lam = schur.solve(G @ (kinv * r))
+        null = np.zeros((probes if schur.nullity else 0, G.shape[0]))
         if schur.nullity:
-            lam, null = min_norm_multipliers(G, r, probes)
-        else:                           # independent rows: the one solution
-            lam, null = schur.solve(G @ (kinv * r)), np.zeros((0, G.shape[0]))
+            U = schur.undetermined()
+            GU = G[U]
+            cols = np.flatnonzero(np.diff(GU.tocsc().indptr))
+            GU = GU[:, cols].tocsr()
+            lam[U], null[:, U] = min_norm_multipliers(GU, GU.T @ lam[U], probes)
         moment[active] = lam[self.E:] * self.scale
         return moment, lam[:self.E].copy(), null
 
@@ -187,11 +199,18 @@ class RigidMat:
         u, lam, _, active, _ = self.rates(mode, compliance)
         return self._increment(u, lam, active)
 
-    def increment_for(self, states: np.ndarray, mu: np.ndarray) -> Increment:
+    def increment_for(self, states: np.ndarray, phi: np.ndarray, mu: np.ndarray) -> Increment:
         """The increment for the load-path ``states`` whose multiplier rates keep the carried
         slot moments ``mu`` admissible (a stop pushes) as long as any admissible set exists
         (pontoon.formulations.mat_rates): where locked loops leave the moments free, an unlock
-        is decided by the displacements, not by one choice of multipliers."""
+        is decided by the displacements, not by one choice of multipliers.
+
+        A free slot that sits on its stop (``phi``, the carried rotations) turning outward by
+        no more than the load path's contradiction tolerance (1e-9 of the largest rate,
+        loadpath.TOL_FACTOR * REL_RATE) is not turning: its rate is set to 0.  ``resolve``
+        accepts such a slot as free, but ``slot_step`` (zero below 1e-12) would find its stop
+        reached again at once; the 100 x 100 benchmark mat then took a zero-length step that
+        changed nothing and stopped as cycling."""
         mode, comp = self.slots.modes(states)
         u, lam, G, active, schur = self.rates(mode, comp)
         if schur.nullity:
@@ -202,7 +221,20 @@ class RigidMat:
             carried = np.zeros(len(lam))
             carried[self.E:] = np.asarray(mu)[active] / self.scale
             lam, _ = admissible_rates(G, lam, sign, carried, rows)
-        return self._increment(u, lam, active)
+        inc = self._increment(u, lam, active)
+        self._settle(inc.phi, np.asarray(states), np.asarray(phi))
+        return inc
+
+    def _settle(self, dphi: np.ndarray, states: np.ndarray, phi: np.ndarray) -> None:
+        """Zero the outward rates at most SETTLE x the largest hinged-rigid rate of the free
+        slots on a stop (see ``increment_for``)."""
+        sl = self.slots
+        hr = sl.hinged_rigid
+        tol = SETTLE * float(np.abs(dphi[hr]).max(initial=0.0))
+        free = hr & (states == 0) & (np.abs(dphi) <= tol)
+        on_up = free & (dphi > 0) & (phi >= sl.lock_positive * (1 - 1e-12))
+        on_lo = free & (dphi < 0) & (phi <= -sl.lock_negative * (1 - 1e-12))
+        dphi[on_up | on_lo] = 0.0
 
     def keep_first(self, states: np.ndarray, crit: list[int]) -> np.ndarray:
         """Per critical slot: whether the load path should first try keeping its state, i.e.
@@ -218,8 +250,9 @@ class RigidMat:
 
     def _increment(self, u: np.ndarray, lam: np.ndarray, active: np.ndarray) -> Increment:
         """The Increment of (u, lam); rotation rates below ROUND_OFF times the rate scale
-        max(|theta|, |phi|, |z| / largest arm) are round-off (a mat that locked rigid turns
-        by 1e-16, which must not count as a rotation away from a stop) and are set to 0."""
+        max(|theta|, |phi|, |z| / largest arm) are round-off (a mat that locked rigid turns by
+        1e-16, which must not count as a rotation away from a stop) and are set to 0 (1e-9
+        there cost 2e-8 of the heave against the QP: too coarse)."""
         s = self.fields(u, lam, active)
         scale = max(float(np.abs(u[1::3]).max(initial=0.0)), float(np.abs(u[2::3]).max(initial=0.0)),
                     float(np.abs(u[0::3]).max(initial=0.0)) / max(float(self.arms.max(initial=0.0)), 1e-300))

@@ -318,7 +318,7 @@ def load_path(model: Formulation, keep_steps: bool = True, max_events: int | Non
     def solve(s: np.ndarray) -> Increment:
         path.solves += 1
         if increment_for is not None:
-            return increment_for(s, mu)
+            return increment_for(s, phi, mu)
         mode, comp = slots.modes(s)
         return model.increment(mode, comp)
 
