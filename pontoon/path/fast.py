@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-from numba import typed, types
 
 from pontoon.errors import CyclingError, SingularSystemError
 from pontoon.formulations.system import ALWAYS
@@ -171,7 +170,7 @@ class Engine:
              tlo, thi, par, TOL, np.arange(n, dtype=np.int64))
         p2 = 1 << max(1, int(np.ceil(np.log2(max(n, 2)))))
         F = np.zeros(5)
-        I = np.zeros(16, np.int64)
+        I = np.zeros(17, np.int64)
         I[K.BUDGET] = max_events if max_events is not None else 20 * n + 100
         I[K.MARGIN] = self.min_margin
         I[K.HASH] = np.bitwise_xor.reduce(zob[:, 1])
@@ -191,7 +190,7 @@ class Engine:
         self.T, self.S = T, S
         self.size, self.n = size, n
         self.refresh_every = refresh_every or max(1000, n)
-        self.seen = typed.Dict.empty(types.int64, types.int64)
+        self.seen = np.zeros(1 << 12, np.int64)      # the cycling guard's visited states
         self.held: set[int] = set()
         self.refreshes = 0
         self.solves = 0
@@ -217,6 +216,14 @@ class Engine:
     def step(self, lam: float) -> Step:
         states = self.S[K.S_SI][K.STATES].astype(int)
         return Step(lam, states, self.values(0, lam), self.values(1, lam), self.values(2, lam))
+
+    def room(self, events: int) -> None:
+        """Keep the cycling guard's set at most half full after ``events`` more events."""
+        need = 2 * (int(self.S[K.S_I][K.NSEEN]) + events + 1)
+        if need > len(self.seen):
+            new = np.zeros(1 << int(np.ceil(np.log2(2 * need))), np.int64)
+            K.seen_rehash(self.seen, new)
+            self.seen = new
 
     def refresh(self) -> None:
         if not K.refresh(self.T, self.S, self.out_rows):
@@ -331,6 +338,7 @@ class Engine:
         K.new_candidates_py(T, S, aff, len(aff))
         S[K.S_I][K.EVENTS] += len(path.events) - before
         S[K.S_I][K.SINCE] += 1
+        self.room(1)
         if K.guard(S, lam, dmin, self.seen):
             raise _cycling(lam, len(path.events))
         return lam
@@ -357,6 +365,7 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     ev_lam, ev_joint, ev_code = np.zeros(limit), np.zeros(limit, np.int64), np.zeros(limit, np.int64)
     while True:
         room = max(1, min(limit, eng.refresh_every - int(I[K.SINCE])))
+        eng.room(room)
         status, taken = K.run(T, S, eng.seen, room, ev_lam, ev_joint, ev_code)
         path.events.extend(Event(float(ev_lam[i]), int(ev_joint[i]), CHANGES[ev_code[i]])
                            for i in range(taken))

@@ -59,7 +59,7 @@ TC, TP, TM = range(3)
 # indices into the float (F) and integer (I) scalars of the state
 LAM, SP, SM, SPREF, SMREF = 0, 1, 2, 3, 4
 (EVENTS, SOLVES, ZERO, MARGIN, TICK, NMARG, HASH, BUDGET, NHELD, SINCE, WINDOWS, WIDTH,
- TRIES, BLOCKS, TWISTED, NMLIST) = range(16)
+ TRIES, BLOCKS, TWISTED, NMLIST, NSEEN) = range(17)
 FINISH, COMPLEX, LIMIT, SINGULAR, CYCLE = 0, 1, 2, 3, 4
 
 
@@ -92,7 +92,7 @@ def candidate(j, hr, stops, SI, SF, tc, mlist, F, I):
     SI[MARG, j] = 1 if m else 0
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True)
 def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
     """Candidates of the first k ``aff`` slots; if the zero-rate thresholds (REL_RATE times the
     largest hinged-rigid rates: the max trees) moved, also of the marginal slots, or of all
@@ -102,24 +102,26 @@ def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
     moved = sp != F[SP] or sm != F[SM]
     F[SP], F[SM] = sp, sm
     tc = trees[TC]
+    src, nm = aff, 0
     if not (0.1 <= sp / F[SPREF] <= 10 and 0.1 <= sm / F[SMREF] <= 10) or I[NMARG] >= I[NMLIST]:
         F[SPREF], F[SMREF] = sp, sm
         I[NMARG] = 0
         SI[MARG, :] = 0
-        for j in allslots:
-            candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
-        return
-    for t in range(k):
-        candidate(aff[t], hr, stops, SI, SF, tc, mlist, F, I)
-    if moved:
-        for t in range(I[NMARG]):
-            j = mlist[t]
-            if SI[MARG, j]:
-                candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
+        src, k = allslots, len(allslots)
+    elif moved:
+        nm = I[NMARG]
+    for t in range(k + nm):              # one loop: candidate is inlined once
+        if t < k:
+            j = src[t]
+        else:
+            j = mlist[t - k]
+            if SI[MARG, j] == 0:
+                continue
+        candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
 
 
 # -- rates after a change of x ---------------------------------------------------------------
-@njit(cache=True, inline='always')
+@njit(cache=True)
 def update_slots(ptr, col, val, cond, cptr, crow, sptr, srow, SF, rb, stamp, buf, tick, a, b,
                  changed, nc, x, mode, lam, hr, tree, sstamp, aff, k):
     """Rates of the slot rows (phi: ``rb`` = PB, or mu: MB) that depend on x[a:b] or on the
@@ -144,7 +146,7 @@ def update_slots(ptr, col, val, cond, cptr, crow, sptr, srow, SF, rb, stamp, buf
     return k
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True)
 def update_out(ptr, col, val, cond, cptr, crow, sptr, srow, OL, stamp, buf, tick, a, b, changed,
                nc, x, mode, lam):
     """The same for the output rows that depend on the modes (the others are not kept)."""
@@ -215,7 +217,7 @@ def new_candidates_py(T, S, aff, k):
 
 
 # -- modes, the exact change, the factors ----------------------------------------------------
-@njit(cache=True, inline='always')
+@njit(cache=True)
 def set_mode(j, new, SI, I, zob, mode0, tlo, thi, G, g, aptr, arow, aval, acond, bptr, bval,
              bcond, ku):
     """Slot j's load-path state becomes ``new``: its mode, the state hash and the matrix and
@@ -268,9 +270,9 @@ def refactor(T, S, t0, t1):
     if I[BLOCKS] == 0:
         return
     lo, hi = t0 // p, t1 // p
-    G, kl, ku, W = S[S_G], par[KL], par[KU], S[S_BW]
-    if factor(G, S[S_SL], -1, lo, hi, p, kl, ku, W, True) < 0 or \
-            factor(G, S[S_SR], 1, hi, lo, p, kl, ku, W, True) < 0:
+    G, kl, ku = S[S_G], par[KL], par[KU]
+    if factor(G, S[S_SL], -1, lo, hi, kl, ku, True) < 0 or \
+            factor(G, S[S_SR], 1, hi, lo, kl, ku, True) < 0:
         I[BLOCKS] = 0
 
 
@@ -284,13 +286,42 @@ def state_key(I, lam):
 
 
 @njit(cache=True)
+def seen_add(table, key):
+    """Add ``key`` to the set ``table`` (open addressing, linear probing, 0: empty; a key 0 is
+    kept as 1; the caller keeps it at most half full); returns whether it was there.
+    O(1) expected."""
+    if key == 0:
+        key = 1
+    mask = len(table) - 1
+    h = key * -7046029254386353131          # Fibonacci hashing (0x9E3779B97F4A7C15)
+    i = (h ^ (h >> 29)) & mask
+    while True:
+        v = table[i]
+        if v == key:
+            return True
+        if v == 0:
+            table[i] = key
+            return False
+        i = (i + 1) & mask
+
+
+@njit(cache=True)
+def seen_rehash(old, new):
+    """Every key of the set ``old`` into the (larger, empty) set ``new``."""
+    for v in old:
+        if v != 0:
+            seen_add(new, v)
+
+
+@njit(cache=True)
 def guard(S, lam, dmin, seen):
-    """loadpath's cycling rule (``cycles``) on the fast path's state; True: stop."""
+    """loadpath's cycling rule (``cycles``) on the fast path's state (``seen``: the set of
+    visited state keys); True: stop."""
     I = S[S_I]
     I[ZERO] = I[ZERO] + 1 if dmin <= 1e-14 else 0
-    key = state_key(I, lam)
-    revisit = key in seen
-    seen[key] = 1
+    revisit = seen_add(seen, state_key(I, lam))
+    if not revisit:
+        I[NSEEN] += 1
     return _cycles(revisit, I[ZERO], S[S_SI].shape[1], I[EVENTS], I[BUDGET])
 
 
@@ -320,7 +351,7 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
     tol = T[T_TOL]
     XU, SF, SI, BUF, trees, F, I = (S[S_XU], S[S_SF], S[S_SI], S[S_BUF], S[S_TREES], S[S_F],
                                     S[S_I])
-    G, SL, SR, BW, LS, W = S[S_G], S[S_SL], S[S_SR], S[S_BW], S[S_LS], S[S_W]
+    G, SL, SR, LS, W = S[S_G], S[S_SL], S[S_SR], S[S_LS], S[S_W]
     x, g, ywork, d = XU[X], XU[RHS], XU[Y], XU[D]
     mode = SI[MODE]
     tc, crit = trees[TC], BUF[CRIT]
@@ -357,8 +388,8 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
         ok = False
         a, b = 0, 0
         if I[BLOCKS] != 0:
-            blo, bhi, ok = change(G, g, x, SL, SR, tlo[j] // p, thi[j] // p, p, kl, ku, tol,
-                                  edge, BW, LS, ywork, d)
+            blo, bhi, ok = change(G, g, x, SL, SR, tlo[j] // p, thi[j] // p, kl, ku, tol, edge,
+                                  LS, ywork, d)
             a, b = blo * p, (bhi + 1) * p
             if ok:
                 I[TWISTED] += 1
@@ -394,8 +425,8 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
                op, oc, ov, ok_, ocp, ocr, osp, osr)
         if I[BLOCKS] != 0:
             lo, hi = tlo[j] // p, thi[j] // p
-            if factor(G, SL, -1, lo, hi, p, kl, ku, BW, True) < 0 or \
-                    factor(G, SR, 1, hi, lo, p, kl, ku, BW, True) < 0:
+            if factor(G, SL, -1, lo, hi, kl, ku, True) < 0 or \
+                    factor(G, SR, 1, hi, lo, kl, ku, True) < 0:
                 I[BLOCKS] = 0
         ev_lam[taken], ev_joint[taken] = lam_next, j
         ev_code[taken] = (0 if at > 0 else 1) if new != 0 else (2 if at > 0 else 3)
@@ -403,9 +434,9 @@ def run(T, S, seen, limit, ev_lam, ev_joint, ev_code):
         I[SINCE] += 1
         taken += 1
         I[ZERO] = I[ZERO] + 1 if dmin <= 1e-14 else 0
-        key = state_key(I, lam_next)
-        revisit = key in seen
-        seen[key] = 1
+        revisit = seen_add(seen, state_key(I, lam_next))
+        if not revisit:
+            I[NSEEN] += 1
         if _cycles(revisit, I[ZERO], SI.shape[1], I[EVENTS], I[BUDGET]):
             return CYCLE, taken           # the Python side raises CyclingError
     return LIMIT, taken
@@ -468,9 +499,8 @@ def refresh(T, S, out_rows):
     I[BLOCKS] = 0
     if p > 0:
         nb = S[S_SL].shape[0]
-        BW = S[S_BW]
-        if factor(G, S[S_SL], -1, 0, nb - 1, p, kl, ku, BW, False) >= 0 and \
-                factor(G, S[S_SR], 1, nb - 1, 0, p, kl, ku, BW, False) >= 0:
+        if factor(G, S[S_SL], -1, 0, nb - 1, kl, ku, False) >= 0 and \
+                factor(G, S[S_SR], 1, nb - 1, 0, kl, ku, False) >= 0:
             I[BLOCKS] = 1
     return True
 

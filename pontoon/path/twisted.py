@@ -19,7 +19,11 @@ modules); no window is re-solved.  After the change is taken the factors beyond 
 brought up to date outward until they no longer change (their perturbation decays twice as
 fast as y).  Every function is O(p^3) per block it touches.
 
-(Only the rows and columns of ``G``, the band storage of pontoon.path.kernels, are read.)
+Written for 2 x 2 blocks (w and mu/sc of a joint of rigid modules, the one formulation that takes
+this path; beams keep pivoted windows: without pivoting between their 4 x 4 blocks the stiff-beam
+case lost 7e-7 in its load factors), as scalar code: it compiles in a fraction of the time of
+loops over a block size and runs 3-4 times faster.  Only ``G``, the band storage of
+pontoon.path.kernels, is read.
 """
 from __future__ import annotations
 
@@ -32,99 +36,50 @@ PIVOT_FLOOR = 1e-12
 SETTLED = 1e-15
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True)
 def entry(G, i, c, kl, ku):
     """A[i, c] from the band storage G (0 outside the band)."""
     t = ku + i - c
-    if t < 0 or t > kl + ku:
+    if t < 0 or t > kl + ku or c < 0 or c >= G.shape[0]:
         return 0.0
     return G[c, t]
 
 
-# p x p blocks live in 3-d arrays, addressed by (array, index): no views are made (a view is
-# reference-counted, which costs more than a 2 x 2 product)
-@njit(cache=True, inline='always')
-def block(G, bi, bj, p, kl, ku, O, o):
-    """O[o] = the p x p block (bi, bj) of the matrix."""
-    for r in range(p):
-        for c in range(p):
-            O[o, r, c] = entry(G, bi * p + r, bj * p + c, kl, ku)
+@njit(cache=True)
+def blk(G, bi, bj, kl, ku):
+    """The 2 x 2 block (bi, bj) of the matrix, row by row."""
+    i, c = 2 * bi, 2 * bj
+    return (entry(G, i, c, kl, ku), entry(G, i, c + 1, kl, ku), entry(G, i + 1, c, kl, ku),
+            entry(G, i + 1, c + 1, kl, ku))
 
 
-@njit(cache=True, inline='always')
-def mul(A, a, B, b, C, c, p):
-    """C[c] = A[a] B[b]."""
-    for r in range(p):
-        for k in range(p):
-            s = 0.0
-            for t in range(p):
-                s += A[a, r, t] * B[b, t, k]
-            C[c, r, k] = s
+@njit(cache=True)
+def inv2(a, b, c, d):
+    """(ok, inverse of [[a, b], [c, d]] row by row); not ok when a pivot of partial pivoting is
+    below PIVOT_FLOOR of the largest entry."""
+    big = max(abs(a), abs(b), abs(c), abs(d))
+    p1 = max(abs(a), abs(c))
+    det = a * d - b * c
+    if big == 0.0 or p1 <= PIVOT_FLOOR * big or abs(det) <= PIVOT_FLOOR * big * p1:
+        return False, 0.0, 0.0, 0.0, 0.0
+    return True, d / det, -b / det, -c / det, a / det
 
 
-@njit(cache=True, inline='always')
-def invert(M, m, O, o, W, w, p):
-    """O[o] = M[m]^-1 (Gauss-Jordan, partial pivoting; M kept, W[w] work).  False if a pivot
-    is below PIVOT_FLOOR of the largest entry of M[m]."""
-    big = 0.0
-    for r in range(p):
-        for c in range(p):
-            W[w, r, c] = M[m, r, c]
-            O[o, r, c] = 1.0 if r == c else 0.0
-            big = max(big, abs(M[m, r, c]))
-    if big == 0.0:
-        return False
-    for k in range(p):
-        piv, best = k, abs(W[w, k, k])
-        for r in range(k + 1, p):
-            if abs(W[w, r, k]) > best:
-                piv, best = r, abs(W[w, r, k])
-        if best <= PIVOT_FLOOR * big:
-            return False
-        if piv != k:
-            for c in range(p):
-                W[w, k, c], W[w, piv, c] = W[w, piv, c], W[w, k, c]
-                O[o, k, c], O[o, piv, c] = O[o, piv, c], O[o, k, c]
-        inv = 1.0 / W[w, k, k]
-        for c in range(p):
-            W[w, k, c] *= inv
-            O[o, k, c] *= inv
-        for r in range(p):
-            if r != k:
-                f = W[w, r, k]
-                if f != 0.0:
-                    for c in range(p):
-                        W[w, r, c] -= f * W[w, k, c]
-                        O[o, r, c] -= f * O[o, k, c]
-    return True
+@njit(cache=True)
+def schur(G, i, j, f00, f01, f10, f11, kl, ku):
+    """D_i - A_ij F A_ji with F = (f..) (j = i - 1: the left complement with F = SL[i-1]; j =
+    i + 1: the right one with F = SR[i+1])."""
+    d00, d01, d10, d11 = blk(G, i, i, kl, ku)
+    u00, u01, u10, u11 = blk(G, i, j, kl, ku)
+    v00, v01, v10, v11 = blk(G, j, i, kl, ku)
+    t00, t01 = f00 * v00 + f01 * v10, f00 * v01 + f01 * v11
+    t10, t11 = f10 * v00 + f11 * v10, f10 * v01 + f11 * v11
+    return (d00 - (u00 * t00 + u01 * t10), d01 - (u00 * t01 + u01 * t11),
+            d10 - (u10 * t00 + u11 * t10), d11 - (u10 * t01 + u11 * t11))
 
 
-# work slots of W (6, p, p)
-_U, _V, _T, _S, _N, _WK = 0, 1, 2, 3, 4, 5
-
-
-@njit(cache=True, inline='always')
-def schur(G, i, side, F, f, p, kl, ku, nb, W):
-    """W[_S] = D_i - (coupling) F[f] (coupling): the left (side -1: C_i SL[i-1] B_i-1) or
-    right (side +1: B_i SR[i+1] C_i+1) Schur complement of block i; D_i at the end of the
-    chain."""
-    block(G, i, i, p, kl, ku, W, _S)
-    j = i + side
-    if j < 0 or j >= nb:
-        return
-    block(G, i, j, p, kl, ku, W, _U)      # the coupling of row block i to j
-    block(G, j, i, p, kl, ku, W, _V)      # of row block j to i
-    mul(F, f, W, _V, W, _T, p)
-    for r in range(p):
-        for c in range(p):
-            s = 0.0
-            for k in range(p):
-                s += W[_U, r, k] * W[_T, k, c]
-            W[_S, r, c] -= s
-
-
-@njit(cache=True, inline='always')
-def _factor(G, F, side, start, stop, p, kl, ku, W, settle):
+@njit(cache=True)
+def factor(G, F, side, start, stop, kl, ku, settle):
     """Recompute the factors F (SL for side -1, going right; SR for side +1, going left) from
     block ``start``; beyond ``stop`` (inclusive, in the direction of travel) stop as soon as a
     block changes by less than SETTLED (if ``settle``).  Returns the last block written, or -1
@@ -134,16 +89,19 @@ def _factor(G, F, side, start, stop, p, kl, ku, W, settle):
     i = start
     last = start
     while 0 <= i < nb:
-        prev = i - step if 0 <= i - step < nb else i
-        schur(G, i, side, F, prev, p, kl, ku, nb, W)
-        if not invert(W, _S, W, _N, W, _WK, p):
+        j = i - step
+        if 0 <= j < nb:
+            s00, s01, s10, s11 = schur(G, i, j, F[j, 0, 0], F[j, 0, 1], F[j, 1, 0], F[j, 1, 1],
+                                       kl, ku)
+        else:
+            s00, s01, s10, s11 = blk(G, i, i, kl, ku)
+        ok, n00, n01, n10, n11 = inv2(s00, s01, s10, s11)
+        if not ok:
             return -1
-        diff, big = 0.0, 0.0
-        for r in range(p):
-            for c in range(p):
-                diff = max(diff, abs(W[_N, r, c] - F[i, r, c]))
-                big = max(big, abs(F[i, r, c]))
-                F[i, r, c] = W[_N, r, c]
+        big = max(abs(F[i, 0, 0]), abs(F[i, 0, 1]), abs(F[i, 1, 0]), abs(F[i, 1, 1]))
+        diff = max(abs(n00 - F[i, 0, 0]), abs(n01 - F[i, 0, 1]), abs(n10 - F[i, 1, 0]),
+                   abs(n11 - F[i, 1, 1]))
+        F[i, 0, 0], F[i, 0, 1], F[i, 1, 0], F[i, 1, 1] = n00, n01, n10, n11
         last = i
         past = i >= stop if step > 0 else i <= stop
         if settle and past and diff <= SETTLED * big:
@@ -152,11 +110,10 @@ def _factor(G, F, side, start, stop, p, kl, ku, W, settle):
     return last
 
 
-@njit(cache=True, inline='always')
-def quiet(Y, x, i, p, tol, ymax, count):
+@njit(cache=True)
+def quiet(Y, x, i, tol, ymax, count):
     """The count of consecutive unknowns below round-off, after block i of y."""
-    for a in range(p):
-        u = i * p + a
+    for u in (2 * i, 2 * i + 1):
         v = abs(Y[u])
         if v > tol * ymax and v > 1e-14 * abs(x[u]):
             count = 0
@@ -165,88 +122,77 @@ def quiet(Y, x, i, p, tol, ymax, count):
     return count
 
 
-@njit(cache=True, inline='always')
-def _change(G, g, x, SL, SR, P, Q, p, kl, ku, tol, edge, W, Ls, Y, y):
+@njit(cache=True)
+def change(G, g, x, SL, SR, P, Q, kl, ku, tol, edge, Ls, Y, y):
     """The exact change y of the increment x for the current modes, whose blocks P..Q changed
     (SL, SR: the factors before the change; the new left factors of P..Q-1 go to ``Ls``).
-    Returns (lo, hi, ok): y of the blocks lo..hi in ``y[:(hi - lo + 1) p]`` (``Y``: work of
+    Returns (lo, hi, ok): y of the blocks lo..hi in ``y[:2 (hi - lo + 1)]`` (``Y``: work of
     the size of x); y stops where ``edge`` consecutive unknowns are below ``tol`` of its
-    largest value (or 1e-14 of x there).  O(p^2) per block of y."""
+    largest value (or 1e-14 of x there).  O(1) per block of y."""
     nb = SL.shape[0]
-    size = nb * p
+    size = 2 * nb
     # residual on the rows of blocks P..Q, r = g - A x, at its global positions in Y
-    for i in range(P * p, (Q + 1) * p):
+    for i in range(2 * P, 2 * Q + 2):
         s = g[i]
         for c in range(max(0, i - kl), min(size, i + ku + 1)):
             s -= entry(G, i, c, kl, ku) * x[c]
         Y[i] = s
-    # new left factors of P..Q-1 (Ls[i - P]); eliminate r from the left: z in Y
-    for i in range(P, Q + 1):
-        if i > P:
-            schur(G, i, -1, Ls, i - 1 - P, p, kl, ku, nb, W)
-        else:
-            schur(G, i, -1, SL, max(i - 1, 0), p, kl, ku, nb, W)
-        if i == Q:
-            break
-        if not invert(W, _S, Ls, i - P, W, _WK, p):
+    # new left factors of P..Q-1 (Ls[i - P]); eliminate r from the left (z in Y)
+    s00, s01, s10, s11 = blk(G, P, P, kl, ku)
+    if P > 0:
+        s00, s01, s10, s11 = schur(G, P, P - 1, SL[P - 1, 0, 0], SL[P - 1, 0, 1],
+                                   SL[P - 1, 1, 0], SL[P - 1, 1, 1], kl, ku)
+    for i in range(P, Q):
+        ok, f00, f01, f10, f11 = inv2(s00, s01, s10, s11)
+        if not ok:
             return 0, -1, False
-        block(G, i + 1, i, p, kl, ku, W, _U)              # z_i+1 -= C_i+1 Ls[i] z_i
-        for a in range(p):
-            t = 0.0
-            for b in range(p):
-                t += Ls[i - P, a, b] * Y[i * p + b]
-            W[_T, 0, a] = t
-        for a in range(p):
-            t = 0.0
-            for b in range(p):
-                t += W[_U, a, b] * W[_T, 0, b]
-            Y[(i + 1) * p + a] -= t
-    # the twist at Q: W[_S] holds D_Q - C_Q SL[Q-1] B_Q-1; subtract B_Q SR[Q+1] C_Q+1
+        k = i - P
+        Ls[k, 0, 0], Ls[k, 0, 1], Ls[k, 1, 0], Ls[k, 1, 1] = f00, f01, f10, f11
+        c00, c01, c10, c11 = blk(G, i + 1, i, kl, ku)          # z_i+1 -= C_i+1 Ls[i] z_i
+        z0, z1 = Y[2 * i], Y[2 * i + 1]
+        t0, t1 = f00 * z0 + f01 * z1, f10 * z0 + f11 * z1
+        Y[2 * i + 2] -= c00 * t0 + c01 * t1
+        Y[2 * i + 3] -= c10 * t0 + c11 * t1
+        s00, s01, s10, s11 = schur(G, i + 1, i, f00, f01, f10, f11, kl, ku)
+    # the twist at Q: (D_Q - C_Q SL[Q-1] B_Q-1 - B_Q SR[Q+1] C_Q+1) y_Q = z_Q
     if Q + 1 < nb:
-        block(G, Q, Q + 1, p, kl, ku, W, _U)
-        block(G, Q + 1, Q, p, kl, ku, W, _V)
-        mul(SR, Q + 1, W, _V, W, _T, p)
-        for a in range(p):
-            for b in range(p):
-                s = 0.0
-                for k in range(p):
-                    s += W[_U, a, k] * W[_T, k, b]
-                W[_S, a, b] -= s
-    if not invert(W, _S, W, _N, W, _WK, p):
+        b00, b01, b10, b11 = blk(G, Q, Q + 1, kl, ku)
+        v00, v01, v10, v11 = blk(G, Q + 1, Q, kl, ku)
+        f00, f01, f10, f11 = SR[Q + 1, 0, 0], SR[Q + 1, 0, 1], SR[Q + 1, 1, 0], SR[Q + 1, 1, 1]
+        t00, t01 = f00 * v00 + f01 * v10, f00 * v01 + f01 * v11
+        t10, t11 = f10 * v00 + f11 * v10, f10 * v01 + f11 * v11
+        s00 -= b00 * t00 + b01 * t10
+        s01 -= b00 * t01 + b01 * t11
+        s10 -= b10 * t00 + b11 * t10
+        s11 -= b10 * t01 + b11 * t11
+    ok, n00, n01, n10, n11 = inv2(s00, s01, s10, s11)
+    if not ok:
         return 0, -1, False
-    for a in range(p):
-        t = 0.0
-        for b in range(p):
-            t += W[_N, a, b] * Y[Q * p + b]
-        W[_T, 0, a] = t
-    ymax = 0.0
-    for a in range(p):
-        Y[Q * p + a] = W[_T, 0, a]
-        ymax = max(ymax, abs(W[_T, 0, a]))
+    z0, z1 = Y[2 * Q], Y[2 * Q + 1]
+    y0, y1 = n00 * z0 + n01 * z1, n10 * z0 + n11 * z1
+    Y[2 * Q], Y[2 * Q + 1] = y0, y1
+    ymax = max(abs(y0), abs(y1))
     # left of Q: y_i = SL[i] (z_i - B_i y_i+1), z_i = 0 below P
     lo = Q
     count = 0
     i = Q - 1
     while i >= 0:
-        block(G, i, i + 1, p, kl, ku, W, _U)              # B_i
-        for a in range(p):
-            t = Y[i * p + a] if i >= P else 0.0
-            for b in range(p):
-                t -= W[_U, a, b] * Y[(i + 1) * p + b]
-            W[_T, 0, a] = t
-        for a in range(p):
-            t = 0.0
-            if i >= P:
-                for b in range(p):
-                    t += Ls[i - P, a, b] * W[_T, 0, b]
-            else:
-                for b in range(p):
-                    t += SL[i, a, b] * W[_T, 0, b]
-            Y[i * p + a] = t
-            ymax = max(ymax, abs(t))
+        b00, b01, b10, b11 = blk(G, i, i + 1, kl, ku)
+        w0, w1 = Y[2 * i + 2], Y[2 * i + 3]
+        r0, r1 = -(b00 * w0 + b01 * w1), -(b10 * w0 + b11 * w1)
+        if i >= P:
+            k = i - P
+            r0 += Y[2 * i]
+            r1 += Y[2 * i + 1]
+            f00, f01, f10, f11 = Ls[k, 0, 0], Ls[k, 0, 1], Ls[k, 1, 0], Ls[k, 1, 1]
+        else:
+            f00, f01, f10, f11 = SL[i, 0, 0], SL[i, 0, 1], SL[i, 1, 0], SL[i, 1, 1]
+        y0, y1 = f00 * r0 + f01 * r1, f10 * r0 + f11 * r1
+        Y[2 * i], Y[2 * i + 1] = y0, y1
+        ymax = max(ymax, abs(y0), abs(y1))
         lo = i
         if i < P:
-            count = quiet(Y, x, i, p, tol, ymax, count)
+            count = quiet(Y, x, i, tol, ymax, count)
             if count >= edge:
                 break
         i -= 1
@@ -255,45 +201,18 @@ def _change(G, g, x, SL, SR, P, Q, p, kl, ku, tol, edge, W, Ls, Y, y):
     count = 0
     i = Q + 1
     while i < nb:
-        block(G, i, i - 1, p, kl, ku, W, _U)              # C_i
-        for a in range(p):
-            t = 0.0
-            for b in range(p):
-                t += W[_U, a, b] * Y[(i - 1) * p + b]
-            W[_T, 0, a] = t
-        for a in range(p):
-            t = 0.0
-            for b in range(p):
-                t -= SR[i, a, b] * W[_T, 0, b]
-            Y[i * p + a] = t
-            ymax = max(ymax, abs(t))
+        c00, c01, c10, c11 = blk(G, i, i - 1, kl, ku)
+        w0, w1 = Y[2 * i - 2], Y[2 * i - 1]
+        r0, r1 = c00 * w0 + c01 * w1, c10 * w0 + c11 * w1
+        y0 = -(SR[i, 0, 0] * r0 + SR[i, 0, 1] * r1)
+        y1 = -(SR[i, 1, 0] * r0 + SR[i, 1, 1] * r1)
+        Y[2 * i], Y[2 * i + 1] = y0, y1
+        ymax = max(ymax, abs(y0), abs(y1))
         hi = i
-        count = quiet(Y, x, i, p, tol, ymax, count)
+        count = quiet(Y, x, i, tol, ymax, count)
         if count >= edge:
             break
         i += 1
-    for u in range(lo * p, (hi + 1) * p):
-        y[u - lo * p] = Y[u]
+    for u in range(2 * lo, 2 * hi + 2):
+        y[u - 2 * lo] = Y[u]
     return lo, hi, True
-
-
-# the block size as a constant where it is known (2: rigid modules, 4: beams): the small loops
-# are then unrolled (3-4x faster than with p a variable)
-@njit(cache=True)
-def factor(G, F, side, start, stop, p, kl, ku, W, settle):
-    """_factor (see there) for p unknowns per block."""
-    if p == 2:
-        return _factor(G, F, side, start, stop, 2, kl, ku, W, settle)
-    if p == 4:
-        return _factor(G, F, side, start, stop, 4, kl, ku, W, settle)
-    return _factor(G, F, side, start, stop, p, kl, ku, W, settle)
-
-
-@njit(cache=True)
-def change(G, g, x, SL, SR, P, Q, p, kl, ku, tol, edge, W, Ls, Y, y):
-    """_change (see there) for p unknowns per block."""
-    if p == 2:
-        return _change(G, g, x, SL, SR, P, Q, 2, kl, ku, tol, edge, W, Ls, Y, y)
-    if p == 4:
-        return _change(G, g, x, SL, SR, P, Q, 4, kl, ku, tol, edge, W, Ls, Y, y)
-    return _change(G, g, x, SL, SR, P, Q, p, kl, ku, tol, edge, W, Ls, Y, y)
