@@ -171,7 +171,8 @@ def cheap_effects(monkeypatch):
         return {"correction": f"fix {key}", "appendix_h": case}
     monkeypatch.setattr(audit, "measured_effect", fake)
     monkeypatch.setattr(effect, "available", lambda: True)
-    monkeypatch.setattr(audit, "_findings", lambda: [])      # prose from the real numbers
+    # the prose findings come from the real numbers: a stand-in section
+    monkeypatch.setattr(audit, "_findings", lambda: ["## Findings", "", "- stand-in finding", ""])
     audit.build.cache_clear()
     yield calls
     audit.build.cache_clear()
@@ -190,8 +191,13 @@ def test_every_code_erratum_and_only_those_get_a_measured_effect(cheap_effects):
 
 
 def test_the_effect_column_of_errata_md_holds_each_code_erratum_s_effect(cheap_effects):
+    """... and the findings in prose (audit._findings) stand after the classes and before 'All
+    corrections together'.  Survivor (run of seed 1517): symbolic/audit.py:191, ``lines +=
+    _findings()`` deleted."""
     from symbolic import audit
     md = audit.to_markdown(True)
+    assert "\n## Findings\n\n- stand-in finding\n" in md
+    assert md.index("Classes: ") < md.index("## Findings") < md.index("## All corrections together")
     rows = {r.split(" | ")[0].lstrip("| "): r for r in md.splitlines() if r.startswith("| ")}
     for e in audit.errata(True):
         cells = [c.strip() for c in rows[e.id].strip().strip("|").split(" | ")]
@@ -252,3 +258,4 @@ def test_a_measured_erratum_that_appendix_h_shows_says_so_in_its_evidence(cheap_
     assert measured
     for e in measured:
         assert "Appendix H itself contains it" in e.evidence and "corrected only 200" in e.evidence
+
