@@ -10,7 +10,7 @@ import numpy as np
 from pontoon.formulations.beams import BeamModules
 from pontoon.errors import ValidationError
 from pontoon.model.chain import joint_connections, joint_modes
-from pontoon.path.loadpath import Path, load_path
+from pontoon.path.loadpath import Path, load_path, rule_notes
 from pontoon.model import Kind, Structure
 from pontoon.model.results import MatResult, MatState, Result, State
 from pontoon.formulations.mat_statics import connector_forces
@@ -128,6 +128,7 @@ def to_result(model, path: Path, formulation: str, coefficients: str,
         notes.append("rigid modules: the element coefficients do not apply")
     elif model.structure.gap:
         notes.append(f"beams: the gap {model.structure.gap} between modules is not modelled")
+    notes += rule_notes(path)
     return Result(formulation, coefficients, path.events, states, path.solves,
                   model.structure.symmetric_half, heave, pitch, notes)
 
