@@ -19,7 +19,8 @@ is reported with the events it reached,
 the load factor and the seconds (marked 'stopped'; a path that stops with CyclingError is
 marked 'cycled'), so the output always says how far it got.  The CPU time per solve is printed
 beside it (an event costs one or more solves); ``--every N`` prints a progress line every N
-events.
+events; ``--compare`` times one solve at the end state by the path's solve and by the former
+one (minimum-norm multipliers at every solve) in the same process.
 """
 from __future__ import annotations
 
@@ -62,7 +63,7 @@ class Budget(RigidMat):
         return super().increment_for(states, phi, mu)
 
 
-def run(size: int, seconds: float, every: int = 0) -> str:
+def run(size: int, seconds: float, every: int = 0, compare: bool = False) -> str:
     mat = case(size)
     t0, c0 = time.perf_counter(), time.process_time()
     model = Budget(mat, seconds)
@@ -73,18 +74,44 @@ def run(size: int, seconds: float, every: int = 0) -> str:
             print(f"  {size} x {size}: {events} events at load factor {load_factor:.6f}, "
                   f"{model.solves} solves, CPU {time.process_time() - c0:.1f} s", flush=True)
         reached[:] = [events, load_factor]
+    path = None
     try:
-        load_path(model, keep_steps=False, progress=progress)
+        path = load_path(model, keep_steps=False, progress=progress)
         status = "done"
     except TimeoutError:
         status = "stopped"
     except CyclingError:
         status = "cycled"
     dt, cpu = time.perf_counter() - t0, time.process_time() - c0
-    return (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
+    line = (f"{size:>4} x {size:<4} {mat.n:>7} modules {2 * mat.edges.size:>7} slots  "
             f"{status:>7} at load factor {reached[1]:.4f}  events {reached[0]:>6}  "
             f"solves {model.solves:>6}  wall {dt:9.2f} s  CPU {cpu:9.2f} s  "
             f"{cpu / max(model.solves, 1):8.3f} CPU s/solve")
+    if compare and path is not None:
+        line += "\n" + baseline(model, path.final)
+    return line
+
+
+def baseline(model: RigidMat, final, repeat: int = 3) -> str:
+    """One solve at the end state's slot modes by the path's solve (increment_for) and by the
+    solve the path used before (RigidMat.solve: the minimum-norm multipliers of the whole mat
+    from a factorization of G^T G at every solve), in this process, CPU seconds (best of
+    ``repeat``)."""
+    mode, comp = model.slots.modes(final.states)
+
+    def best(f) -> float:
+        times = []
+        for _ in range(repeat):
+            model._rates = None                     # no cached factorization
+            c = time.process_time()
+            f()
+            times.append(time.process_time() - c)
+        return min(times)
+    new = best(lambda: RigidMat.increment_for(model, final.states, final.phi, final.mu))
+    old = best(lambda: RigidMat.solve(model, mode, comp))
+    return (f"      one solve at the end state ({int((final.states != 0).sum())} locked slots): "
+            f"path {new:.3f} CPU s, former (minimum-norm per solve) {old:.3f} CPU s, "
+            f"ratio {old / max(new, 1e-12):.1f}")
 
 
 def main() -> None:
@@ -94,10 +121,12 @@ def main() -> None:
                         help="stop a size's path after this many seconds (default 1800)")
     parser.add_argument("--every", type=int, default=0,
                         help="print a progress line every N events (default: none)")
+    parser.add_argument("--compare", action="store_true",
+                        help="also time one solve at the end state against the former solve")
     args = parser.parse_args()
     print(__doc__.split("\n")[0])
     for size in args.sizes:
-        print(run(size, args.max_seconds, args.every), flush=True)
+        print(run(size, args.max_seconds, args.every, args.compare), flush=True)
 
 
 if __name__ == "__main__":
