@@ -130,3 +130,18 @@ def test_no_effect_runs_no_legacy_port_and_says_so(monkeypatch):
     code = [e for e in items if e.cls == "code"]
     assert code
     assert all(e.effect == "not yet measured (effect measurement switched off)" for e in code)
+
+
+def test_a_port_output_longer_or_shorter_than_expected_is_told_where_it_ends():
+    """compare_bytes on a port that writes one line too many (or too few): the first differing
+    line is where the expected file (or the port's) ends, and that side reads '<end of file>'.
+    Survivor (run of seed 1517, confirm stage not run): pontoon/conformance/compare.py:72,
+    ``first < len(a)`` as ``first <= len(a)``, an IndexError on the longer port output."""
+    from pontoon.conformance.compare import compare_bytes
+    expected = b"line 1\r\n 0.14715E+03\r\n"
+    (longer,) = compare_bytes("fort.1", expected, expected + b"extra\r\n")
+    assert (longer.status, longer.where, longer.expected, longer.got) == \
+        ("fail", "line 3", "<end of file>", "extra")
+    assert "the text differs" in longer.note
+    (shorter,) = compare_bytes("fort.1", expected, b"line 1\r\n")
+    assert (shorter.where, shorter.expected, shorter.got) == ("line 2", " 0.14715E+03", "<end of file>")
