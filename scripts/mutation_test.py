@@ -260,6 +260,10 @@ def main(argv: list[str] | None = None) -> int:
         tree = Path(tmp) / "tree"
         shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
             ".git", "__pycache__", ".hypothesis", ".benchmarks", "*.pyc", "mutation-results*"))
+        # tests read the thesis from ../shared beside the clone: without it they skip, and
+        # their mutants survive (symbolic/printed/pontoon.py:177 in the run of seed 1517)
+        if (ROOT.parent / "shared").is_dir():
+            (Path(tmp) / "shared").symlink_to(ROOT.parent / "shared")
         confirmed: dict[str, bool] = {}     # failing test -> passes unmutated
         with open(args.out, "a") as log:
             for i, (package, m) in enumerate(plan, 1):

@@ -49,6 +49,19 @@ def test_every_printed_pontoon_line_is_on_the_thesis_line_it_cites():
     assert len(LINES) > 250
 
 
+def test_every_printed_fortran_statement_is_on_the_thesis_line_it_cites():
+    """symbolic.printed.fortran.STATEMENTS: (program, routine, statement, thesis text line); the
+    statement stands on that line (blanks, case and the OCR's escaped ``\\*`` aside;
+    tests/test_symbolic_guard.py checks the statements against legacy/sources only).  Survivor
+    (run of seed 1517): symbolic/printed/fortran.py:301, RIGID2's COND line 3936 -> 3937."""
+    from symbolic.printed.fortran import STATEMENTS
+    thesis = _thesis_lines()
+    norm = lambda t: re.sub(r"\s+", "", t.replace("\\*", "*")).upper()   # noqa: E731
+    cited = [(p, r, s, t) for p, r, s, t in STATEMENTS if t is not None]
+    assert len(cited) > 250
+    assert [c for c in cited if norm(c[2]) not in norm(thesis[c[3] - 1])] == []
+
+
 def test_end_state_hinge_force_difference_is_relative_to_the_uniform_load():
     """The force scale of check_end_state includes the uniform load's resultant q L on a module.
     A hinge force off by delta, on a chain whose largest force is q L (L = 3), reads
