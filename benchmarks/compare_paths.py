@@ -71,9 +71,11 @@ def compare(structure, a, b) -> str:
     ra, rb = report(structure, a).splitlines(), report(structure, b).splitlines()
     diff = [d for d in difflib.unified_diff(rb, ra, lineterm="", n=0)
             if d[:1] in "+-" and d[:3] not in ("+++", "---")]
-    first = f" (first: {diff[0][1:]!r} / {diff[1][1:]!r})" if diff else ""
+    minus = [d[1:] for d in diff if d[0] == "-"]
+    plus = [d[1:] for d in diff if d[0] == "+"]
+    first = f" (first: {plus[0]!r} / {minus[0]!r})" if minus and plus else ""
     return (f"events {'same' if same else 'DIFFER'}, json rel diff {rel:.1e}, "
-            f"report lines differing {len(diff) // 2}{first}")
+            f"report lines differing {len(minus)}{first}")
 
 
 def main(argv=None) -> None:

@@ -2,6 +2,7 @@
 
     python benchmarks/loadpath_scaling.py [--max 100000] [--full-limit 60] [--repeat 3]
                                           [--formulation rigid-modules|beams|both]
+                                          [--clock wall|cpu] [--mats 5 10 20]
 
 The headline case of issue 11: chains of Table 1 pontoons (L 0.6 m, b 0.28 m, D 0.2 m,
 d 0.03 m; beams: EI = 50 N m^2) with hinged-rigid joints (+-0.011765 rad) and 15 kg times a
@@ -11,9 +12,13 @@ distinct load factors (the general case: one increment per event).  For each N f
 whole (model, path, result): the full path (pontoon.path.loadpath: one solve of the whole
 structure per increment) only while its previous run took under ``--full-limit`` seconds, the
 fast one (pontoon.path.fast: local updates) always.  Printed per run: modules, events, seconds,
-microseconds per event, the ratio full / fast, the fast path's mean window (unknowns) and its
-full refreshes, and whether both paths gave the same events (joint, change, load factor to
-1e-10) when both ran.  The best of ``--repeat`` runs is reported (the machine is shared).  A
+microseconds per event, the ratio full / fast, the fast path's start-up (``fast start s``:
+model and tables, the first full solve, and the Result: what does not depend on the events)
+and its event loop per event (``loop us/ev``: the rest, divided by the events), its mean
+window (unknowns) and full refreshes, and whether both paths gave the same events (joint,
+change, load factor to 1e-10) when both ran.  ``--mats``: square R x R mats of hinged-rigid
+connectors (benchmarks/mat_loadpath.py's case) on the full path, the only one mats have (no
+fast path for mats: their system is not banded), for scale beside the chains.  The best of ``--repeat`` runs is reported (the machine is shared).  A
 first small run of each path and formulation (not timed) loads the compiled kernels (numba,
 cached on disk after the first compile) and symbolic's element functions.
 
@@ -23,7 +28,10 @@ the event loop (candidate tree, lazy rebasing) is scalar code.  Compiled, one ev
 tens of microseconds; the rules stay the Python functions of pontoon.path.loadpath, compiled
 from the same source.  Why not a fixed factorization with Woodbury updates: after k events the
 capacitance matrix is k x k and each solve with it touches the whole structure (O(n) per event),
-which is the cost this path exists to avoid; the local window does not grow with n.
+which is the cost this path exists to avoid; the local window does not grow with n.  For rigid
+modules the change is computed by a twisted block factorization kept up to date
+(pontoon.path.twisted: exact, outward from the change, no window re-solved); beams take pivoted
+windows (pontoon.path.kernels.local_update).
 """
 from __future__ import annotations
 
@@ -36,7 +44,7 @@ import numpy as np
 import scipy
 
 from pontoon.model import Connection, Loads, Module, Structure, Water
-from pontoon.path.fast import fast_load_path
+from pontoon.path.fast import Engine, fast_load_path
 from pontoon.path.loadpath import load_path
 from pontoon.solver import build, solve, to_result
 
@@ -58,16 +66,40 @@ CLOCK = {"wall": time.perf_counter, "cpu": time.process_time}
 
 def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_counter):
     """Best time of ``repeat`` runs of what ``solve(st, form, keep_steps=False, path=path)``
-    does (build the model, follow the path, make the Result), and the path."""
+    does (build the model, follow the path, make the Result), the path, and (fast path) the
+    best start-up: model, tables and first full solve (timed apart on the same model) and the
+    Result."""
     follow = fast_load_path if path == "fast" else load_path
-    best, res = np.inf, None
+    best, start, res = np.inf, np.inf, None
     for _ in range(repeat):
         t0 = clock()
         model = build(st, form)
         res = follow(model, keep_steps=False)
+        t1 = clock()
         to_result(model, res, form, "derived")
-        best = min(best, clock() - t0)
-    return best, res
+        t2 = clock()
+        best = min(best, t2 - t0)
+        if path == "fast":
+            t3 = clock()
+            Engine(build(st, form)).refresh()
+            start = min(start, clock() - t3 + t2 - t1)
+    return best, res, start
+
+
+def mat_series(sizes, clock) -> None:
+    """The full load path of square hinged-rigid mats (benchmarks/mat_loadpath.py's case)."""
+    from benchmarks.mat_loadpath import case
+    from pontoon.formulations.rigid_mat import RigidMat
+    print(f"{'mat (full path)':14s} {'modules':>8s} {'events':>7s} {'solves':>7s} {'full s':>9s} "
+          f"{'full us/ev':>11s}   (mats have no fast path)")
+    for r in sizes:
+        mat = case(r)
+        t0 = clock()
+        path = load_path(RigidMat(mat), keep_steps=False)
+        t = clock() - t0
+        ev = max(len(path.events), 1)
+        print(f"{f'{r} x {r}':14s} {r * r:8d} {len(path.events):7d} {path.solves:7d} {t:9.3f} "
+              f"{1e6 * t / ev:11.1f}", flush=True)
 
 
 def same_events(a, b) -> bool:
@@ -102,25 +134,27 @@ def main(argv=None) -> None:
                     help="wall seconds, or CPU seconds of this process (a shared machine)")
     ap.add_argument("--formulation", default="rigid-modules",
                     choices=["rigid-modules", "beams", "both"])
+    ap.add_argument("--mats", type=int, nargs="*", default=[],
+                    help="square mat sizes R for the mat series (full path)")
     args = ap.parse_args(argv)
     forms = ["rigid-modules", "beams"] if args.formulation == "both" else [args.formulation]
     for form in forms:                  # warm-up: compiled kernels, symbolic's element functions
         for path in ("fast", "full"):
-            solve(chain(30), form, path=path)
+            solve(chain(300), form, path=path)
     print(machine() + f"; {args.clock} seconds")
     print(f"{'formulation':14s} {'modules':>8s} {'events':>7s} {'full s':>9s} {'fast s':>9s} "
-          f"{'full us/ev':>11s} {'fast us/ev':>11s} {'ratio':>7s} {'window':>7s} {'refr':>5s} "
-          f"{'same':>5s}")
+          f"{'full us/ev':>11s} {'fast us/ev':>11s} {'ratio':>7s} {'fast start s':>12s} "
+          f"{'loop us/ev':>10s} {'window':>7s} {'refr':>5s} {'same':>5s}")
     for form in forms:
         full_ok = True
         for n in (s for s in SIZES if s <= args.max):
             st = chain(n)
-            tf, fast = timed(st, form, "fast", args.repeat, CLOCK[args.clock])
+            tf, fast, start = timed(st, form, "fast", args.repeat, CLOCK[args.clock])
             ev = max(len(fast.events), 1)
             row = f"{form:14s} {n:8d} {len(fast.events):7d} "
             if full_ok:
-                tp, full = timed(st, form, "full", 1 if n > 1000 else args.repeat,
-                                 CLOCK[args.clock])
+                tp, full, _ = timed(st, form, "full", 1 if n > 1000 else args.repeat,
+                                    CLOCK[args.clock])
                 full_ok = tp < args.full_limit
                 row += (f"{tp:9.3f} {tf:9.3f} {1e6 * tp / ev:11.1f} {1e6 * tf / ev:11.1f} "
                         f"{tp / tf:7.1f} ")
@@ -129,8 +163,11 @@ def main(argv=None) -> None:
                 row += f"{'-':>9s} {tf:9.3f} {'-':>11s} {1e6 * tf / ev:11.1f} {'-':>7s} "
                 same = "-"
             stats = fast.stats
-            row += f"{stats.get('mean_window', 0):7.0f} {stats.get('refreshes', 0):5d} {same:>5s}"
+            row += (f"{start:12.4f} {1e6 * max(tf - start, 0.0) / ev:10.1f} "
+                    f"{stats.get('mean_window', 0):7.0f} {stats.get('refreshes', 0):5d} {same:>5s}")
             print(row, flush=True)
+    if args.mats:
+        mat_series(args.mats, CLOCK[args.clock])
 
 
 if __name__ == "__main__":
