@@ -91,3 +91,29 @@ def reproduced_report(tmp_path_factory) -> Path:
         finally:
             fcntl.flock(lock, fcntl.LOCK_UN)
     return out
+
+
+@pytest.fixture(scope="session")
+def fast_path_kernels(tmp_path_factory) -> None:
+    """The fast path's numba kernels compiled (or loaded from their on-disk cache) before a
+    test that times a solve: the one-off compile of a fresh checkout (about a minute of CPU) is
+    an installation cost, not a case's (docs/fuzz.md).  One worker compiles under a lock, the
+    others then load the cache."""
+    import fcntl
+
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.solver import solve
+
+    shared = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        shared = shared.parent
+    n = 300
+    chain = Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), n,
+                              Connection.hinged_rigid(0.002), Loads(n, centre_forces=[50.0] * n))
+    with open(shared / "numba.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            for formulation in ("rigid-modules", "beams"):
+                solve(chain, formulation, keep_steps=False, path="fast")
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)

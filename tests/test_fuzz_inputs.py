@@ -14,6 +14,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -70,6 +71,9 @@ def fortran_runs(draw):
 
 
 RUNS = st.one_of(toml_runs(), pont_dat_runs(), fortran_runs())
+
+# the timing clause must not count the fast path's one-off compile (tests/conftest.py)
+pytestmark = pytest.mark.usefixtures("fast_path_kernels")
 
 
 @given(RUNS)
