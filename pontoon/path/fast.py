@@ -3,12 +3,16 @@
 Same path as pontoon.path.loadpath (same events, same rules: that module's functions), but an
 event that changes the mode of a slot changes the increment only near it: the correction decays
 away from the slot (by about 3.5 per module for hinged rigid modules; over locked runs and in
-stiff beams more slowly, over (4 EI / K)^(1/4)).  So each increment is updated exactly on a
-window around the changed slots that grows until the correction at its edges is below
-round-off (pontoon.path.kernels.local_update), from the residual of the formulation's own
-terms (pontoon.formulations.system) on the window; the accumulated phi, mu and output vector
-are kept per entry lazily as base + (lambda - lambda0) rate and rebased only where the
-increment changed; the next event comes from a segment tree of the slots' event load factors
+stiff beams more slowly, over (4 EI / K)^(1/4)).  So each increment is updated exactly, from
+the residual of the formulation's own terms (pontoon.formulations.system), as far as the
+correction is above round-off: for rigid modules by a twisted block factorization of the
+matrix kept up to date (pontoon.path.twisted: outward from the change, no window re-solved),
+otherwise (beams, and a rigid-module event whose blocks are singular) on a pivoted window
+that grows until the correction at its edges is below round-off
+(pontoon.path.kernels.local_update); the accumulated unknowns, phi, mu and the mode-dependent
+output rows are kept per entry lazily as base + (lambda - lambda0) rate and rebased only where
+the increment changed (pontoon.path.fast_state; the other output rows follow from the
+accumulated unknowns); the next event comes from a segment tree of the slots' event load factors
 (the largest rates, for the zero-rate thresholds, from two more).  A full solve (``refresh``)
 starts the path, replaces a window that would cover the structure, and runs every
 ``refresh_every`` events so that no drift can build up.
@@ -18,7 +22,7 @@ of loadpath.resolve) run in the compiled loop (pontoon.path.fast_kernel.run); ev
 (ties, held joints, a contradicted change) is taken here by loadpath's own ``arrive``,
 ``resolve`` (each trial a local update), ``record_events`` and cycling rule.
 
-Cost per event: one window (its size set by the decay length, not by the structure) plus
+Cost per event: one change (its extent set by the decay length, not by the structure) plus
 O(window log n) for the trees; the start and each refresh O(n).  ``Path.solves`` counts the
 increments as the full path does (the first, and one per trial of ``resolve``); ``Path.stats``
 the windows and refreshes.
@@ -36,6 +40,7 @@ from pontoon.errors import CyclingError, SingularSystemError
 from pontoon.formulations.system import ALWAYS
 from pontoon.model.states import Event
 from pontoon.path import fast_kernel as K
+from pontoon.path import fast_state as L
 from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, record_events,
                                    resolve)
 
@@ -171,16 +176,16 @@ class Engine:
         p2 = 1 << max(1, int(np.ceil(np.log2(max(n, 2)))))
         F = np.zeros(5)
         I = np.zeros(17, np.int64)
-        I[K.BUDGET] = max_events if max_events is not None else 20 * n + 100
-        I[K.MARGIN] = self.min_margin
-        I[K.HASH] = np.bitwise_xor.reduce(zob[:, 1])
-        I[K.NMLIST] = n
+        I[L.BUDGET] = max_events if max_events is not None else 20 * n + 100
+        I[L.MARGIN] = self.min_margin
+        I[L.HASH] = np.bitwise_xor.reduce(zob[:, 1])
+        I[L.NMLIST] = n
         SF = np.zeros((7, n))
-        SF[K.CAND] = np.inf
+        SF[L.CAND] = np.inf
         SI = np.zeros((7, n), np.int64)
-        SI[K.MODE] = mode0
+        SI[L.MODE] = mode0
         trees = np.zeros((3, 2 * p2))
-        trees[K.TC] = np.inf
+        trees[L.TC] = np.inf
         nb = size // q if bp else 1
         S = (np.zeros((6, size)), SF, SI, np.zeros((3, nout)), np.zeros(nout, np.int64),
              np.zeros((6, max(2 * n + 8, nout)), np.int64), trees, F, I,
@@ -199,30 +204,30 @@ class Engine:
     # -- state --------------------------------------------------------------------------------
     @property
     def lam(self) -> float:
-        return float(self.S[K.S_F][K.LAM])
+        return float(self.S[L.S_F][L.LAM])
 
     def values(self, which: int, lam: float) -> np.ndarray:
         """phi (0), mu (1) or the output vector (2) accumulated to load factor ``lam``."""
         if which < 2:
-            base, lam0, rate = self.S[K.S_SF][3 * which:3 * which + 3]
+            base, lam0, rate = self.S[L.S_SF][3 * which:3 * which + 3]
             return base + (lam - lam0) * rate
-        base, lam0, rate = self.S[K.S_OUTL]
+        base, lam0, rate = self.S[L.S_OUTL]
         v = base + (lam - lam0) * rate
-        XU = self.S[K.S_XU]
-        X = XU[K.XB] + (lam - XU[K.XL]) * XU[K.X]
+        XU = self.S[L.S_XU]
+        X = XU[L.XB] + (lam - XU[L.XL]) * XU[L.X]
         v[self.fixed] = (self.out_fixed @ X + lam * self.out0_fixed)[self.fixed]
         return v
 
     def step(self, lam: float) -> Step:
-        states = self.S[K.S_SI][K.STATES].astype(int)
+        states = self.S[L.S_SI][L.STATES].astype(int)
         return Step(lam, states, self.values(0, lam), self.values(1, lam), self.values(2, lam))
 
     def room(self, events: int) -> None:
         """Keep the cycling guard's set at most half full after ``events`` more events."""
-        need = 2 * (int(self.S[K.S_I][K.NSEEN]) + events + 1)
+        need = 2 * (int(self.S[L.S_I][L.NSEEN]) + events + 1)
         if need > len(self.seen):
             new = np.zeros(1 << int(np.ceil(np.log2(2 * need))), np.int64)
-            K.seen_rehash(self.seen, new)
+            L.seen_rehash(self.seen, new)
             self.seen = new
 
     def refresh(self) -> None:
@@ -235,8 +240,8 @@ class Engine:
         """Local updates for the current modes around the changed slots: a list of
         (a, b, delta), clusters of nearby slots sharing one window."""
         T, S = self.T, self.S
-        tlo, thi = T[K.T_TLO], T[K.T_THI]
-        kl, ku = T[K.T_PAR][K.KL], T[K.T_PAR][K.KU]
+        tlo, thi = T[L.T_TLO], T[L.T_THI]
+        kl, ku = T[L.T_PAR][L.KL], T[L.T_PAR][L.KU]
         groups = [[j] for j in sorted(changed, key=lambda j: tlo[j])]
         while True:
             out = []
@@ -248,7 +253,7 @@ class Engine:
                 if status < 0:
                     raise SingularSystemError(
                         f"{self.model.__class__.__name__}: the system is singular")
-                out.append((a, b, S[K.S_XU][K.D][:b - a].copy()))
+                out.append((a, b, S[L.S_XU][L.D][:b - a].copy()))
             merged = [groups[0]] if groups else []
             for (a0, b0, _), (a1, b1, _), g in zip(out, out[1:], groups[1:]):
                 if a1 < b0 + kl + ku:
@@ -263,25 +268,25 @@ class Engine:
         """loadpath.resolve's trial: the rates of the critical slots for ``states_new``, by
         local updates (nothing committed).  Returns (dphi, dmu, payload)."""
         T, S = self.T, self.S
-        states = S[K.S_SI][K.STATES]
+        states = S[L.S_SI][L.STATES]
         changed = [j for j in crit if states_new[j] != states[j]]
         saved = [(j, int(states[j])) for j in changed]
-        hash0 = int(S[K.S_I][K.HASH])
+        hash0 = int(S[L.S_I][L.HASH])
         for j in changed:
             K.set_state(T, S, j, int(states_new[j]))
         wins = self._windows(changed) if changed else []
-        x = S[K.S_XU][K.X]
+        x = S[L.S_XU][L.X]
         keep = [x[a:b].copy() for a, b, _ in wins]
         for a, b, d in wins:
             x[a:b] += d
-        mode = S[K.S_SI][K.MODE]
+        mode = S[L.S_SI][L.MODE]
         dphi = np.array([K.map_row(T, 0, j, x, mode) for j in crit])
         dmu = np.array([K.map_row(T, 1, j, x, mode) for j in crit])
         for (a, b, _), k in zip(wins, keep):
             x[a:b] = k
         for j, st in saved:
             K.set_state(T, S, j, st)
-        S[K.S_I][K.HASH] = hash0
+        S[L.S_I][L.HASH] = hash0
         self.solves += 1
         return dphi, dmu, (np.array(states_new), changed, wins)
 
@@ -290,18 +295,18 @@ class Engine:
         T, S = self.T, self.S
         for j in changed:
             K.set_state(T, S, j, int(states_new[j]))
-        held = S[K.S_SI][K.HELD]
+        held = S[L.S_SI][L.HELD]
         flips = set(now_held) ^ self.held
         for j in flips:
             held[j] = j in now_held
         self.held = set(now_held)
-        S[K.S_I][K.NHELD] = len(self.held)
+        S[L.S_I][L.NHELD] = len(self.held)
         ch = np.array(sorted(set(changed) | flips), np.int64)
         if wins:
             for i, (a, b, d) in enumerate(wins):
                 K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
             for j in changed:
-                K.refactor(T, S, T[K.T_TLO][j], T[K.T_THI][j])
+                K.refactor(T, S, T[L.T_TLO][j], T[L.T_THI][j])
         elif len(ch):
             K.new_candidates_py(T, S, ch, len(ch))
         if wins and sum(b - a for a, b, _ in wins) >= self.size:
@@ -316,19 +321,19 @@ class Engine:
         crit = sorted(tied | self.held)
         tied_c = np.array([j in tied for j in crit])
         lam = lam_next
-        S[K.S_F][K.LAM] = lam
-        SF = S[K.S_SF]
-        pr = SF[K.PR]
-        states = S[K.S_SI][K.STATES].astype(int)
-        held = S[K.S_SI][K.HELD].astype(bool)
-        stops = T[K.T_STOPS]
+        S[L.S_F][L.LAM] = lam
+        SF = S[L.S_SF]
+        pr = SF[L.PR]
+        states = S[L.S_SI][L.STATES].astype(int)
+        held = S[L.S_SI][L.HELD].astype(bool)
+        stops = T[L.T_STOPS]
         at, phi_at, mu_zero = arrive(states, crit, tied_c, pr[crit], stops[0], stops[1])
-        pb, pl, mb, ml = SF[K.PB], SF[K.PL], SF[K.MB], SF[K.ML]
+        pb, pl, mb, ml = SF[L.PB], SF[L.PL], SF[L.MB], SF[L.ML]
         for j, v in phi_at.items():
             pb[j], pl[j] = v, lam
         for j in mu_zero:
             mb[j], ml[j] = 0.0, lam
-        sp, sm = float(S[K.S_F][K.SP]), float(S[K.S_F][K.SM])
+        sp, sm = float(S[L.S_F][L.SP]), float(S[L.S_F][L.SM])
         new_states, payload, now_held = resolve(states, crit, at, held,
                                                 lambda s: self.trial(s, crit), sp, sm)
         before = len(path.events)
@@ -336,8 +341,8 @@ class Engine:
         self.commit(payload, now_held)
         aff = np.array(crit, np.int64)      # snapped slots: their candidates from the new values
         K.new_candidates_py(T, S, aff, len(aff))
-        S[K.S_I][K.EVENTS] += len(path.events) - before
-        S[K.S_I][K.SINCE] += 1
+        S[L.S_I][L.EVENTS] += len(path.events) - before
+        S[L.S_I][L.SINCE] += 1
         self.room(1)
         if K.guard(S, lam, dmin, self.seen):
             raise _cycling(lam, len(path.events))
@@ -360,36 +365,36 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     eng.refresh()
     path.solves = 1
     T, S = eng.T, eng.S
-    I = S[K.S_I]
+    I = S[L.S_I]
     limit = 1 if keep_steps else chunk
     ev_lam, ev_joint, ev_code = np.zeros(limit), np.zeros(limit, np.int64), np.zeros(limit, np.int64)
     while True:
-        room = max(1, min(limit, eng.refresh_every - int(I[K.SINCE])))
+        room = max(1, min(limit, eng.refresh_every - int(I[L.SINCE])))
         eng.room(room)
         status, taken = K.run(T, S, eng.seen, room, ev_lam, ev_joint, ev_code)
         path.events.extend(Event(float(ev_lam[i]), int(ev_joint[i]), CHANGES[ev_code[i]])
                            for i in range(taken))
         if keep_steps and taken:
             path.steps.append(eng.step(eng.lam))
-        if status == K.SINGULAR:
+        if status == L.SINGULAR:
             raise SingularSystemError(f"{model.__class__.__name__}: the system is singular")
-        if status == K.CYCLE:
+        if status == L.CYCLE:
             raise _cycling(eng.lam, len(path.events))
-        if status == K.FINISH:
+        if status == L.FINISH:
             break
-        if status == K.COMPLEX:
+        if status == L.COMPLEX:
             lam = eng.complex_event(path)
             if keep_steps:
                 path.steps.append(eng.step(lam))
-        if I[K.SINCE] >= eng.refresh_every:
+        if I[L.SINCE] >= eng.refresh_every:
             eng.refresh()
-        if progress is not None and (status != K.LIMIT or taken):
+        if progress is not None and (status != L.LIMIT or taken):
             progress(len(path.events), eng.lam)
     path.steps.append(eng.step(1.0))
-    path.solves += int(I[K.SOLVES]) + eng.solves
-    path.stats = {"refreshes": eng.refreshes, "local_updates": int(I[K.WINDOWS]),
-                  "mean_window": float(I[K.WIDTH]) / max(1, int(I[K.WINDOWS])),
-                  "windows_solved": int(I[K.TRIES]), "twisted": int(I[K.TWISTED])}
+    path.solves += int(I[L.SOLVES]) + eng.solves
+    path.stats = {"refreshes": eng.refreshes, "local_updates": int(I[L.WINDOWS]),
+                  "mean_window": float(I[L.WIDTH]) / max(1, int(I[L.WINDOWS])),
+                  "windows_solved": int(I[L.TRIES]), "twisted": int(I[L.TWISTED])}
     if progress is not None:
         progress(len(path.events), 1.0)
     return path

@@ -1,0 +1,212 @@
+"""The fast load path's state layout and its update rules after a change (numba kernels).
+
+pontoon.path.fast.Engine builds the static tables ``T`` and the mutable state ``S`` with the
+fields below; pontoon.path.fast_kernel's entry points unpack them and call these functions with
+plain arrays.  ``commit`` is what an accepted change costs: the accumulated unknowns restart
+on its window (X: base + (lambda - lambda0) x per unknown), the rates of the slot rows (phi,
+mu) and of the mode-dependent output rows that depend on it restart (only where they changed),
+and the candidates (the next event load factor of each slot, ``loadpath.slot_step``, in a
+segment tree) of the slots whose rates changed: O(window log n).  ``seen_add`` is the cycling
+guard's set of visited (load factor, states) keys.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from pontoon.path.kernels import row_rate, rows_touched, tree_set
+from pontoon.path.loadpath import REL_RATE, slot_step
+
+_slot_step = njit(cache=True)(slot_step)
+
+# fields of the static tables T (a table: (ptr, other, value, cond), see pontoon.path.kernels;
+# *_C: (ptr, rows) by column, *_S: (ptr, rows) by slot)
+(T_A, T_B, T_PHI, T_MU, T_OUT, T_PHI_C, T_MU_C, T_OUT_C, T_PHI_S, T_MU_S, T_OUT_S, T_HR, T_STOPS,
+ T_ZOB, T_MODE0, T_TLO, T_THI, T_PAR, T_TOL, T_ALL) = range(20)
+# T_PAR: kl, ku, edge (unknowns), minimum margin, p (unknowns per block, 0: no blocks)
+KL, KU, EDGE, MIN_MARGIN, P = range(5)
+# fields of the mutable state S
+(S_XU, S_SF, S_SI, S_OUTL, S_OSTAMP, S_BUF, S_TREES, S_F, S_I, S_G, S_W, S_SL, S_SR, S_BW,
+ S_LS) = range(15)
+# rows of S_XU (per unknown): the increment, X's base and lambda0, the right-hand side of the
+# current modes, work (the twisted solve), the change of a window
+X, XB, XL, RHS, Y, D = range(6)
+# rows of S_SF (per slot): phi and mu (base, lambda0, rate) and the next event's load factor
+PB, PL, PR, MB, ML, MR, CAND = range(7)
+# rows of S_SI (per slot): load-path state, solver mode, held, marginal, stamps
+STATES, MODE, HELD, MARG, STAMP_PHI, STAMP_MU, STAMP_SLOT = range(7)
+# rows of S_BUF: touched rows of phi, mu, out; affected slots; critical slots; marginal list
+BUF_PHI, BUF_MU, BUF_OUT, AFFECTED, CRIT, MLIST = range(6)
+# rows of S_TREES: next event (min), largest |phi rate|, largest |mu rate| (max)
+TC, TP, TM = range(3)
+# indices into the float (F) and integer (I) scalars of the state
+LAM, SP, SM, SPREF, SMREF = 0, 1, 2, 3, 4
+(EVENTS, SOLVES, ZERO, MARGIN, TICK, NMARG, HASH, BUDGET, NHELD, SINCE, WINDOWS, WIDTH,
+ TRIES, BLOCKS, TWISTED, NMLIST, NSEEN) = range(17)
+FINISH, COMPLEX, LIMIT, SINGULAR, CYCLE = 0, 1, 2, 3, 4
+
+
+# -- candidates ---------------------------------------------------------------------------------
+@njit(cache=True, inline='always')
+def candidate(j, hr, stops, SI, SF, tc, mlist, F, I):
+    """Recompute slot j's next event load factor (``slot_step`` from the current one) and its
+    marginal flag: the rate that its step depends on (phi's for a free slot, mu's for a
+    locked one) within 100x of the zero-rate threshold of the reference.  O(log n)."""
+    if not hr[j]:
+        return
+    lam = F[LAM]
+    pr, mr = SF[PR, j], SF[MR, j]
+    phi = SF[PB, j] + (lam - SF[PL, j]) * pr
+    mu = SF[MB, j] + (lam - SF[ML, j]) * mr
+    state = SI[STATES, j]
+    step = _slot_step(True, state, SI[HELD, j] != 0, phi, mu, pr, mr, stops[0, j], stops[1, j],
+                      F[SP], F[SM])
+    c = lam + step
+    if c != SF[CAND, j]:
+        SF[CAND, j] = c
+        tree_set(tc, j, c, True)
+    if state == 0:
+        m = 0.01 * F[SPREF] <= abs(pr) <= 100 * F[SPREF]
+    else:
+        m = 0.01 * F[SMREF] <= abs(mr) <= 100 * F[SMREF]
+    if m and SI[MARG, j] == 0 and I[NMARG] < I[NMLIST]:
+        mlist[I[NMARG]] = j
+        I[NMARG] += 1
+    SI[MARG, j] = 1 if m else 0
+
+
+@njit(cache=True)
+def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
+    """Candidates of the first k ``aff`` slots; if the zero-rate thresholds (REL_RATE times the
+    largest hinged-rigid rates: the max trees) moved, also of the marginal slots, or of all
+    slots (the thresholds taken as the new reference) when they moved beyond 10x of it.
+    O(k log n), O(n log n) for all."""
+    sp, sm = trees[TP, 1] * REL_RATE + 1e-300, trees[TM, 1] * REL_RATE + 1e-300
+    moved = sp != F[SP] or sm != F[SM]
+    F[SP], F[SM] = sp, sm
+    tc = trees[TC]
+    src, nm = aff, 0
+    if not (0.1 <= sp / F[SPREF] <= 10 and 0.1 <= sm / F[SMREF] <= 10) or I[NMARG] >= I[NMLIST]:
+        F[SPREF], F[SMREF] = sp, sm
+        I[NMARG] = 0
+        SI[MARG, :] = 0
+        src, k = allslots, len(allslots)
+    elif moved:
+        nm = I[NMARG]
+    for t in range(k + nm):              # one loop: candidate is inlined once
+        if t < k:
+            j = src[t]
+        else:
+            j = mlist[t - k]
+            if SI[MARG, j] == 0:
+                continue
+        candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
+
+
+# -- rates after a change of x ---------------------------------------------------------------
+@njit(cache=True)
+def update_slots(ptr, col, val, cond, cptr, crow, sptr, srow, SF, rb, stamp, buf, tick, a, b,
+                 changed, nc, x, mode, lam, hr, tree, sstamp, aff, k):
+    """Rates of the slot rows (phi: ``rb`` = PB, or mu: MB) that depend on x[a:b] or on the
+    ``changed`` slots restart at ``lam``; the slots whose rate changed are appended (once,
+    ``sstamp``) to ``aff`` from position k and their |rate| set in the max ``tree``.  Returns
+    the new count.  O(entries of those rows)."""
+    m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
+    for t in range(m):
+        i = buf[t]
+        r = row_rate(ptr, col, val, cond, i, x, mode)
+        old = SF[rb + 2, i]
+        if r != old:
+            SF[rb, i] += (lam - SF[rb + 1, i]) * old
+            SF[rb + 1, i] = lam
+            SF[rb + 2, i] = r
+            if hr[i]:
+                tree_set(tree, i, abs(r), False)
+            if sstamp[i] != tick:
+                sstamp[i] = tick
+                aff[k] = i
+                k += 1
+    return k
+
+
+@njit(cache=True)
+def update_out(ptr, col, val, cond, cptr, crow, sptr, srow, OL, stamp, buf, tick, a, b, changed,
+               nc, x, mode, lam):
+    """The same for the output rows that depend on the modes (the others are not kept)."""
+    m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
+    for t in range(m):
+        i = buf[t]
+        r = row_rate(ptr, col, val, cond, i, x, mode)
+        if r != OL[2, i]:
+            OL[0, i] += (lam - OL[1, i]) * OL[2, i]
+            OL[1, i] = lam
+            OL[2, i] = r
+
+
+@njit(cache=True)
+def commit(a, b, d, changed, nc, XU, SF, SI, OL, ost, BUF, trees, F, I, hr, stops, allslots,
+           pp, pc, pv, pk, pcp, pcr, psp, psr, mp, mc, mv, mk, mcp, mcr, msp, msr,
+           op, oc, ov, ok, ocp, ocr, osp, osr):
+    """Commit a local update at the current load factor: the accumulated unknowns restart,
+    x[a:b] += d, then the rates of every row that depends on them (or on the first ``nc``
+    ``changed`` slots) and the candidates of the slots whose rates changed (and of
+    ``changed``).  O(window log n)."""
+    lam = F[LAM]
+    for i in range(b - a):
+        c = a + i
+        XU[XB, c] += (lam - XU[XL, c]) * XU[X, c]
+        XU[XL, c] = lam
+        XU[X, c] += d[i]
+    I[TICK] += 1
+    tick = I[TICK]
+    x, mode, aff, ss = XU[X], SI[MODE], BUF[AFFECTED], SI[STAMP_SLOT]
+    k = update_slots(pp, pc, pv, pk, pcp, pcr, psp, psr, SF, PB, SI[STAMP_PHI], BUF[BUF_PHI],
+                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TP], ss, aff, 0)
+    k = update_slots(mp, mc, mv, mk, mcp, mcr, msp, msr, SF, MB, SI[STAMP_MU], BUF[BUF_MU],
+                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TM], ss, aff, k)
+    update_out(op, oc, ov, ok, ocp, ocr, osp, osr, OL, ost, BUF[BUF_OUT], tick, a, b, changed, nc,
+               x, mode, lam)
+    for t in range(nc):
+        s = changed[t]
+        if ss[s] != tick:
+            ss[s] = tick
+            aff[k] = s
+            k += 1
+    new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, BUF[MLIST], F, I)
+
+
+@njit(cache=True, inline='always')
+def state_key(I, lam):
+    """The cycling guard's key of (load factor to 12 digits, states): Zobrist hash of the states
+    mixed with the bits of the rounded load factor."""
+    r = np.empty(1)
+    r[0] = np.round(lam, 12)
+    return I[HASH] ^ (r.view(np.int64)[0] * 0x5851F42D4C957F2D)
+
+
+@njit(cache=True)
+def seen_add(table, key):
+    """Add ``key`` to the set ``table`` (open addressing, linear probing, 0: empty; a key 0 is
+    kept as 1; the caller keeps it at most half full); returns whether it was there.
+    O(1) expected."""
+    if key == 0:
+        key = 1
+    mask = len(table) - 1
+    h = key * -7046029254386353131          # Fibonacci hashing (0x9E3779B97F4A7C15)
+    i = (h ^ (h >> 29)) & mask
+    while True:
+        v = table[i]
+        if v == key:
+            return True
+        if v == 0:
+            table[i] = key
+            return False
+        i = (i + 1) & mask
+
+
+@njit(cache=True)
+def seen_rehash(old, new):
+    """Every key of the set ``old`` into the (larger, empty) set ``new``."""
+    for v in old:
+        if v != 0:
+            seen_add(new, v)
