@@ -7,10 +7,10 @@ usual mode, 0666 less the umask).
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
 from pathlib import Path
+
+from pontoon.io.atomic import write_atomic
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,20 +33,8 @@ def _check_target(path: str) -> Path:
 
 
 def _write_whole(path: str, text: str) -> None:
-    target = Path(path)
-    folder = _check_target(path)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
-    umask = os.umask(0)
-    os.umask(umask)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o666 & ~umask)    # the usual mode, not mkstemp's 0600
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    _check_target(path)
+    write_atomic(path, text)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -39,7 +39,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pontoon.commands.solve import _write_all
+    from pontoon.io.atomic import write_all
     from pontoon.conformance import report
     from pontoon.errors import ValidationError
     from pontoon.conformance.runner import command_runner, run_suite
@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
              (("--json", args.json, report.to_json), ("--md", args.md, report.to_markdown))
              if target]
     try:      # both reports whole, or neither (the writer of pontoon solve)
-        _write_all(files)
+        write_all(files)
     except ValidationError as exc:
         print(f"pontoon conformance: error: {exc}", file=sys.stderr)
         return 2

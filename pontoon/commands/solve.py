@@ -24,11 +24,11 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 from pontoon.commands.options import count, real
 from pontoon.errors import CyclingError, SingularSystemError, ValidationError
+from pontoon.io.atomic import write_all
 from pontoon.io.progress import MODES
 from pontoon.io.result_json import STEPS
 
@@ -130,33 +130,6 @@ def _check_outputs(args: argparse.Namespace) -> list[tuple[str, Path]]:
     return outputs
 
 
-def _write_all(files: list[tuple[str, Path, str | bytes]]) -> None:
-    """Write every ``(option, path, text)`` whole or none at all: each text goes to a temporary
-    file beside its target first; only when all are written are they renamed into place (a
-    failure of the last rename, after the first succeeded, is the one case left).  The files get
-    the usual permissions (0666 less the umask), not the temporary file's 0600."""
-    umask = os.umask(0)
-    os.umask(umask)
-    temps: list[tuple[str, Path]] = []
-    opt, target = "output", Path()
-    try:
-        for opt, target, text in files:
-            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
-            temps.append((tmp, target))
-            with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as fh:
-                fh.write(text)
-            os.chmod(tmp, 0o666 & ~umask)
-        for (tmp, target), (opt, _, _) in zip(temps, files):
-            os.replace(tmp, target)
-    except OSError as exc:
-        raise ValidationError(opt, str(target), f"cannot be written: {exc.strerror or exc} "
-                              "(nothing was written)") from None
-    finally:
-        for tmp, _ in temps:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-
-
 FORTRAN_ONLY = ("pontoons", "connection", "ke", "ei")
 
 EPILOG = ("Units are those of the input, consistent (SI: g = 9.81, m, N; the thesis: g = 1, m, "
@@ -243,7 +216,7 @@ def run(args: argparse.Namespace) -> int:
         from pontoon.model.mat import Mat
         if isinstance(structure, Mat):       # rows x columns: pontoon.commands.solve_mat
             from pontoon.commands.solve_mat import run_mat
-            return run_mat(args, structure, formulation, outputs, _write_all)
+            return run_mat(args, structure, formulation, outputs, write_all)
         progress = Progress(args.progress)
         progress.start(f"{structure.n} modules ({formulation})")
         result = _solve(structure, formulation, coefficients, args.rules, progress,
@@ -257,7 +230,7 @@ def run(args: argparse.Namespace) -> int:
         texts = {"--json": lambda: to_json(result, steps=args.steps),
                  "--report": lambda: report(structure, result),
                  "--plot": lambda: chain_png(structure, result)}
-        _write_all([(opt, target, texts[opt]()) for opt, target in outputs])
+        write_all([(opt, target, texts[opt]()) for opt, target in outputs])
     except ValidationError as exc:
         print(f"pontoon solve: error: {exc}", file=sys.stderr)
         return 2

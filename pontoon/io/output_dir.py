@@ -29,16 +29,11 @@ import tempfile
 from pathlib import Path, PurePosixPath
 
 from pontoon.errors import ValidationError
+from pontoon.io.atomic import usual_mode, write_atomic
 
 MARKER = ".pontoon-output.json"
 WRITER = "pontoon"
 _STAGING = ".pontoon-staging-"
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def _digest(data: bytes) -> str:
@@ -122,27 +117,17 @@ def check(folder: str | Path, field: str = "--out") -> dict[str, list[str]]:
     return listed
 
 
-def _write_marker(out: Path, files: dict[str, list[str]], mode: int) -> None:
+def _write_marker(out: Path, files: dict[str, list[str]]) -> None:
     text = json.dumps({"writer": WRITER, "note": "files pontoon wrote here, with their SHA-256; "
                        "pontoon replaces only these", "files": files}, indent=1, sort_keys=True)
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=_STAGING)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text + "\n")
-        os.chmod(tmp, mode)
-        os.replace(tmp, out / MARKER)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(out / MARKER, text + "\n")
 
 
 def replace_contents(folder: str | Path, files: dict[str, bytes], field: str = "--out") -> Path:
     """Write ``files`` (relative POSIX path -> bytes) into ``folder`` under the rules of this
     module: whole, replacing pontoon's own earlier output there, touching nothing else."""
     out = Path(folder)
-    mask = _umask()
-    file_mode, dir_mode = 0o666 & ~mask, 0o777 & ~mask
+    file_mode, dir_mode = usual_mode(), usual_mode(folder=True)
     old = check(out, field)
     new = {str(_safe_relative(field, out, name)): data for name, data in files.items()}
     if MARKER in new:
@@ -171,7 +156,7 @@ def replace_contents(folder: str | Path, files: dict[str, bytes], field: str = "
         digests = {name: _digest(data) for name, data in new.items()}
         both = {name: sorted(set(old.get(name, [])) | ({digests[name]} if name in digests else
                                                         set())) for name in set(old) | set(new)}
-        _write_marker(out, both, file_mode)
+        _write_marker(out, both)
         for name in sorted(new):
             target = out / name
             for parent in reversed(PurePosixPath(name).parents):
@@ -185,7 +170,7 @@ def replace_contents(folder: str | Path, files: dict[str, bytes], field: str = "
                 if str(parent) == "." or any((out / parent).iterdir()):
                     break
                 (out / parent).rmdir()
-        _write_marker(out, {name: [d] for name, d in digests.items()}, file_mode)
+        _write_marker(out, {name: [d] for name, d in digests.items()})
     finally:
         shutil.rmtree(stage, ignore_errors=True)
     return out

@@ -24,7 +24,6 @@ import fcntl
 import hashlib
 import json
 import os
-import tempfile
 import uuid
 from pathlib import Path
 
@@ -33,6 +32,7 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from pontoon.errors import ValidationError
+from pontoon.io.atomic import write_atomic
 from pontoon.sweep.evaluate import PER_JOINT
 
 MANIFEST = "sweep.json"
@@ -53,38 +53,12 @@ SCHEMA = pa.schema(
                        pa.int8() if name == "state" else pa.bool_())) for name in PER_JOINT])
 
 
-def _fsync_dir(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def _atomic_write(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=_TMP)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    _fsync_dir(path.parent)
+    write_atomic(path, data, durable=True)
 
 
 def _digest(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 class Store:
@@ -145,7 +119,9 @@ class Store:
             _atomic_write(out / MANIFEST, (json.dumps(manifest, indent=1, sort_keys=True)
                                            + "\n").encode())
         (out / PARTS).mkdir(exist_ok=True)
-        for stale in (out / PARTS).glob(_TMP + "*"):     # a killed run's unfinished batch
+        # a killed run's unfinished batch (pontoon.io.atomic's temporary files; ".tmp-*" of
+        # sweeps written before it)
+        for stale in [*(out / PARTS).glob(".*.tmp"), *(out / PARTS).glob(_TMP + "*")]:
             stale.unlink()
         return cls(out, manifest, fd)
 
