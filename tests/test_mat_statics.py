@@ -58,11 +58,10 @@ def test_equilibrium_of_force_and_moments_about_both_axes(mat):
         assert abs(a - b) <= 1e-9 * s, what
 
 
-@settings(max_examples=EXAMPLES)
-@given(mat=mats(rows=(2, 5), columns=(2, 5)))
-def test_resultants_across_every_cut_equal_the_statics_of_one_side(mat):
+def _cut_resultants_equal_side_statics(mat, f):
+    """The resultants across every cut (row and column direction) equal the statics of the
+    modules on one side, to 1e-9 of the loads' moment scale."""
     model = RigidMat(mat)
-    f = solve(mat).final
     u = np.stack([f.heave, f.pitch, f.roll], 1).ravel()
     scale = np.abs(model.f).max() * max(mat.length.max(), mat.breadth.max()) * mat.n
     for direction, count in ((ROW, mat.columns), (COLUMN, mat.rows)):
@@ -70,6 +69,12 @@ def test_resultants_across_every_cut_equal_the_statics_of_one_side(mat):
             a = cut_resultants(model, f.moment, f.shear, direction, after)
             b = side_resultants(model, u, direction, after)
             assert np.allclose(a, b, rtol=0, atol=1e-9 * scale), (direction, after)
+
+
+@settings(max_examples=EXAMPLES)
+@given(mat=mats(rows=(2, 5), columns=(2, 5)))
+def test_resultants_across_every_cut_equal_the_statics_of_one_side(mat):
+    _cut_resultants_equal_side_statics(mat, solve(mat).final)
 
 
 def _rigid_block(rows, columns, load_at):
@@ -137,13 +142,5 @@ def test_a_held_slot_released_at_another_slot_s_event_keeps_equilibrium():
     from pontoon.checks.end_state import check_end_state
     mat = _held_release_case()
     result = solve(mat)
-    model = RigidMat(mat)
-    f = result.final
-    u = np.stack([f.heave, f.pitch, f.roll], 1).ravel()
-    scale = np.abs(model.f).max() * max(mat.length.max(), mat.breadth.max()) * mat.n
-    for direction, count in ((ROW, mat.columns), (COLUMN, mat.rows)):
-        for after in range(count - 1):
-            a = cut_resultants(model, f.moment, f.shear, direction, after)
-            b = side_resultants(model, u, direction, after)
-            assert np.allclose(a, b, rtol=0, atol=1e-9 * scale), (direction, after)
+    _cut_resultants_equal_side_statics(mat, result.final)
     assert check_end_state(mat, result).ok
