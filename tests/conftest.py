@@ -6,6 +6,7 @@ install it; when the ``CI`` environment variable is set the same situation fails
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -67,6 +68,26 @@ def run_basic():
     return run
 
 
+def _run_folder(tmp_path_factory) -> Path:
+    """The temporary folder of the whole test run: under pytest-xdist the one every worker's
+    own basetemp is in."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+@contextmanager
+def _one_worker_at_a_time(folder: Path, name: str):
+    """An exclusive lock (fcntl) on ``folder/name.lock``, shared by the xdist workers."""
+    import fcntl
+
+    with open(folder / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
 @pytest.fixture(scope="session")
 def reproduced_report(tmp_path_factory) -> Path:
     """The folder ``pontoon reproduce --out`` wrote, once per test run (about a minute).
@@ -74,22 +95,14 @@ def reproduced_report(tmp_path_factory) -> Path:
     Under pytest-xdist each worker has its own session: the first worker to get here writes
     the report into the run's shared temporary folder under a lock, the others wait and reuse
     it (the recipe of pytest-xdist's documentation, with fcntl for the lock)."""
-    import fcntl
-
     from pontoon.cli import main
 
-    shared = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        shared = shared.parent                  # the folder every worker's basetemp is in
+    shared = _run_folder(tmp_path_factory)
     out = shared / "repro" / "report"
     out.parent.mkdir(parents=True, exist_ok=True)
-    with open(shared / "repro.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            if not (out / "summary.json").exists():
-                assert main(["reproduce", "--out", str(out)]) == 0
-        finally:
-            fcntl.flock(lock, fcntl.LOCK_UN)
+    with _one_worker_at_a_time(shared, "repro"):
+        if not (out / "summary.json").exists():
+            assert main(["reproduce", "--out", str(out)]) == 0
     return out
 
 
@@ -99,21 +112,12 @@ def fast_path_kernels(tmp_path_factory) -> None:
     test that times a solve: the one-off compile of a fresh checkout (about a minute of CPU) is
     an installation cost, not a case's (docs/fuzz.md).  One worker compiles under a lock, the
     others then load the cache."""
-    import fcntl
-
     from pontoon.model import Connection, Loads, Module, Structure
     from pontoon.solver import solve
 
-    shared = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        shared = shared.parent
     n = 300
     chain = Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), n,
                               Connection.hinged_rigid(0.002), Loads(n, centre_forces=[50.0] * n))
-    with open(shared / "numba.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            for formulation in ("rigid-modules", "beams"):
-                solve(chain, formulation, keep_steps=False, path="fast")
-        finally:
-            fcntl.flock(lock, fcntl.LOCK_UN)
+    with _one_worker_at_a_time(_run_folder(tmp_path_factory), "numba"):
+        for formulation in ("rigid-modules", "beams"):
+            solve(chain, formulation, keep_steps=False, path="fast")
