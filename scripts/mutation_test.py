@@ -202,12 +202,38 @@ def sources(package: str, config: dict) -> list[str]:
     return out
 
 
-def run_tests(tree: Path, tests: list[str], timeout: float) -> tuple[str, float, str]:
+def numba_family(tree: Path) -> set[str]:
+    """The sources whose mutants numba's on-disk cache could hide: the files that compile
+    functions (``njit``) and the project modules they import names from.  numba keys a cached
+    function on its own file's stamp only, freezes the globals it reads and links in the jitted
+    functions it calls (numba's documentation, "Cache invalidation"), so a mutant of
+    ``pontoon/path/twisted.py`` or of ``loadpath.TIE`` would run the cached, unmutated machine
+    code of ``fast_kernel.run``.  Their mutants run with an empty ``NUMBA_CACHE_DIR`` (everything
+    compiled afresh, about a minute of CPU)."""
+    out = set()
+    for p in sorted(q for package in ("pontoon", "symbolic") for q in (tree / package).rglob("*.py")):
+        text = p.read_text(errors="replace")
+        if "njit" not in text or "from numba import" not in text:
+            continue
+        out.add(p.relative_to(tree).as_posix())
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, ast.ImportFrom) and node.module and \
+                    node.module.split(".")[0] in ("pontoon", "symbolic"):
+                out.add(node.module.replace(".", "/") + ".py")
+    return out
+
+
+def run_tests(tree: Path, tests: list[str], timeout: float,
+              numba_cache: str | None = None) -> tuple[str, float, str]:
     """pytest ``tests`` in ``tree``: ('survived' | 'killed' | 'timeout' | 'error N', seconds,
-    the first failing test's node id or '')."""
+    the first failing test's node id or '').  ``numba_cache``: a NUMBA_CACHE_DIR to use instead
+    of the tree's own ``__pycache__``."""
     env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
                HYPOTHESIS_PROFILE="mutation")
     env.pop("CI", None)
+    env.pop("NUMBA_CACHE_DIR", None)
+    if numba_cache:
+        env["NUMBA_CACHE_DIR"] = numba_cache
     t0 = time.monotonic()
     failed = ""
     try:
@@ -265,6 +291,7 @@ def main(argv: list[str] | None = None) -> int:
         if (ROOT.parent / "shared").is_dir():
             (Path(tmp) / "shared").symlink_to(ROOT.parent / "shared")
         confirmed: dict[str, bool] = {}     # failing test -> passes unmutated
+        family = numba_family(tree)
         with open(args.out, "a") as log:
             for i, (package, m) in enumerate(plan, 1):
                 if m.key in done:
@@ -276,8 +303,10 @@ def main(argv: list[str] | None = None) -> int:
                 tests = tuple(tests_for(m.path, config))
                 target = tree / m.path
                 original = target.read_bytes()
+                stamp = target.stat()
                 mutated = apply(original, m)
                 failed, stage = "", 0
+                cold = m.path in family
                 try:
                     compile(mutated, m.path, "exec")
                 except SyntaxError:
@@ -286,13 +315,17 @@ def main(argv: list[str] | None = None) -> int:
                     target.write_bytes(mutated)
                     try:
                         secs = 0.0
-                        for stage, selection in enumerate(stages, 1):
-                            status, s, failed = run_tests(tree, selection, timeout=timeout)
-                            secs += s
-                            if status != "survived":
-                                break
+                        with tempfile.TemporaryDirectory(prefix="numba-", dir=tmp) as cache:
+                            for stage, selection in enumerate(stages, 1):
+                                status, s, failed = run_tests(tree, selection, timeout=timeout,
+                                                              numba_cache=cache if cold else None)
+                                secs += s
+                                if status != "survived":
+                                    break
                     finally:
+                        # the original bytes and stamp back: the tree's numba cache stays valid
                         target.write_bytes(original)
+                        os.utime(target, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
                 if status == "killed" and failed:
                     # the kill counts only if the failing test passes without the mutant
                     if failed not in confirmed:
@@ -302,7 +335,7 @@ def main(argv: list[str] | None = None) -> int:
                 text = mutated.split(b"\n")[m.line - 1].decode(errors="replace").strip()
                 rec = dict(asdict(m), key=m.key, package=package, status=status,
                            seconds=round(secs, 1), tests=list(tests), stage=stage,
-                           killed_by=failed, mutated_line=text)
+                           killed_by=failed, mutated_line=text, numba_cold=cold)
                 log.write(json.dumps(rec) + "\n")
                 log.flush()
                 done[m.key] = rec
