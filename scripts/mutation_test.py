@@ -206,7 +206,7 @@ def numba_family(tree: Path) -> set[str]:
     """The sources whose mutants numba's on-disk cache could hide: the files that compile
     functions (``njit``) and the project modules they import names from.  numba keys a cached
     function on its own file's stamp only, freezes the globals it reads and links in the jitted
-    functions it calls (numba's documentation, "Cache invalidation"), so a mutant of
+    functions it calls (numba's "Notes on Caching": its known limitations), so a mutant of
     ``pontoon/path/twisted.py`` or of ``loadpath.TIE`` would run the cached, unmutated machine
     code of ``fast_kernel.run``.  Their mutants run with an empty ``NUMBA_CACHE_DIR`` (everything
     compiled afresh, about a minute of CPU)."""

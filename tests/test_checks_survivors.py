@@ -158,3 +158,29 @@ def test_a_port_output_longer_or_shorter_than_expected_is_told_where_it_ends():
     assert "the text differs" in longer.note
     (shorter,) = compare_bytes("fort.1", expected, b"line 1\r\n")
     assert (shorter.where, shorter.expected, shorter.got) == ("line 2", " 0.14715E+03", "<end of file>")
+
+
+@pytest.mark.skipif(not __import__("importlib").util.find_spec("legacy.pontoon"),
+                    reason="legacy.pontoon missing")
+def test_the_findings_are_measured_and_agree_with_appendix_h_and_the_physics():
+    """audit._findings() run with the real measurements (the effect tests replace it by a
+    stand-in): its numbers agree with what they must be independently of the audit: R(1) as
+    printed is Appendix H's R( 1 )= .1074984... (golden), with every coefficient exact the joints
+    balance and the free beam under p settles by p/K = 1 to round-off, and the checked-in
+    docs/errata.md holds the section as generated.  Survivor (run of seed 1217):
+    symbolic/audit.py:283, ``h = allc["appendix_h"]`` deleted (a NameError whenever
+    docs/errata.md is regenerated)."""
+    from golden import appendix_h as gh
+    from symbolic import audit
+    lines = audit._findings()
+    text = "\n".join(lines)
+    r1 = next(float(f.value) for f in gh.load() if f.cycle == 1 and f.kind == "R")
+    moves = re.search(r"R\(1\) moves from (\d\.\d{4}) to (\d\.\d{4})", text)
+    assert moves and float(moves.group(1)) == round(r1, 4) != float(moves.group(2))
+    balance = re.search(r"With every coefficient exact the joints balance to (\S+) and the axis "
+                        r"shear is (\S+);", text)
+    assert balance and abs(float(balance.group(1))) < 1e-5 and abs(float(balance.group(2))) < 1e-5
+    settle = re.search(r"largest \|y - p/K\| = (\S+)\)", text)
+    assert settle and float(settle.group(1)) < 1e-9
+    md = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+    assert "\n".join(lines[2:]).strip() in md
