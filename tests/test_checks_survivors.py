@@ -184,3 +184,26 @@ def test_the_findings_are_measured_and_agree_with_appendix_h_and_the_physics():
     assert settle and float(settle.group(1)) < 1e-9
     md = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
     assert "\n".join(lines[2:]).strip() in md
+
+
+@pytest.mark.parametrize("foreign", ['{"writer": "a spreadsheet", "fingerprint": "x"}', "not json"])
+def test_a_sweep_json_that_pontoon_sweep_did_not_write_is_refused_and_left_alone(
+        tmp_path, capsys, foreign):
+    """A --out folder whose sweep.json another program wrote (or that is not JSON) is refused
+    with its own rule, one line, and left as it was.  Survivor (run of seed 1217):
+    pontoon/sweep/store.py:93, ``if not ok:`` deleted (a foreign sweep.json was taken for a
+    sweep of another spec, or, not JSON, crashed)."""
+    from pontoon.cli import main
+    case = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
+    spec = tmp_path / "spec.toml"
+    spec.write_text(f'[base]\ncase = "{case}"\n[load]\nkind = "centre_force"\npositions = [1]\n'
+                    'magnitudes = [147.15]\n')
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "sweep.json").write_text(foreign)
+    assert main(["sweep", str(spec), "--out", str(out), "--in-process"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert f"--out = '{out}': holds a sweep.json that pontoon sweep did not write" in err
+    assert sorted(p.name for p in out.iterdir()) == ["sweep.json"]
+    assert (out / "sweep.json").read_text() == foreign
