@@ -209,6 +209,22 @@ def test_the_effect_column_of_errata_md_holds_each_code_erratum_s_effect(cheap_e
             assert "Appendix H: R(1)" not in effect
 
 
+def test_pontoon_audit_measures_the_effects_unless_told_not_to(cheap_effects, tmp_path, capsys):
+    """The command line's switch: ``pontoon audit`` measures each code erratum's effect,
+    ``pontoon audit --no-effect`` measures none and says so in the effect column.  Survivor (run
+    of seed 1217): pontoon/commands/audit.py:43, ``measure = not args.no_effect`` without the
+    ``not`` (the default measured nothing, --no-effect measured everything)."""
+    from pontoon.cli import main
+    off, on = tmp_path / "off.md", tmp_path / "on.md"
+    assert main(["audit", "--no-effect", "--md", str(off)]) == 0
+    assert cheap_effects == []
+    assert "| not yet measured (effect measurement switched off) |" in off.read_text()
+    assert main(["audit", "--md", str(on)]) == 0
+    assert len(cheap_effects) >= 33
+    assert "switched off" not in on.read_text() and "| Appendix H: R(1) " in on.read_text()
+    capsys.readouterr()
+
+
 def test_checked_in_errata_give_every_code_erratum_an_effect():
     """docs/errata.md (generated with the real measurements): every code erratum's (and every
     rounded decimal's) row has a

@@ -207,3 +207,29 @@ def test_a_sweep_json_that_pontoon_sweep_did_not_write_is_refused_and_left_alone
     assert f"--out = '{out}': holds a sweep.json that pontoon sweep did not write" in err
     assert sorted(p.name for p in out.iterdir()) == ["sweep.json"]
     assert (out / "sweep.json").read_text() == foreign
+
+
+def test_every_derived_integrand_of_chapter_4_integrates_to_its_element_entry():
+    """Each chapter 4 integrand the audit derives (eqs 4.48-4.54: EI y_r'' y_c'', K y_r y_c,
+    p y_r) integrates over the member to its entry of the derived bending or foundation matrix
+    or load vector (themselves checked against the textbook 12-6-4-2 and 156-22-54-13 /420
+    matrices in tests/test_symbolic_elements.py), so the audit compares the thesis's printed
+    integrands with the right ones.  Survivor (run of seed 1217): symbolic/audit_text.py:81,
+    ``EI * y_r'' * y_c''`` as ``EI / y_r'' * y_c''`` (only the derived column of the A
+    integrands' errata changed)."""
+    from symbolic import audit_text as T
+    from symbolic.elements.derive import bending_matrix, foundation_matrix, load_vector
+    from symbolic.symbols import L, mu
+    seen = set()
+    for e in T.chapter4_entries():
+        if not e.item.endswith("integrand"):
+            continue
+        kind, name = e.item.split(" ", 1)
+        m, r = name[0], int(name[1]) - 1
+        ends = T.KIND[kind]
+        target = (load_vector(ends)[r] if m == "P" else
+                  (bending_matrix(ends) if m == "A" else foundation_matrix(ends))[r, int(name[2]) - 1])
+        integral = sp.integrate(sp.sympify(e.derived, locals=T._LOC4), (mu, 0, L))
+        assert sp.simplify(integral - target) == 0, (e.id, e.derived, target)
+        seen.add(m)
+    assert seen == {"A", "B", "P"}
