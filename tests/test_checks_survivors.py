@@ -233,3 +233,25 @@ def test_every_derived_integrand_of_chapter_4_integrates_to_its_element_entry():
         assert sp.simplify(integral - target) == 0, (e.id, e.derived, target)
         seen.add(m)
     assert seen == {"A", "B", "P"}
+
+
+def test_a_symmetric_half_reports_the_slopes_of_the_whole():
+    """Beams: the slopes a symmetric half reports on both sides of each of its joints are the
+    whole structure's (and zero at the axis, by symmetry) at every step, Appendix H's half
+    (derived coefficients) against its mirror image.  Survivor (run of seed 1217):
+    pontoon/formulations/beams.py:261, the centre element's left-end slope written to row
+    ``slrow(e1, 2)`` (the axis) instead of ``slrow(e1, 1)`` (the joint left of it): the
+    displacements, moments and shears, which the half = whole property compares, are unchanged."""
+    from pontoon.reproduction.examples import appendix_h
+    from pontoon.solver import solve
+    half = appendix_h()
+    n = half.n
+    h, w = solve(half, "beams"), solve(half.mirrored(), "beams")
+    assert [round(s.load_factor, 9) for s in h.steps] == sorted(
+        {round(s.load_factor, 9) for s in w.steps})
+    scale = max(np.abs(w.final.slope).max(), 1e-300)
+    assert scale > 1e-3
+    for sh in h.steps:
+        sw = next(s for s in w.steps if abs(s.load_factor - sh.load_factor) < 1e-9)
+        np.testing.assert_allclose(sh.slope[:n], sw.slope[:n], rtol=0, atol=1e-9 * scale)
+        assert abs(sh.slope[n, 0]) < 1e-9 * scale
