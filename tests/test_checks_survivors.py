@@ -255,3 +255,37 @@ def test_a_symmetric_half_reports_the_slopes_of_the_whole():
         sw = next(s for s in w.steps if abs(s.load_factor - sh.load_factor) < 1e-9)
         np.testing.assert_allclose(sh.slope[:n], sw.slope[:n], rtol=0, atol=1e-9 * scale)
         assert abs(sh.slope[n, 0]) < 1e-9 * scale
+
+
+def _l_shaped_mat():
+    """Three modules at (0, 0), (1, 0), (1, 1) of a 2 x 2 grid, (0, 1) empty: the Mat API
+    accepts a grid with an empty position (pontoon.model.mat_checks refuses only negative or
+    repeated positions); the TOML cases build full grids (Mat.grid)."""
+    from pontoon.model.mat import COLUMN, ROW, Edges, Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    c = MatConnection()
+    edges = Edges.from_list([(0, 1, COLUMN, c), (1, 2, ROW, c)])
+    return Mat(np.array([0, 1, 1]), np.array([0, 0, 1]), np.full(3, 0.6), np.full(3, 0.28),
+               np.full(3, 0.2), np.full(3, 0.03), edges, MatLoads(3), gap=0.01)
+
+
+def test_an_empty_grid_position_holds_no_module():
+    """Mat.index() marks an empty grid position -1, which centres() and the mat plots skip: the
+    module numbers of a full column and a full row of an L-shaped mat keep their places.
+    Survivor (run of seed 1217): pontoon/model/mat.py:169, ``np.full(..., -1)`` as
+    ``np.full(..., 1)`` (the empty position taken for module 2: its centre moved to row 1)."""
+    mat = _l_shaped_mat()
+    assert mat.index().tolist() == [[0, -1], [1, 2]]
+    x, y = mat.centres()
+    np.testing.assert_allclose(y[[0, 1]], [0.14, 0.28 + 0.01 + 0.14])   # column 1, full
+    np.testing.assert_allclose(x[[1, 2]], [0.3, 0.6 + 0.01 + 0.3])      # row 2, full
+
+
+@pytest.mark.xfail(strict=True, reason="found while classifying mat.py:169 (seed 1217): "
+                   "centres() adds the sizes up over the modules present, so a module after an "
+                   "empty position moves towards the origin (module (1, 1) at y = 0.14, beside "
+                   "(1, 0) at y = 0.43); not fixed here: the Mat model gives an empty position "
+                   "no size")
+def test_the_modules_of_one_grid_row_share_their_y_when_a_position_is_empty():
+    x, y = _l_shaped_mat().centres()
+    assert y[1] == pytest.approx(y[2])
