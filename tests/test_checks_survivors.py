@@ -289,3 +289,28 @@ def test_an_empty_grid_position_holds_no_module():
 def test_the_modules_of_one_grid_row_share_their_y_when_a_position_is_empty():
     x, y = _l_shaped_mat().centres()
     assert y[1] == pytest.approx(y[2])
+
+
+@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+def test_the_fast_path_counts_a_whole_structure_update_as_a_refresh(formulation):
+    """Path.stats['refreshes'] (the benchmarks' column) counts the first solve, the periodic
+    refreshes and each commit whose windows cover the whole structure.  A 9-module chain is
+    shorter than one window, and under mirror-symmetric loads the events come in tied mirror pairs, which
+    the fast path commits outside its compiled loop (loadpath.resolve): one refresh per tie.
+    Survivor (run of seed 1217): pontoon/path/fast.py:312, that count deleted (refreshes 1)."""
+    from collections import Counter
+
+    from pontoon.model import Connection, Loads, Module, Structure, Water
+    from pontoon.path.fast import fast_load_path
+    from pontoon.solver import build
+    n = 9
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150
+    cf = 0.5 * (cf + cf[::-1])
+    s = Structure([Module(0.6, 0.28, 0.2, 0.03, EI=50.0)] * n,
+                  [Connection.hinged_rigid(0.004)] * (n - 1), Loads(n, centre_forces=cf),
+                  Water(1000.0, 9.81))
+    path = fast_load_path(build(s, formulation))
+    at = Counter(round(e.load_factor, 9) for e in path.events)
+    ties = [lf for lf, k in at.items() if k > 1]
+    assert len(ties) >= 4
+    assert path.stats["refreshes"] == 1 + len(ties)
