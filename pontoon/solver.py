@@ -111,7 +111,7 @@ def to_result(model, path: Path, formulation: str, coefficients: str,
         if held_rule:
             pull = s.states * s.moment
             s.held = hr & (pull < -1e-9 * max(np.abs(s.moment).max(initial=0.0), 1e-300))
-    held = joint_modes(model.structure, np.zeros(model.n + 1, int))[0] != FREE
+    held = joint_modes(model.structure, np.zeros(model.n + 1, int), model.slots)[0] != FREE
     rot = np.zeros(model.n + 1)
     prev_rot, prev_states = np.zeros(model.n + 1), np.zeros(model.n + 1, int)
     for s in states:       # ROTN.Z: increments of the rotation while the joint was locked

@@ -31,10 +31,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
-from pontoon.formulations.system import (BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms,
-                                         Terms)
+from pontoon.formulations.system import (ALWAYS, BUILT_IN, IF_FREE, IF_SPRING, LinearSystem,
+                                         SystemTerms, Terms)
 from pontoon.model import Structure
 from pontoon.model.chain import chain_slots
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment
@@ -64,11 +63,12 @@ class RigidModules:
         self.structure, self.n, self.half = s, s.n, s.symmetric_half
         self.slots = chain_slots(s)
         n = self.n
-        self.a = (s.lengths + s.gap) / 2.0
+        lengths = s.lengths
+        self.a = (lengths + s.gap) / 2.0
         self.A = np.array([h.heave for h in s.hydro])
         self.B = np.array([h.pitch for h in s.hydro])
         ld = s.loads
-        self.Fz = ld.centre_forces + ld.uniform * s.lengths
+        self.Fz = ld.centre_forces + ld.uniform * lengths
         jm = ld.joint_moments
         share_left = np.where(np.arange(n + 1) == n, 1.0, 0.5)  # share of M_j to module j-1
         share_left[0] = 0.0
@@ -89,7 +89,10 @@ class RigidModules:
         t = np.empty((n, 2, 2))
         t[:, 0, 0] = t[:, 0, 1] = 0.5
         t[:, 1, 0], t[:, 1, 1] = -0.5 / a, 0.5 / a
-        k = (np.einsum("mki,mk,mkj->mij", t, np.stack([self.A, self.B], 1), t))
+        s = np.stack([self.A, self.B], 1)
+        k = np.zeros((n, 2, 2))   # T^T diag(A, B) T, summed as einsum("mki,mk,mkj->mij") did
+        for q in range(2):
+            k += (t[:, q, :, None] * s[:, q, None, None]) * t[:, q, None, :]
         self.kmod = k
         f = np.zeros(n + 1)
         np.add.at(f, np.arange(n), t[:, 0, 0] * self.Fz + t[:, 1, 0] * self.Mt)
@@ -126,7 +129,10 @@ class RigidModules:
         shape = (size, size)
         m = np.arange(n)
         iw = np.stack([2 * m, 2 * m + 2], 1)
-        parts = [Terms.of(iw[:, :, None], iw[:, None, :], self.kmod, shape)]
+        # (rows, cols, values, slot, mask): the modules' blocks, unconditional, then the joint
+        # rows and columns under their joint's mode
+        parts = [(np.repeat(iw, 2, axis=1).ravel(), np.tile(iw, (1, 2)).ravel(),
+                  self.kmod.ravel(), -1, ALWAYS)]
         j = np.arange(n + 1)
         imu = 2 * j + 1
         for off, col in ((-1, 0), (0, 1), (1, 2)):
@@ -134,47 +140,66 @@ class RigidModules:
             ok = (jj >= 0) & (jj <= n) & (self.c[:, col] != 0)
             v = self.c[ok, col] * sc
             for r, c in ((imu[ok], 2 * jj[ok]), (2 * jj[ok], imu[ok])):
-                parts.append(Terms.of(r, c, v, shape, [(j[ok], BUILT_IN)]))
-        parts.append(Terms.of(imu, imu, -1.0, shape, [(j, IF_FREE)]))
-        parts.append(Terms.of(imu, imu, -np.asarray(compliance, float) * sc * sc, shape,
-                              [(j, IF_SPRING)]))
-        A = Terms.concat(parts)
+                parts.append((r, c, v, j[ok], BUILT_IN))
+        parts.append((imu, imu, np.full(n + 1, -1.0), j, IF_FREE))
+        parts.append((imu, imu, -np.asarray(compliance, float) * sc * sc, j, IF_SPRING))
+        A = _conditional(parts, shape)
         b = Terms.vector(2 * j, self.f, size)
-        # maps: phi and mu per joint, the output vector (w, shear) as in fields()
-        pick = sp.csr_matrix
-        W = pick((np.ones(n + 1), (j, 2 * j)), shape=(n + 1, size))
-        MU = pick((np.full(n + 1, sc), (j, imu)), shape=(n + 1, size))
-        Z = 0.5 * (W[:-1] + W[1:])
-        TH = sp.diags(0.5 / self.a) @ (W[1:] - W[:-1])
-        if self.half:
-            TH = sp.diags(np.r_[np.ones(n - 1), 0.0]) @ TH
-        phi = sp.vstack([pick((1, size)), TH[:-1] - TH[1:], pick((1, size))])
-        R, R0 = -sp.diags(self.A) @ Z, self.Fz
-        E, E0 = -sp.diags(self.B) @ TH + MU[:-1] - MU[1:], self.Mt
-        ia = sp.diags(1 / self.a)
-        vl, vl0 = -0.5 * (R - ia @ E), -0.5 * (R0 - E0 / self.a)
-        vr, vr0 = -0.5 * (R + ia @ E), -0.5 * (R0 + E0 / self.a)
-        mu, mu0 = MU, np.zeros(n + 1)
-        if self.half:   # the axis module: vl = -R, vr = 0; mu_n by statics (axis_moment)
-            keep = sp.diags(np.r_[np.ones(n - 1), 0.0])
-            vl, vl0 = keep @ vl - (sp.eye(n, format="csr")[:, [n - 1]] @ R[n - 1]), vl0.copy()
-            vl0[-1] = -R0[-1]
-            vr, vr0 = keep @ vr, vr0.copy()
-            vr0[-1] = 0.0
-            L = self.structure.modules[-1].length
-            K = 2 * self.A[-1] / L
-            row = MU[n - 1] + (K * L * L / 8 - self.A[-1] * self.a[-1]) * Z[n - 1]
-            mu = sp.vstack([MU[:-1], row])
-            mu0[n] = self.Fz[-1] * self.a[-1] - self.structure.loads.uniform[-1] * L * L / 8
-        shear = sp.vstack([vl, vr])[np.ravel(np.stack([m, m + n], 1))]
-        shear0 = np.ravel(np.stack([vl0, vr0], 1))
-        out = sp.vstack([W, shear]).tocsr()
-        terms = SystemTerms(A, b, Terms.fixed(phi), Terms.fixed(np.zeros(n + 1)), Terms.fixed(mu),
-                            Terms.fixed(mu0), Terms.fixed(out), Terms.fixed(np.r_[np.zeros(n + 1),
-                                                                                  shear0]),
+        phi, mu, mu0, out, out0 = self._maps(sc)
+        terms = SystemTerms(A, b, phi, _dense(np.zeros(n + 1)), mu, _dense(mu0), out, _dense(out0),
                             band=(3, 3), name="rigid-module system")
         self._terms = (key, terms)
         return terms
+
+    def _maps(self, sc: float):
+        """The maps of ``terms``: phi (theta_{j-1} - theta_j, 0 at the free ends), mu (mu_j, and
+        on the axis of a symmetric half ``axis_moment`` as a map) and the output vector (w, then
+        the member end shears of ``fields``) as unconditional Terms, with mu0 and out0 as dense
+        vectors.  Built row by row with numpy, each entry the value (and rounding) of the
+        expression in ``fields``; entries that come out 0 are left out.  O(n)."""
+        n, size, a = self.n, self.system_size(), self.a
+        m = np.arange(n)
+        inv, ia = 0.5 / a, 1 / a
+        th = np.ones(n, bool)                     # theta_m = inv_m (w_m+1 - w_m), 0 on the axis
+        if self.half:
+            th[-1] = False
+        # phi_j = theta_{j-1} - theta_j at w_{j-1}, w_j, w_{j+1} (j = 1..n-1)
+        j = np.arange(1, n)
+        p = np.stack([np.where(th[j - 1], -inv[j - 1], 0.0),
+                      np.where(th[j - 1], inv[j - 1], 0.0) + np.where(th[j], inv[j], 0.0),
+                      np.where(th[j], -inv[j], 0.0)], 1)
+        phi = _rows(j, 2 * j[:, None] + np.array([-2, 0, 2]), p, (n + 1, size))
+        # member ends: R = Fz - A z, E = Mt - B theta + mu_m - mu_m+1 (per unknown w_m, mu_m/sc,
+        # w_m+1, mu_m+1/sc), vl = -(R - E/a)/2, vr = -(R + E/a)/2
+        R = np.stack([-self.A * 0.5, np.zeros(n), -self.A * 0.5, np.zeros(n)], 1)
+        E = np.stack([np.where(th, -self.B * -inv, 0.0), np.full(n, sc),
+                      np.where(th, -self.B * inv, 0.0), np.full(n, -sc)], 1)
+        iaE = ia[:, None] * E
+        vl, vr = -0.5 * (R - iaE), -0.5 * (R + iaE)
+        if self.half:   # the axis module: vl = -R, vr = 0
+            vl[-1], vr[-1] = -R[-1], 0.0
+        cols = 2 * m[:, None] + np.arange(4)
+        shear = _rows(n + 1 + np.arange(2 * n), np.repeat(cols, 2, axis=0),
+                      np.stack([vl, vr], 1).reshape(2 * n, 4), (3 * n + 1, size))
+        w = np.arange(n + 1)
+        out = Terms.concat([Terms.of(w, 2 * w, 1.0, (3 * n + 1, size)), shear])
+        vl0, vr0 = -0.5 * (self.Fz - self.Mt / a), -0.5 * (self.Fz + self.Mt / a)
+        mrow = np.full((n + 1, 3), 0.0)
+        mrow[:, 1] = sc
+        mu0 = np.zeros(n + 1)
+        if self.half:   # mu_n by statics (axis_moment)
+            vl0[-1], vr0[-1] = -self.Fz[-1], 0.0
+            L = self.structure.modules[-1].length
+            K = 2 * self.A[-1] / L
+            c = (K * L * L / 8 - self.A[-1] * self.a[-1]) * 0.5
+            mrow[n] = mrow[n - 1]
+            mrow[n, 0], mrow[n, 2] = c, c
+            mu0[n] = self.Fz[-1] * self.a[-1] - self.structure.loads.uniform[-1] * L * L / 8
+        mcol = 2 * w[:, None] + np.array([-1, 1, 3])
+        if self.half:
+            mcol[n] = (2 * n - 2, 2 * n - 1, 2 * n)
+        mu = _rows(w, mcol, mrow, (n + 1, size))
+        return phi, mu, mu0, out, np.r_[np.zeros(n + 1), np.ravel(np.stack([vl0, vr0], 1))]
 
     def system(self, mode: np.ndarray, compliance: np.ndarray) -> LinearSystem:
         """The LinearSystem of the increment with joint ``mode`` (pontoon.formulations.system)."""
@@ -244,3 +269,28 @@ class RigidModules:
             mu = mu.copy()
             mu[n] = self.axis_moment(shear[-1, 0], z[-1], 1.0, mu[n - 1])
         return RigidSolution(w, mu, z, theta, phi, shear, np.stack([mu[:-1], mu[1:]], 1))
+
+
+def _rows(rows, cols, values, shape) -> Terms:
+    """Unconditional Terms of rows ``rows`` (m) with the entries ``cols``, ``values`` (m, k)
+    each, row by row in column order, zeros left out."""
+    rows = np.broadcast_to(np.asarray(rows)[:, None], values.shape)
+    on = values != 0
+    return Terms.of(rows[on], cols[on], values[on], shape)
+
+
+def _dense(v: np.ndarray) -> Terms:
+    """A dense vector as an unconditional one-column Terms of its non-zero entries."""
+    i = np.flatnonzero(v)
+    return Terms.vector(i, v[i], len(v))
+
+
+def _conditional(parts, shape) -> Terms:
+    """Terms of ``parts`` (rows, cols, values, slot, mask), each with one condition (slot -1:
+    none), in their order: what Terms.concat of Terms.of would give, without its broadcasting."""
+    size = [len(p[0]) for p in parts]
+    rows, cols, values = (np.concatenate([np.asarray(p[i]) for p in parts]) for i in range(3))
+    slot = np.concatenate([np.broadcast_to(np.asarray(p[3], np.int64), k) for p, k in zip(parts, size)])
+    mask = np.concatenate([np.broadcast_to(np.asarray(p[4], np.int64), k) for p, k in zip(parts, size)])
+    return Terms(rows.astype(np.int64), cols.astype(np.int64), values.astype(float),
+                 slot[:, None], mask[:, None], shape)

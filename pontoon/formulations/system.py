@@ -124,6 +124,8 @@ class Terms:
         k = max(p.slot.shape[1] for p in parts)
 
         def pad(a, fill):
+            if a.shape[1] == k:
+                return a
             return np.pad(a, ((0, 0), (0, k - a.shape[1])), constant_values=fill)
         return cls(np.concatenate([p.rows for p in parts]), np.concatenate([p.cols for p in parts]),
                    np.concatenate([p.values for p in parts]),

@@ -21,13 +21,16 @@ def chain_slots(structure: Structure) -> Slots:
     compliance = np.zeros(n + 1)
     hr = np.zeros(n + 1, bool)
     up, lo = np.full(n + 1, np.inf), np.full(n + 1, np.inf)
-    for j, c in enumerate(structure.connections, start=1):
-        if c.kind == Kind.RIGID:
-            mode[j] = LOCKED
-        elif c.kind == Kind.ELASTIC and c.stiffness > 0:
-            mode[j], compliance[j] = SPRING, 1.0 / c.stiffness
-        elif c.kind == Kind.HINGED_RIGID:
-            hr[j], up[j], lo[j] = True, c.lock_positive, c.lock_negative
+    cons = structure.connections
+    kind = _kinds(structure)                 # joint j: cons[j - 1]
+    mode[1:n][kind == Kind.RIGID] = LOCKED
+    for i in np.flatnonzero(kind == Kind.ELASTIC):
+        if cons[i].stiffness > 0:
+            mode[i + 1], compliance[i + 1] = SPRING, 1.0 / cons[i].stiffness
+    i = np.flatnonzero(kind == Kind.HINGED_RIGID)
+    hr[i + 1] = True
+    up[i + 1] = [cons[k].lock_positive for k in i]
+    lo[i + 1] = [cons[k].lock_negative for k in i]
     if structure.symmetric_half:
         mode[n] = LOCKED
     return Slots(mode, compliance, hr, up, lo)
@@ -43,10 +46,15 @@ def joint_connections(structure: Structure) -> np.ndarray:
     """What connects each joint 0..n of the chain ``structure`` (pontoon.model.states.CONNECTIONS):
     'free end' at joints 0 and n, the connection kind of each interior joint, and 'axis' for
     joint n of a symmetric half."""
-    names = {Kind.HINGED: "hinged", Kind.ELASTIC: "elastic", Kind.RIGID: "rigid",
-             Kind.HINGED_RIGID: "hinged-rigid"}
-    out = np.array(["free end"] + [names[c.kind] for c in structure.connections] + ["free end"],
-                   dtype=object)
+    names = np.array(["hinged", "elastic", "rigid", "hinged-rigid"], dtype=object)   # by Kind
+    out = np.full(structure.n + 1, "free end", dtype=object)
+    out[1:-1] = names[_kinds(structure)]
     if structure.symmetric_half:
         out[-1] = "axis"
     return out
+
+
+def _kinds(structure: Structure) -> np.ndarray:
+    """The Kind of each connection, as integers (connection j - 1 at joint j)."""
+    cons = structure.connections
+    return np.fromiter((c.kind for c in cons), np.int64, len(cons))

@@ -37,7 +37,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from pontoon.errors import CyclingError, SingularSystemError
-from pontoon.formulations.system import ALWAYS
+from pontoon.formulations.system import ALWAYS, Terms
 from pontoon.model.states import Event
 from pontoon.path import fast_kernel as K
 from pontoon.path import fast_state as L
@@ -70,7 +70,8 @@ def _pairs(keys, values, n):
     if len(keys) == 0:
         return np.zeros(n + 1, np.int64), np.zeros(0, np.int64)
     m = int(values.max()) + 1
-    u = np.unique(keys * m + values)     # sorted by key, then value
+    u = np.sort(keys * m + values)       # by key, then value
+    u = u[np.r_[True, u[1:] != u[:-1]]]
     return _by(u // m, n, u % m)
 
 
@@ -98,30 +99,38 @@ def _table(M, M0, rows):
                np.r_[M.values, M0.values], cond)
 
 
-def _map_tables(M, M0, size, n, keep=None):
-    """A map's tables: by row, rows by column, rows by slot (of the rows in ``keep``, default
-    all)."""
-    on = np.ones(len(M.rows), bool) if keep is None else keep[M.rows]
-    by_col = _pairs(M.cols[on], M.rows[on], size)
+def _map_tables(M, M0, size, n):
+    """A map's tables: by row, rows by column, rows by slot."""
+    by_col = _pairs(M.cols, M.rows, size)
     ks, kr = [], []
     for t in (M, M0):
-        sel = np.ones(len(t.rows), bool) if keep is None else keep[t.rows]
         for k in range(t.slot.shape[1]):
-            hit = sel & (t.slot[:, k] >= 0)
+            hit = t.slot[:, k] >= 0
             ks.append(t.slot[hit, k])
             kr.append(t.rows[hit])
     return _table(M, M0, M.shape[0]), by_col, _pairs(np.concatenate(ks), np.concatenate(kr), n)
 
 
+def _rows_of(t, keep):
+    """The entries of Terms ``t`` in the rows where ``keep`` (the others: no entries)."""
+    on = keep[t.rows]
+    return Terms(t.rows[on], t.cols[on], t.values[on], t.slot[on], t.mask[on], t.shape)
+
+
 def _spans(terms, n):
     """Per slot, the first and last unknown its matrix and right-hand-side terms touch."""
-    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
+    keys = []
     for t, idx in ((terms.A, (terms.A.rows, terms.A.cols)), (terms.b, (terms.b.rows,))):
         for k in range(t.slot.shape[1]):
             on = t.slot[:, k] >= 0
-            for ix in idx:
-                np.minimum.at(tlo, t.slot[on, k], ix[on])
-                np.maximum.at(thi, t.slot[on, k], ix[on])
+            keys += [t.slot[on, k] * terms.size + ix[on] for ix in idx]
+    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
+    u = np.sort(np.concatenate(keys)) if keys else np.zeros(0, np.int64)
+    if len(u):                           # by slot, then unknown: a slot's first and last entry
+        slot, ix = u // terms.size, u % terms.size
+        first = np.r_[True, slot[1:] != slot[:-1]]
+        last = np.r_[slot[1:] != slot[:-1], True]
+        tlo[slot[first]], thi[slot[last]] = ix[first], ix[last]
     return tlo, thi
 
 
@@ -147,16 +156,15 @@ class Engine:
         self.out_rows = np.flatnonzero(kept).astype(np.int64)
         fixed = ~kept
         on = fixed[terms.out.rows]
-        self.out_fixed = sp.csr_matrix((terms.out.values[on], (terms.out.rows[on],
-                                                               terms.out.cols[on])),
-                                       shape=terms.out.shape)
+        self._out_fixed = (terms.out.values[on], terms.out.rows[on], terms.out.cols[on],
+                           terms.out.shape)
         on0 = fixed[terms.out0.rows]
         self.out0_fixed = np.bincount(terms.out0.rows[on0], terms.out0.values[on0],
                                       minlength=nout)
         self.fixed = fixed
         maps = [_map_tables(terms.phi, terms.phi0, size, n),
                 _map_tables(terms.mu, terms.mu0, size, n),
-                _map_tables(terms.out, terms.out0, size, n, kept)]
+                _map_tables(_rows_of(terms.out, kept), _rows_of(terms.out0, kept), size, n)]
         tlo, thi = _spans(terms, n)
         base = slots.base.astype(np.int64)
         mode0 = model.forced(base) if hasattr(model, "forced") else base
@@ -217,6 +225,15 @@ class Engine:
         X = XU[L.XB] + (lam - XU[L.XL]) * XU[L.X]
         v[self.fixed] = (self.out_fixed @ X + lam * self.out0_fixed)[self.fixed]
         return v
+
+    @property
+    def out_fixed(self) -> sp.csr_matrix:
+        """The output rows that do not depend on the modes, as a matrix (made when a step is
+        first reported)."""
+        if not sp.issparse(self._out_fixed):
+            values, rows, cols, shape = self._out_fixed
+            self._out_fixed = sp.csr_matrix((values, (rows, cols)), shape=shape)
+        return self._out_fixed
 
     def step(self, lam: float) -> Step:
         states = self.S[L.S_SI][L.STATES].astype(int)
