@@ -22,13 +22,6 @@ from pontoon.model.mat import Mat
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
 PATHS = ("auto", "fast", "full")
-#: ``path='auto'`` takes the fast path from this many joints up.  Below it the full path is as
-#: fast or faster end to end: the fast path's compiled kernels (numba) cost about 2 CPU s to load
-#: from their cache in a new process (77 s to compile on a fresh install), while the full path
-#: of a 100-joint chain takes about 0.6 CPU s in all (benchmarks/README.md, the load-path
-#: section); both give the same events and end state to round-off.
-AUTO_FAST_FROM = 200
-
 
 def build(structure: Structure, formulation: str = "rigid-modules",
           coefficients: str = "derived"):
@@ -59,9 +52,11 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     structure) wherever the formulation supports it; printed beam coefficients (their global
     matrix depends on the order of past events) and mats (no banded terms yet) take the full
     path.  ``path='full'`` re-solves the whole structure at every increment
-    (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' from AUTO_FAST_FROM joints
-    up (where the structure has a hinged-rigid joint) and 'full' below, where the full path
-    costs less than loading the fast one."""
+    (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' wherever the structure
+    has a hinged-rigid joint (without one the path is a single banded solve, the full path's);
+    the fast path runs its kernels compiled (numba) from pontoon.path.fast.COMPILED_FROM joints
+    up or once they are loaded, and interpreted below (the same source and the same result bit
+    for bit, without loading numba: pontoon.path.interpreted)."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
@@ -84,17 +79,15 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
 
 
 def _wants_fast(path: str, structure: Structure) -> bool:
-    """'fast', or 'auto' on a large structure with a hinged-rigid joint (without one the
-    path is a single solve, which the full path does at no extra cost)."""
+    """'fast', or 'auto' on a structure with a hinged-rigid joint (without one the path is a
+    single solve, which the full path does at no extra cost)."""
     if path != "auto":
         return path == "fast"
-    return (structure.n + 1 >= AUTO_FAST_FROM
-            and any(c.kind == Kind.HINGED_RIGID for c in structure.connections))
+    return any(c.kind == Kind.HINGED_RIGID for c in structure.connections)
 
 
 def _fast_or(full, model):
-    """The fast path where ``model`` supports it, else ``full`` (imported here: numba loads
-    only when the fast path runs)."""
+    """The fast path where ``model`` supports it, else ``full``."""
     from pontoon.path.fast import fast_load_path, supports
     return fast_load_path if supports(model) else full
 

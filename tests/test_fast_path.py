@@ -18,6 +18,9 @@ halves.
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -42,7 +45,7 @@ def both_paths(structure: Structure, formulation: str):
     full = load_path(build(structure, formulation), keep_steps=False)
     model = build(structure, formulation)
     assert supports(model)
-    fast = fast_load_path(model, keep_steps=False)
+    fast = fast_load_path(model, keep_steps=False, compiled=True)
     return full, fast, structure
 
 
@@ -235,7 +238,8 @@ def test_keep_steps_and_progress_match_the_full_path():
     s = chain(n, cf, Connection.hinged_rigid(0.003))
     calls = []
     full = load_path(build(s, "rigid-modules"))
-    fast = fast_load_path(build(s, "rigid-modules"), progress=lambda e, lam: calls.append((e, lam)))
+    fast = fast_load_path(build(s, "rigid-modules"), progress=lambda e, lam: calls.append((e, lam)),
+                          compiled=True)
     assert len(fast.steps) == len(full.steps) == len(full.events) + 1
     for a, b in zip(fast.steps, full.steps):
         assert a.load_factor == pytest.approx(b.load_factor, rel=RTOL)
@@ -250,3 +254,46 @@ def test_printed_coefficients_take_the_full_path():
     s = chain(5, np.full(5, 100.0))
     assert not supports(build(s, "beams", "printed"))
     assert supports(build(s, "beams", "derived")) and supports(build(s, "rigid-modules"))
+
+
+# -- the kernels interpreted (pontoon.path.interpreted): the same path bit for bit ---------------
+def _bits(path):
+    """Everything of a Path, exactly: events, solves, and each step's arrays as bytes."""
+    return ([(e.load_factor, e.joint, e.change) for e in path.events], path.solves,
+            [(s.load_factor, s.states.tobytes(), s.phi.tobytes(), s.mu.tobytes(),
+              s.vector.tobytes()) for s in path.steps])
+
+
+@pytest.mark.parametrize("formulation, n", [("rigid-modules", 40), ("beams", 20)])
+def test_interpreted_kernels_equal_compiled_bit_for_bit(formulation, n):
+    """Loads of both signs (locks, unlocks, a tie-free path and complex events) with every
+    step kept: the interpreted kernels give the compiled path's every bit, without a warning
+    (the hashes' integer overflow wraps in both)."""
+    rng = np.random.default_rng(11)
+    cf = rng.choice([-1.0, 1.0], n) * rng.uniform(20, 200, n)
+    s = chain(n, cf, Connection.hinged_rigid(0.003, 0.006),
+              joint_moments=rng.uniform(-20, 20, n + 1))
+    compiled = fast_load_path(build(s, formulation), compiled=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        interpreted = fast_load_path(build(s, formulation), compiled=False)
+    assert any(e.change.startswith("unlock") for e in compiled.events)
+    assert compiled.stats["compiled"] and not interpreted.stats["compiled"]
+    assert _bits(interpreted) == _bits(compiled)
+
+
+def test_small_chains_take_the_fast_path_without_loading_numba():
+    """solve's default on a small chain with hinged-rigid joints is the fast path, interpreted:
+    numba is not imported (a new process: its import and cache cost ~1.5 CPU s)."""
+    code = ("import sys; import numpy as np; from pontoon.model import Connection, Loads, Module, "
+            "Structure; from pontoon.solver import solve; import pontoon.path.fast as fast\n"
+            "taken = []; follow = fast._follow\n"
+            "fast._follow = lambda *a: taken.append(a[-1]) or follow(*a)\n"
+            "n = 30; cf = np.zeros(n); cf[::4] = 150.0\n"
+            "s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), n, Connection.hinged_rigid(0.003), "
+            "Loads(n, centre_forces=cf))\n"
+            "r = solve(s)\nassert r.events, 'no events'\n"
+            "assert taken == [False], taken\n"
+            "assert 'numba' not in sys.modules, 'numba was imported'\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr

@@ -63,9 +63,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                             "angle, unlock at zero moment) or PONTOON's own (beams only, for "
                             "comparison with the program)")
     model.add_argument("--path", choices=["auto", "fast", "full"], default="auto",
-                       help="how the load path is followed: auto (default: fast from 200 joints "
-                            "up), fast (local updates, compiled), full (a whole solve per "
-                            "increment); the same events and end state to round-off")
+                       help="how the load path is followed: auto (default: fast wherever "
+                            "there is a hinged-rigid joint), fast (local updates; compiled with "
+                            "numba from 200 joints up, interpreted below), full (a whole solve "
+                            "per increment); the same events and end state to round-off")
     out = parser.add_argument_group("output (stdout always gets a short summary)")
     out.add_argument("--json", metavar="FILE",
                      help="write the results as JSON (every field: docs/results.md)")

@@ -33,14 +33,16 @@ order of past events (PrintedHistory), and PONTOON's rules (pontoon.path.pontoon
 """
 from __future__ import annotations
 
+import sys
+from contextlib import nullcontext
+
 import numpy as np
 import scipy.sparse as sp
 
 from pontoon.errors import CyclingError, SingularSystemError
 from pontoon.formulations.system import ALWAYS, Terms
 from pontoon.model.states import Event
-from pontoon.path import fast_kernel as K
-from pontoon.path import fast_state as L
+from pontoon.path import fast_layout as L
 from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, record_events,
                                    resolve)
 
@@ -54,6 +56,31 @@ def supports(model) -> bool:
     if not hasattr(model, "terms") or getattr(model, "printed", False):
         return False
     return model.terms(model.slots.compliance).band is not None
+
+
+#: the compiled kernels pay from this many slots (joints) up: below it loading them (numba's
+#: import and its on-disk cache: about 1.5 CPU s in a new process) costs more than the whole
+#: path interpreted (benchmarks/README.md, the load-path section)
+COMPILED_FROM = 200
+
+
+def compiled_pays(model) -> bool:
+    """Whether to run ``model``'s path compiled: from COMPILED_FROM slots up, or whenever the
+    compiled kernels are already loaded in this process (then they cost nothing more)."""
+    if model.slots.size >= COMPILED_FROM:
+        return True
+    loaded = sys.modules.get("pontoon.path.fast_kernel")
+    return loaded is not None and bool(loaded.run.signatures)
+
+
+def kernels(compiled: bool):
+    """(event loop, update rules): pontoon.path.fast_kernel and fast_state compiled by numba,
+    or their interpreted copies (pontoon.path.interpreted; numba is then not imported)."""
+    if compiled:
+        from pontoon.path import fast_kernel, fast_state
+        return fast_kernel, fast_state
+    from pontoon.path.interpreted import module
+    return module("pontoon.path.fast_kernel"), module("pontoon.path.fast_state")
 
 
 def _by(index, n, *arrays):
@@ -139,7 +166,8 @@ class Engine:
     pontoon.path.fast_kernel for their fields."""
 
     def __init__(self, model: Formulation, max_events: int | None = None,
-                 refresh_every: int | None = None):
+                 refresh_every: int | None = None, compiled: bool = True):
+        self.K, self.rules = kernels(compiled)
         slots = model.slots
         terms = model.terms(slots.compliance)
         self.model, self.slots = model, slots
@@ -207,7 +235,7 @@ class Engine:
         self.held: set[int] = set()
         self.refreshes = 0
         self.solves = 0
-        K.setup(T, S)
+        self.K.setup(T, S)
 
     # -- state --------------------------------------------------------------------------------
     @property
@@ -244,11 +272,11 @@ class Engine:
         need = 2 * (int(self.S[L.S_I][L.NSEEN]) + events + 1)
         if need > len(self.seen):
             new = np.zeros(1 << int(np.ceil(np.log2(2 * need))), np.int64)
-            L.seen_rehash(self.seen, new)
+            self.rules.seen_rehash(self.seen, new)
             self.seen = new
 
     def refresh(self) -> None:
-        if not K.refresh(self.T, self.S, self.out_rows):
+        if not self.K.refresh(self.T, self.S, self.out_rows):
             raise SingularSystemError(f"{self.model.__class__.__name__}: the system is singular")
         self.refreshes += 1
 
@@ -266,7 +294,7 @@ class Engine:
                 t0, t1 = min(tlo[j] for j in g), max(thi[j] for j in g)
                 if t1 < t0:   # the slot's mode touches nothing (cannot happen for a hinged rigid)
                     t0 = t1 = 0
-                a, b, status = K.window(T, S, t0, t1)
+                a, b, status = self.K.window(T, S, t0, t1)
                 if status < 0:
                     raise SingularSystemError(
                         f"{self.model.__class__.__name__}: the system is singular")
@@ -290,19 +318,19 @@ class Engine:
         saved = [(j, int(states[j])) for j in changed]
         hash0 = int(S[L.S_I][L.HASH])
         for j in changed:
-            K.set_state(T, S, j, int(states_new[j]))
+            self.K.set_state(T, S, j, int(states_new[j]))
         wins = self._windows(changed) if changed else []
         x = S[L.S_XU][L.X]
         keep = [x[a:b].copy() for a, b, _ in wins]
         for a, b, d in wins:
             x[a:b] += d
         mode = S[L.S_SI][L.MODE]
-        dphi = np.array([K.map_row(T, 0, j, x, mode) for j in crit])
-        dmu = np.array([K.map_row(T, 1, j, x, mode) for j in crit])
+        dphi = np.array([self.K.map_row(T, 0, j, x, mode) for j in crit])
+        dmu = np.array([self.K.map_row(T, 1, j, x, mode) for j in crit])
         for (a, b, _), k in zip(wins, keep):
             x[a:b] = k
         for j, st in saved:
-            K.set_state(T, S, j, st)
+            self.K.set_state(T, S, j, st)
         S[L.S_I][L.HASH] = hash0
         self.solves += 1
         return dphi, dmu, (np.array(states_new), changed, wins)
@@ -311,7 +339,7 @@ class Engine:
         states_new, changed, wins = payload
         T, S = self.T, self.S
         for j in changed:
-            K.set_state(T, S, j, int(states_new[j]))
+            self.K.set_state(T, S, j, int(states_new[j]))
         held = S[L.S_SI][L.HELD]
         flips = set(now_held) ^ self.held
         for j in flips:
@@ -321,11 +349,11 @@ class Engine:
         ch = np.array(sorted(set(changed) | flips), np.int64)
         if wins:
             for i, (a, b, d) in enumerate(wins):
-                K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
+                self.K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
             for j in changed:
-                K.refactor(T, S, T[L.T_TLO][j], T[L.T_THI][j])
+                self.K.refactor(T, S, T[L.T_TLO][j], T[L.T_THI][j])
         elif len(ch):
-            K.new_candidates_py(T, S, ch, len(ch))
+            self.K.new_candidates_py(T, S, ch, len(ch))
         if wins and sum(b - a for a, b, _ in wins) >= self.size:
             self.refreshes += 1
 
@@ -333,7 +361,7 @@ class Engine:
     def complex_event(self, path: Path) -> float:
         T, S = self.T, self.S
         out = np.zeros(self.n, np.int64)
-        k, lam_next, dmin = K.tied_slots(S, out)
+        k, lam_next, dmin = self.K.tied_slots(S, out)
         tied = set(int(j) for j in out[:k])
         crit = sorted(tied | self.held)
         tied_c = np.array([j in tied for j in crit])
@@ -357,11 +385,11 @@ class Engine:
         record_events(path.events, lam, crit, states, new_states, at, now_held)
         self.commit(payload, now_held)
         aff = np.array(crit, np.int64)      # snapped slots: their candidates from the new values
-        K.new_candidates_py(T, S, aff, len(aff))
+        self.K.new_candidates_py(T, S, aff, len(aff))
         S[L.S_I][L.EVENTS] += len(path.events) - before
         S[L.S_I][L.SINCE] += 1
         self.room(1)
-        if K.guard(S, lam, dmin, self.seen):
+        if self.K.guard(S, lam, dmin, self.seen):
             raise _cycling(lam, len(path.events))
         return lam
 
@@ -373,11 +401,21 @@ def _cycling(lam: float, events: int) -> CyclingError:
 
 def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int | None = None,
                    progress: Progress | None = None, chunk: int = 2000,
-                   refresh_every: int | None = None) -> Path:
+                   refresh_every: int | None = None, compiled: bool | None = None) -> Path:
     """The load path of ``model`` from 0 to 1 by local updates; the same Path as
     loadpath.load_path (events, steps, solves) plus ``stats``.  ``progress(events,
-    load_factor)`` is called every ``chunk`` events and at the end."""
-    eng = Engine(model, max_events, refresh_every)
+    load_factor)`` is called every ``chunk`` events and at the end.  ``compiled``: run the
+    kernels compiled (numba) or interpreted (pontoon.path.interpreted: the same source, the
+    same path bit for bit); None: ``compiled_pays(model)``."""
+    if compiled is None:
+        compiled = compiled_pays(model)
+    with nullcontext() if compiled else np.errstate(over="ignore"):
+        return _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled)
+
+
+def _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled) -> Path:
+    eng = Engine(model, max_events, refresh_every, compiled)
+    K = eng.K
     path = Path()
     eng.refresh()
     path.solves = 1
@@ -411,7 +449,8 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     path.solves += int(I[L.SOLVES]) + eng.solves
     path.stats = {"refreshes": eng.refreshes, "local_updates": int(I[L.WINDOWS]),
                   "mean_window": float(I[L.WIDTH]) / max(1, int(I[L.WINDOWS])),
-                  "windows_solved": int(I[L.TRIES]), "twisted": int(I[L.TWISTED])}
+                  "windows_solved": int(I[L.TRIES]), "twisted": int(I[L.TWISTED]),
+                  "compiled": bool(compiled)}
     if progress is not None:
         progress(len(path.events), 1.0)
     return path

@@ -1,8 +1,8 @@
 """The event loop of the fast load path, compiled (numba); pontoon.path.fast drives it.
 
 ``T`` is the static tables tuple and ``S`` the mutable state tuple built by
-pontoon.path.fast.Engine (their fields: pontoon.path.fast_state, with the update rules of a
-committed change).  Only the entry points
+pontoon.path.fast.Engine (their fields: pontoon.path.fast_layout; the update rules of a
+committed change: pontoon.path.fast_state).  Only the entry points
 (``run``, ``refresh``, ``setup`` and the ``*_py`` functions that pontoon.path.fast calls for
 the events it takes itself) receive T and S; they unpack them once and pass plain arrays on
 (numba reference-counts every array of a tuple at each call: passing T and S around cost
@@ -26,14 +26,13 @@ import numpy as np
 from numba import njit
 
 from pontoon.model.states import LOCKED
-from pontoon.path.fast_state import (  # the state layout and its update rules
-    BLOCKS, BUDGET, CAND, COMPLEX, CRIT, CYCLE, D, EDGE, EVENTS, FINISH, HASH, KL, KU, LAM,
-    LIMIT, MARGIN, MB, MIN_MARGIN, ML, MLIST, MODE, MR, NHELD, NSEEN, P, PB, PL, PR, RHS,
-    SINCE, SINGULAR, SM, SOLVES, SP, SPREF, STATES, S_BUF, S_F, S_G, S_I, S_LS, S_OSTAMP,
-    S_OUTL, S_SF, S_SI, S_SL, S_SR, S_TREES, S_W, S_XU, TC, TM, TP, TRIES, TWISTED, T_A, T_ALL,
-    T_B, T_HR, T_MODE0, T_MU, T_MU_C, T_MU_S, T_OUT, T_OUT_C, T_OUT_S, T_PAR, T_PHI, T_PHI_C,
-    T_PHI_S, T_STOPS, T_THI, T_TLO, T_TOL, T_ZOB, WIDTH, WINDOWS, X, XB, XL, Y, ZERO, commit,
-    new_candidates, seen_add, state_key)
+from pontoon.path.fast_layout import (BLOCKS, BUDGET, CAND, COMPLEX, CRIT, CYCLE, D, EDGE, EVENTS,
+    FINISH, HASH, KL, KU, LAM, LIMIT, MARGIN, MB, MIN_MARGIN, ML, MLIST, MODE, MR, NHELD, NSEEN, P,
+    PB, PL, PR, RHS, SINCE, SINGULAR, SM, SOLVES, SP, SPREF, STATES, S_BUF, S_F, S_G, S_I, S_LS,
+    S_OSTAMP, S_OUTL, S_SF, S_SI, S_SL, S_SR, S_TREES, S_W, S_XU, TC, TM, TP, TRIES, TWISTED, T_A,
+    T_ALL, T_B, T_HR, T_MODE0, T_MU, T_MU_C, T_MU_S, T_OUT, T_OUT_C, T_OUT_S, T_PAR, T_PHI,
+    T_PHI_C, T_PHI_S, T_STOPS, T_THI, T_TLO, T_TOL, T_ZOB, WIDTH, WINDOWS, X, XB, XL, Y, ZERO)
+from pontoon.path.fast_state import commit, new_candidates, seen_add, state_key
 from pontoon.path.kernels import (band_solve, local_update, row_rate, row_rate_with,
                                   set_columns, set_rows, tree_below, tree_set, window_system)
 from pontoon.path.loadpath import TIE, TOL_FACTOR, contradicts, cycles, is_tied

@@ -1,11 +1,11 @@
-"""The fast load path's state layout and its update rules after a change (numba kernels).
+"""The fast load path's update rules after a change (numba kernels).
 
 pontoon.path.fast.Engine builds the static tables ``T`` and the mutable state ``S`` with the
-fields below; pontoon.path.fast_kernel's entry points unpack them and call these functions with
-plain arrays.  ``commit`` is what an accepted change costs: the accumulated unknowns restart
-on its window (X: base + (lambda - lambda0) x per unknown), the rates of the slot rows (phi,
-mu) and of the mode-dependent output rows that depend on it restart (only where they changed),
-and the candidates (the next event load factor of each slot, ``loadpath.slot_step``, in a
+fields of pontoon.path.fast_layout; pontoon.path.fast_kernel's entry points unpack them and
+call these functions with plain arrays.  ``commit`` is what an accepted change costs: the
+accumulated unknowns restart on its window (X: base + (lambda - lambda0) x per unknown), the
+rates of the slot rows (phi, mu) and of the mode-dependent output rows that depend on it
+restart (only where they changed), and the candidates (the next event load factor of each slot, ``loadpath.slot_step``, in a
 segment tree) of the slots whose rates changed: O(window log n).  ``seen_add`` is the cycling
 guard's set of visited (load factor, states) keys.
 """
@@ -14,36 +14,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from pontoon.path.fast_layout import (AFFECTED, BUF_MU, BUF_OUT, BUF_PHI, CAND, HASH, HELD, LAM,
+    MARG, MB, ML, MLIST, MODE, MR, NMARG, NMLIST, PB, PL, PR, SM, SMREF, SP, SPREF, STAMP_MU,
+    STAMP_PHI, STAMP_SLOT, STATES, TC, TICK, TM, TP, X, XB, XL)
 from pontoon.path.kernels import row_rate, rows_touched, tree_set
 from pontoon.path.loadpath import REL_RATE, slot_step
 
 _slot_step = njit(cache=True)(slot_step)
-
-# fields of the static tables T (a table: (ptr, other, value, cond), see pontoon.path.kernels;
-# *_C: (ptr, rows) by column, *_S: (ptr, rows) by slot)
-(T_A, T_B, T_PHI, T_MU, T_OUT, T_PHI_C, T_MU_C, T_OUT_C, T_PHI_S, T_MU_S, T_OUT_S, T_HR, T_STOPS,
- T_ZOB, T_MODE0, T_TLO, T_THI, T_PAR, T_TOL, T_ALL) = range(20)
-# T_PAR: kl, ku, edge (unknowns), minimum margin, p (unknowns per block, 0: no blocks)
-KL, KU, EDGE, MIN_MARGIN, P = range(5)
-# fields of the mutable state S
-(S_XU, S_SF, S_SI, S_OUTL, S_OSTAMP, S_BUF, S_TREES, S_F, S_I, S_G, S_W, S_SL, S_SR, S_BW,
- S_LS) = range(15)
-# rows of S_XU (per unknown): the increment, X's base and lambda0, the right-hand side of the
-# current modes, work (the twisted solve), the change of a window
-X, XB, XL, RHS, Y, D = range(6)
-# rows of S_SF (per slot): phi and mu (base, lambda0, rate) and the next event's load factor
-PB, PL, PR, MB, ML, MR, CAND = range(7)
-# rows of S_SI (per slot): load-path state, solver mode, held, marginal, stamps
-STATES, MODE, HELD, MARG, STAMP_PHI, STAMP_MU, STAMP_SLOT = range(7)
-# rows of S_BUF: touched rows of phi, mu, out; affected slots; critical slots; marginal list
-BUF_PHI, BUF_MU, BUF_OUT, AFFECTED, CRIT, MLIST = range(6)
-# rows of S_TREES: next event (min), largest |phi rate|, largest |mu rate| (max)
-TC, TP, TM = range(3)
-# indices into the float (F) and integer (I) scalars of the state
-LAM, SP, SM, SPREF, SMREF = 0, 1, 2, 3, 4
-(EVENTS, SOLVES, ZERO, MARGIN, TICK, NMARG, HASH, BUDGET, NHELD, SINCE, WINDOWS, WIDTH,
- TRIES, BLOCKS, TWISTED, NMLIST, NSEEN) = range(17)
-FINISH, COMPLEX, LIMIT, SINGULAR, CYCLE = 0, 1, 2, 3, 4
 
 
 # -- candidates ---------------------------------------------------------------------------------
