@@ -5,8 +5,10 @@
 
 Every example is one generated (and usually mutated) TOML case file, PONT.DAT or pair of
 Fortran files with command-line options, run through ``pontoon solve`` in this process; the
-invariant is tests/fuzz_inputs.py's ``check_run``.  Unlike the test, a violation does not stop
-the run: all are counted, and the first few are printed with their input.
+invariant is tests/fuzz_runs.py's ``check_run``.  Unlike the test, a violation does not stop
+the run: all are counted, and the first few are printed with their input.  A numba compile
+during a run (which the warm-up should have done first) is not charged to the run's time but
+counted and recorded with its CPU seconds and what it compiled.
 
 The examples are drawn in chunks of ``--chunk``; chunk ``k`` is hypothesis's draw with seed
 ``seed * 1_000_003 + k`` (``hypothesis.seed``: the same command draws the same examples).  Each
@@ -32,7 +34,7 @@ sys.path.insert(0, str(ROOT))
 
 from hypothesis import HealthCheck, given, seed, settings  # noqa: E402
 
-import fuzz_inputs as F  # noqa: E402
+import fuzz_runs as R  # noqa: E402
 import test_fuzz_inputs as T  # noqa: E402
 
 BANDS = ("1-12", "13-200", "1000-10000")
@@ -47,6 +49,7 @@ def run_chunk(k: int, examples: int, base_seed: int, show: int) -> dict:
     tally: collections.Counter = collections.Counter()
     slowest: dict[str, tuple[float, int, str]] = {}
     violations: list[str] = []
+    compiles: list[tuple[float, int, str, list[str]]] = []
     start = time.time()
 
     @seed(base_seed * 1_000_003 + k)
@@ -59,14 +62,19 @@ def run_chunk(k: int, examples: int, base_seed: int, show: int) -> dict:
         with tempfile.TemporaryDirectory(prefix="fuzz-") as tmp:
             folder = Path(tmp)
             full = argv_ + T._prepare(folder, files, outputs) + ["--progress", "never"]
-            result = F.run_in_process(full, folder)
-            bad = F.check_run(result, folder, set(files), outputs, n)
+            result = R.run_in_process(full, folder)
+            bad = R.check_run(result, folder, set(files), outputs, n)
         tally[f"{kind} exit {result.rc}"] += 1
         command = f"pontoon solve {' '.join(full)}"
-        if result.seconds > slowest.get(band(n), (0.0, 0, ""))[0]:
-            slowest[band(n)] = (result.seconds, n, command)
-        if result.seconds > 2:
-            print(f"slow: {result.seconds:.1f} s CPU, {n} modules, rc {result.rc}: "
+        charged = result.seconds - result.compile_seconds
+        if charged > slowest.get(band(n), (0.0, 0, ""))[0]:
+            slowest[band(n)] = (charged, n, command)
+        if result.compile_seconds:
+            compiles.append((result.compile_seconds, n, command, sorted(set(result.compiled))))
+            print(f"compiled: {result.compile_seconds:.1f} s CPU "
+                  f"({', '.join(sorted(set(result.compiled)))}) in {command[:200]}", flush=True)
+        if charged > 2:
+            print(f"slow: {charged:.1f} s CPU, {n} modules, rc {result.rc}: "
                   f"{command[:200]}", flush=True)
         if bad:
             text = f"{bad} for {command}\n" + "\n".join(
@@ -77,7 +85,8 @@ def run_chunk(k: int, examples: int, base_seed: int, show: int) -> dict:
 
     sweep()
     return {"chunk": k, "examples": sum(tally.values()), "tally": dict(tally),
-            "slowest": slowest, "violations": violations, "wall": time.time() - start,
+            "slowest": slowest, "violations": violations, "compiles": compiles,
+            "wall": time.time() - start,
             "commit": commit(), "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
@@ -87,25 +96,6 @@ def commit() -> str:
                               capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
-
-
-def warm_up() -> float:
-    """Compile the fast path's numba kernels (or load them from their on-disk cache) before the
-    first chunk, so that a one-off compile (about 80 s of CPU on a fresh clone of the shared
-    machine, once per installation) is not counted as the first long case's time; the CPU
-    seconds it took."""
-    from pontoon.model import Connection, Loads, Module, Structure
-    from pontoon.solver import solve
-    t0 = time.process_time()
-    for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml", "chain_rigid.toml"):
-        with tempfile.TemporaryDirectory(prefix="fuzz-warm-") as tmp:
-            F.run_in_process([str(ROOT / "examples" / case), "--progress", "never"], Path(tmp))
-    n = 300            # the fast path (from 200 joints up, pontoon.solver) and its kernels
-    chain = Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), n,
-                              Connection.hinged_rigid(0.002), Loads(n, centre_forces=[50.0] * n))
-    for formulation in ("rigid-modules", "beams"):
-        solve(chain, formulation, keep_steps=False, path="fast")
-    return time.process_time() - t0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -120,7 +110,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.state:
         args.state.mkdir(parents=True, exist_ok=True)
 
-    print(f"warm-up (numba kernels compiled or loaded): {warm_up():.1f} s of CPU", flush=True)
+    with R.compile_clock() as compiled:
+        seconds = R.warm_up()
+    print(f"warm-up (numba kernels compiled or loaded): {seconds:.1f} s of CPU, "
+          f"{compiled['seconds']:.1f} s of it compiling", flush=True)
     sizes = [min(args.chunk, args.examples - s) for s in range(0, args.examples, args.chunk)]
     chunks = []
     for k, size in enumerate(sizes):
@@ -168,6 +161,15 @@ def summary(chunks: list[dict], wanted: int) -> list[str]:
              f"{platform.node()} (Python {platform.python_version()}; a machine shared with "
              f"other jobs)", f"commit: {', '.join(commits)}",
              f"finished: {chunks[-1]['finished'] if chunks else '-'}"]
+    compiles = [c for chunk in chunks for c in chunk.get("compiles", [])]
+    if compiles:
+        names = sorted({name for c in compiles for name in c[3]})
+        lines.append(f"numba compiles during runs (not charged to their time): {len(compiles)} "
+                     f"runs, {sum(c[0] for c in compiles):.1f} s of CPU in all, the longest "
+                     f"{max(c[0] for c in compiles):.1f} s; compiled: {', '.join(names)[:300]}")
+    else:
+        lines.append("numba compiles during runs: none (the warm-up compiled every kernel "
+                     "specialization the runs reached)")
     for kind in ("toml", "pont.dat", "fortran"):
         codes = sorted((key.split(" exit ")[1], c) for key, c in tally.items()
                        if key.startswith(kind + " "))

@@ -110,14 +110,9 @@ def reproduced_report(tmp_path_factory) -> Path:
 def fast_path_kernels(tmp_path_factory) -> None:
     """The fast path's numba kernels compiled (or loaded from their on-disk cache) before a
     test that times a solve: the one-off compile of a fresh checkout (about a minute of CPU) is
-    an installation cost, not a case's (docs/fuzz.md).  One worker compiles under a lock, the
-    others then load the cache."""
-    from pontoon.model import Connection, Loads, Module, Structure
-    from pontoon.solver import solve
+    an installation cost, not a case's (docs/fuzz.md; tests/fuzz_runs.py's ``warm_up``).  One
+    worker compiles under a lock, the others then load the cache."""
+    import fuzz_runs
 
-    n = 300
-    chain = Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), n,
-                              Connection.hinged_rigid(0.002), Loads(n, centre_forces=[50.0] * n))
     with _one_worker_at_a_time(_run_folder(tmp_path_factory), "numba"):
-        for formulation in ("rigid-modules", "beams"):
-            solve(chain, formulation, keep_steps=False, path="fast")
+        fuzz_runs.warm_up()

@@ -1,38 +1,20 @@
-"""Generators and the invariant of the input fuzz test (issue 12, "Must show").
+"""Generators of the input fuzz test (issue 12, "Must show").
 
 Three input formats, each generated valid and then, most of the time, mutated: the TOML case
 file (golden/reference/case-format.toml), PONTOON's PONT.DAT (appendix G lines 6-22) and the
 Fortran programs' PARAMS/LOADS files (appendix A), together with the command-line options of
-``pontoon solve``.  The invariant of one run (:func:`check_run`):
-
-- exit 0 with a valid, complete output: every asked-for file exists, the JSON parses and holds
-  no NaN, the report ends with its last cycle's ``*****``; nothing on stderr; or
-- exit 2 with one line on stderr, ``pontoon solve: error: FIELD = VALUE: RULE``, and no output
-  file, not even a temporary one;
-- never: another exit status, a traceback, a warning, a file left half, or more than
-  :data:`TIME_LIMIT` seconds for a structure of up to 10**4 modules.  The time is the CPU time
-  of the run (``time.process_time``; for a real process its children's CPU time): the machines
-  this runs on are shared, and their wall-clock time measures the other users as much as pontoon.
+``pontoon solve``.  The invariant each run must keep is tests/fuzz_runs.py's ``check_run``.
 
 Used by tests/test_fuzz_inputs.py (a few hundred examples under CI) and by
 scripts/fuzz_inputs.py (10 000, recorded in docs/fuzz.md).
 """
 from __future__ import annotations
 
-import contextlib
-import io
-import json
 import math
 import re
-import time
-import warnings
-from dataclasses import dataclass, field
-from pathlib import Path
 
 from hypothesis import strategies as st
 
-TIME_LIMIT = 10.0
-ERROR_LINE = re.compile(r"pontoon(?: solve)?: error: (?P<field>\S.*?) = (?P<value>.+?): (?P<rule>\S.*)\n")
 
 # --- values: ordinary, edge and wrong -----------------------------------------------------------
 
@@ -256,101 +238,3 @@ def output_options(draw, n: int) -> list[tuple[str, str]]:
                 outs.append((opt, draw(st.sampled_from([f"out{opt[2:]}.txt", f"missing/{opt}.txt",
                                                         f"sub/{opt[2:]}.txt"]))))
     return outs
-
-
-# --- the invariant ----------------------------------------------------------------------------
-
-@dataclass
-class Run:
-    argv: list[str]
-    rc: int
-    out: str
-    err: str
-    seconds: float
-    warnings: list[str] = field(default_factory=list)
-
-
-def run_in_process(argv: list[str], cwd: Path) -> Run:
-    """``pontoon solve ARGV`` in this process, in folder ``cwd``, with every warning recorded."""
-    import os
-
-    from pontoon.cli import main
-    out, err = io.StringIO(), io.StringIO()
-    old = os.getcwd()
-    t0 = time.process_time()
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        os.chdir(cwd)
-        try:
-            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-                try:
-                    rc = main(["solve", *argv])
-                except SystemExit as exc:         # argparse refusing an option value
-                    rc = exc.code if isinstance(exc.code, int) else 1
-        finally:
-            os.chdir(old)
-    return Run(argv, rc, out.getvalue(), err.getvalue(), time.process_time() - t0,
-               [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in caught])
-
-
-def run_process(argv: list[str], cwd: Path) -> Run:
-    """``python -m pontoon.cli solve ARGV`` as a real process (warnings shown, as a user sees
-    them: a warning is then text on stderr, which the invariant refuses)."""
-    import os
-    import subprocess
-    import sys
-    import resource
-    t0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    env = dict(os.environ, PYTHONWARNINGS="always")
-    proc = subprocess.run([sys.executable, "-m", "pontoon.cli", "solve", *argv], cwd=cwd,
-                          capture_output=True, text=True, timeout=600, env=env)
-    found = [line for line in proc.stderr.splitlines() if "Warning:" in line]
-    t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (t1.ru_utime - t0.ru_utime) + (t1.ru_stime - t0.ru_stime)
-    return Run(argv, proc.returncode, proc.stdout, proc.stderr, cpu, found)
-
-
-def check_run(run: Run, folder: Path, inputs: set[str], outputs: list[tuple[str, str]],
-              n: int) -> list[str]:
-    """The violations of the invariant by ``run`` (empty when it holds)."""
-    bad = []
-    if run.warnings:
-        bad.append(f"warning: {run.warnings[0]}")
-    if "Traceback" in run.err or "Traceback" in run.out:
-        bad.append("traceback")
-    if n <= 10_000 and run.seconds > TIME_LIMIT:
-        bad.append(f"took {run.seconds:.1f} s of CPU for {n} modules")
-    present = {str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file()} - inputs
-    if run.rc == 0:
-        # stderr may hold only the validity warnings of the model (pontoon.checks.validity:
-        # "pontoon solve: module 3 ..."), which are part of a valid answer
-        other = [line for line in run.err.splitlines() if not line.startswith("pontoon solve: ")
-                 or "error" in line]
-        if other:
-            bad.append(f"exit 0 with stderr {run.err[:200]!r}")
-        if not run.out:
-            bad.append("exit 0 and nothing printed")
-        for opt, rel in outputs:
-            path = folder / rel
-            if not path.is_file():
-                bad.append(f"exit 0 but {opt} {rel} was not written")
-            elif opt == "--json":
-                try:
-                    data = json.loads(path.read_text(), parse_constant=lambda c: 1 / 0)
-                    if not isinstance(data, dict) or not data:
-                        bad.append("--json is not a JSON object")
-                except (ValueError, ZeroDivisionError):
-                    bad.append("--json is not valid JSON (or holds NaN/Infinity)")
-            elif not path.read_text().endswith("*****\n"):
-                bad.append("--report does not end with its last cycle")
-        extra = present - {rel for _, rel in outputs}
-        if extra:
-            bad.append(f"exit 0 left other files {sorted(extra)}")
-    elif run.rc == 2:
-        if not ERROR_LINE.fullmatch(run.err):
-            bad.append(f"exit 2 without one 'field = value: rule' line: {run.err[:300]!r}")
-        if present:
-            bad.append(f"exit 2 but files were written: {sorted(present)}")
-    else:
-        bad.append(f"exit {run.rc}: {run.err[:300]!r}")
-    return bad

@@ -323,3 +323,30 @@ def test_pont_dat_slopes_are_still_checked(tmp_path, capsys):
     rc, err = _solve(["--pont-dat", dat], capsys)
     assert rc == 0 and "beyond the small-angle limit 0.1 rad" in err
     assert "submerge their deck" not in err and "leave the water" not in err
+
+
+# --- the printed coefficients' size rule (docs/fuzz.md, run 3) ------------------------------
+
+def test_printed_coefficients_are_refused_beyond_pontinput1s_300_nodes(tmp_path, capsys):
+    """Printed coefficients solve the whole structure at every event (their matrix depends on
+    the order of past events): 1 001 nodes took 53 s of CPU, so beyond the 300 nodes of the
+    largest PONT.DAT PONTINPUT1 writes they are refused at once, before any solve; 300 nodes
+    are accepted."""
+    from pontoon.solver import build
+
+    def chain(members):
+        return Structure.uniform(Module(3.0, 1.0, 0.4, 0.2, EI=1e4), members,
+                                 Connection.hinged_rigid(0.002), Loads(members))
+    assert build(chain(299), "beams", "printed").printed
+    with pytest.raises(ValidationError, match="applies to at most 300 nodes"):
+        build(chain(300), "beams", "printed")
+    case = _case(tmp_path, '[module]\nlength = 3.0\nbreadth = 1.0\nheight = 0.4\ndraft = 0.2\n'
+                 'EI = 1e4\n\n[structure]\nmodules = 1000\n\n[connection]\nkind = "hinged-rigid"\n'
+                 'lock_positive = 0.002\n\n[loads]\ncentre_forces = { "7" = 10.0 }\n')
+    out = tmp_path / "out.json"
+    rc, err = _solve([case, "--formulation", "beams", "--coefficients", "printed", "--json", out],
+                     capsys)
+    assert rc == 2 and err == ("pontoon solve: error: coefficients = 'printed': applies to at "
+                               "most 300 nodes (PONTOON's; the largest PONT.DAT PONTINPUT1 "
+                               "writes), this structure has 1001: use 'derived'\n")
+    assert not out.exists()

@@ -31,7 +31,7 @@ mesh than its own whole-structure element, so its half and whole disagree slight
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -39,7 +39,7 @@ from pontoon.formulations.elements import DERIVED, X, Coefficients, Ends, elemen
 from pontoon.errors import SingularSystemError, ValidationError
 from pontoon.model import Structure
 from pontoon.model.chain import chain_slots
-from pontoon.formulations.printed import PrintedHistory
+from pontoon.formulations.printed import PrintedHistory, check_printed_size
 from pontoon.formulations.system import BUILT_IN, IF_FREE, IF_SPRING, LinearSystem, SystemTerms, Terms
 from pontoon.model.states import FREE, LOCKED, SPRING, Increment
 
@@ -88,6 +88,8 @@ class BeamModules:
         if coefficients not in ("derived", "printed") and not isinstance(coefficients, Coefficients):
             raise ValidationError("coefficients", coefficients, "must be 'printed' or 'derived'")
         self.printed = coefficients == "printed"
+        if self.printed:
+            check_printed_size(s.n + 1)
         self.coef = coefficients if isinstance(coefficients, Coefficients) else DERIVED
         for i, m in enumerate(s.modules):
             if m.EI is None:
@@ -111,8 +113,9 @@ class BeamModules:
         #: PONTOON's rule (lines 111-112): a joint moment acts only where the end is built in
         self.moments_at_locked_only = False
         self.history = PrintedHistory(self.EI, self.K, self.L, self.q) if self.printed else None
-        self._version = 0          # printed history commits (the terms depend on them)
-        self._tables = self._terms = None
+        self._version = 0          # printed history commits (kg and A depend on them)
+        self._tables = self._terms = self._kg = self._pinned = None
+        self._history_terms = None   # printed: (base terms, version) -> terms with kg spliced in
         self.cs = None
 
     def element_ends(self, mode: np.ndarray) -> np.ndarray:
@@ -161,13 +164,33 @@ class BeamModules:
     def code_tables(self):
         """Per end code c (Ends 0..3): element stiffness k[c] (n,4,4), global-matrix stiffness
         kg[c] (the printed history's for printed coefficients), load vector p[c] (n,4, load
-        factor 1, joint moments included) and end-slope rows rl[c], rr[c] (n,4)."""
+        factor 1, joint moments included) and end-slope rows rl[c], rr[c] (n,4).  Only kg
+        depends on the printed history: it alone is recomputed after a commit."""
+        k, _, p, rl, rr = self._fixed_tables()
+        return k, self._global_stiffness(k), p, rl, rr
+
+    def _global_stiffness(self, k: np.ndarray) -> np.ndarray:
+        """kg of ``code_tables``: ``k`` itself, or PONTOON's pinned-pinned matrix plus the
+        differences of the committed history (printed.PrintedHistory), per end code."""
+        if not self.printed:
+            return k
+        if self._kg is not None and self._kg[0] == self._version:
+            return self._kg[1]
+        if self._pinned is None:
+            self._pinned = element_stiffness(self.coef, Ends.PINNED_PINNED, self.EI, self.K,
+                                             self.L)
+        kg = self._pinned[None] + self.history.by_code()
+        self._kg = (self._version, kg)
+        return kg
+
+    def _fixed_tables(self):
+        """``code_tables`` without the printed history (kg is k): what no commit changes."""
         n = self.n
-        key = (self.moments_at_locked_only, self._version)
+        key = self.moments_at_locked_only
         if self._tables is not None and self._tables[0] == key:
             return self._tables[1]
-        k, kg, p, rl, rr = (np.zeros((4, n, 4, 4)), np.zeros((4, n, 4, 4)), np.zeros((4, n, 4)),
-                            np.zeros((4, n, 4)), np.zeros((4, n, 4)))
+        k, p, rl, rr = (np.zeros((4, n, 4, 4)), np.zeros((4, n, 4)), np.zeros((4, n, 4)),
+                        np.zeros((4, n, 4)))
         share0 = np.where(np.arange(n) == 0, 1.0, 0.5)
         share1 = np.where(np.arange(1, n + 1) == n, 1.0, 0.5)
         for c in range(4):
@@ -179,11 +202,7 @@ class BeamModules:
                 ml, mr = ml * (c >= 2), mr * (c % 2 == 1)
             p[c] += (self.Mj[:-1] * share0)[:, None] * ml
             p[c] += (self.Mj[1:] * share1)[:, None] * mr
-            kg[c] = k[c]
-            if self.printed:  # PONTOON's global matrix: pinned-pinned plus its differences
-                kg[c] = (element_stiffness(self.coef, Ends.PINNED_PINNED, self.EI, self.K, self.L)
-                         + self.history.changes(ends)[0])
-        tables = (k, kg, p, rl, rr)
+        tables = (k, k, p, rl, rr)
         self._tables = (key, tables)
         return tables
 
@@ -192,14 +211,15 @@ class BeamModules:
         per joint (y, r^L, r^R, mu/c), band (7, 7).  ``scale`` (of the rows r = 0 of a rotation
         that is not a DOF, and of mu): by default the largest heave stiffness of any element end
         code, one scaling for every mode.  With printed coefficients the element matrices are
-        those of the committed history (the terms change at every commit)."""
-        k, kg, p, rl, rr = self.code_tables()
+        those of the committed history: the terms are assembled once per (compliance, scale)
+        with k in their place, and each commit's kg is written over those entries of A
+        (``_with_history``), instead of assembling everything again after every event."""
+        k, kg, p, rl, rr = self._fixed_tables()
         if scale is None:
             scale = float(np.max(np.abs(k[:, :, [0, 2], [0, 2]])))
-        key = (np.asarray(compliance, float).tobytes(), self.moments_at_locked_only, self._version,
-               scale)
+        key = (np.asarray(compliance, float).tobytes(), self.moments_at_locked_only, scale)
         if self._terms is not None and self._terms[0] == key:
-            return self._terms[1]
+            return self._with_history(self._terms[1])
         n, size = self.n, 4 * (self.n + 1)
         shape = (size, size)
         lscale = float(np.mean(self.L))
@@ -208,6 +228,7 @@ class BeamModules:
         dof = np.stack([4 * m, 4 * m + 2, 4 * m + 4, 4 * m + 5], 1)   # y_m, r^R_m, y_m+1, r^L_m+1
         last = n - 1 if self.sym else n          # elements assembled as they are
         A, b, phi, out, out0, mu, mu0 = [], [], [], [], [], [], []
+        kg_entries = []            # (first entry in A, end code, elements) of each kg block
         nout = 3 * (n + 1) + 4 * n
         def yrow(j):
             return j
@@ -232,6 +253,7 @@ class BeamModules:
             cond = [(e, BUILT_IN if code >= 2 else IF_FREE),
                     (e + 1, BUILT_IN if code % 2 else IF_FREE)]
             dd = dof[e]
+            kg_entries.append((sum(len(t.values) for t in A), code, e))
             A.append(Terms.of(dd[:, :, None], dd[:, None, :], kg[code, e], shape, cond))
             b.append(Terms.of(dd, 0, p[code, e], (size, 1), cond))
             lj, rj = e[e + 1 <= n - 1], e[e >= 1]      # phi_j = r^L_j - r^R_j, j = 1..n-1
@@ -309,9 +331,28 @@ class BeamModules:
                             Terms.concat(empty), Terms.concat(mu), Terms.concat(mu0 + empty),
                             Terms.concat(out), Terms.concat(out0), band=(BW, BW),
                             name="beam system")
+        terms.kg_entries = kg_entries
         self.cs = cs
         self._terms = (key, terms)
-        return terms
+        return self._with_history(terms)
+
+    def _with_history(self, terms: SystemTerms) -> SystemTerms:
+        """``terms`` with the committed printed history's kg in A's element-stiffness entries
+        (the same values, in the same places, as assembling with that kg); ``terms`` itself
+        for derived coefficients.  Costs one copy of A's values per commit."""
+        if not self.printed:
+            return terms
+        cached = self._history_terms
+        if cached is not None and cached[0] is terms and cached[1] == self._version:
+            return cached[2]
+        kg = self._global_stiffness(self._fixed_tables()[0])
+        values = terms.A.values.copy()
+        for start, code, e in terms.kg_entries:
+            block = kg[code, e].ravel()
+            values[start:start + len(block)] = block
+        out = replace(terms, A=replace(terms.A, values=values))
+        self._history_terms = (terms, self._version, out)
+        return out
 
     def system(self, mode: np.ndarray, compliance: np.ndarray) -> LinearSystem:
         """The LinearSystem of the increment with joint ``mode`` (pontoon.formulations.system).

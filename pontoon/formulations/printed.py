@@ -19,6 +19,29 @@ from __future__ import annotations
 
 import numpy as np
 
+from pontoon.errors import ValidationError
+
+#: the most nodes (joints, PONTOON's N) a structure with printed coefficients may have: the
+#: largest PONT.DAT that PONTINPUT1 writes (appendix F line 2: DIM AF(300), M(300)).
+PRINTED_MAX_NODES = 300
+
+
+def check_printed_size(nodes: int) -> None:
+    """Refuse printed coefficients for more than PRINTED_MAX_NODES nodes.
+
+    The printed coefficients are PONTOON's, kept to reproduce it (PONTOON itself holds 75 nodes:
+    DIM K(150, 4), two unknowns per node, appendix G line 3; PONTINPUT1 writes up to 300).
+    Their global matrix depends on the order of past events, so their load path solves the
+    whole structure at every event: a cost that grows as nodes^2 (measured, loads at every
+    node, CPU on the shared machine: 174 nodes 2.7-4 s, 300 nodes 7-8 s, 1 001 nodes 53 s;
+    docs/fuzz.md).  Larger structures take the derived coefficients, whose fast path has no
+    such limit."""
+    if nodes > PRINTED_MAX_NODES:
+        raise ValidationError(
+            "coefficients", "printed",
+            f"applies to at most {PRINTED_MAX_NODES} nodes (PONTOON's; the largest PONT.DAT "
+            f"PONTINPUT1 writes), this structure has {nodes}: use 'derived'")
+
 
 def S(x: float) -> float:
     """A decimal literal of the program: GW-BASIC stores a constant of up to 7 digits in single
@@ -69,7 +92,12 @@ def difference(sub: int, EI: np.ndarray, K: np.ndarray, L: np.ndarray, P: np.nda
 
 
 class PrintedHistory:
-    """Per element, the sum of PONTOON's differences applied since all ends were pinned."""
+    """Per element, the sum of PONTOON's differences applied since all ends were pinned.
+
+    ``by_code()`` is what the beam formulation's global matrix needs at every increment: per end
+    code, the sum every element would carry if its ends changed to that code now.  It is kept
+    up to date at each commit for the elements whose ends changed (a few per event), so that an
+    event costs O(changed elements), not a pass of ``difference`` over all of them."""
 
     def __init__(self, EI: np.ndarray, K: np.ndarray, L: np.ndarray, P: np.ndarray):
         self.EI, self.K, self.L, self.P = EI, K, L, P
@@ -77,11 +105,18 @@ class PrintedHistory:
         self.ends = np.zeros(n, dtype=int)
         self.dk = np.zeros((n, 4, 4))
         self.df = np.zeros((n, 4))
+        self._by_code: np.ndarray | None = None
 
     def changes(self, ends: np.ndarray):
-        """(dk, df, ends) after moving from the committed ends to ``ends``: left end first, then
-        right end (the joints in index order, as PONTOON meets them)."""
-        dk, df, cur = self.dk.copy(), self.df.copy(), self.ends.copy()
+        """(dk, df, ends) of every element after moving from the committed ends to ``ends``:
+        left end first, then right end (the joints in index order, as PONTOON meets them)."""
+        return self._moved(np.arange(len(self.L)), np.asarray(ends))
+
+    def _moved(self, idx: np.ndarray, ends: np.ndarray):
+        """(dk, df, ends) of the elements ``idx`` (indices, repeats allowed) moved from their
+        committed ends to ``ends`` (one per index); each element independent of the others."""
+        EI, K, L, P = self.EI[idx], self.K[idx], self.L[idx], self.P[idx]
+        dk, df, cur = self.dk[idx], self.df[idx], self.ends[idx]     # fancy indexing: copies
         for bit, (lock_alone, lock_with) in ((2, (16, 17)), (1, (14, 15))):
             other = 1 if bit == 2 else 2
             was, now = (cur & bit) > 0, (ends & bit) > 0
@@ -89,11 +124,30 @@ class PrintedHistory:
                 for sub, with_other in ((lock_alone, False), (lock_with, True)):
                     sel = change & (((cur & other) > 0) == with_other)
                     if sel.any():
-                        k, f = difference(sub, self.EI[sel], self.K[sel], self.L[sel], self.P[sel])
+                        k, f = difference(sub, EI[sel], K[sel], L[sel], P[sel])
                         dk[sel] += sign * k
                         df[sel] += sign * f
             cur = np.where(now, cur | bit, cur & ~bit)
         return dk, df, cur
 
+    def by_code(self) -> np.ndarray:
+        """(4, n, 4, 4): per end code c, ``changes(all ends c)[0]`` from the committed history."""
+        if self._by_code is None:
+            self._by_code = self._every_code(np.arange(len(self.L)))
+        return self._by_code
+
+    def _every_code(self, idx: np.ndarray) -> np.ndarray:
+        """(4, len(idx), 4, 4): the dk of the elements ``idx`` moved to each end code."""
+        m = len(idx)
+        dk = self._moved(np.tile(idx, 4), np.repeat(np.arange(4), m))[0]
+        return dk.reshape(4, m, 4, 4)
+
     def commit(self, ends: np.ndarray) -> None:
-        self.dk, self.df, self.ends = self.changes(ends)
+        ends = np.asarray(ends)
+        changed = np.flatnonzero(ends != self.ends)
+        if not len(changed):
+            return
+        self.dk[changed], self.df[changed], self.ends[changed] = self._moved(changed,
+                                                                             ends[changed])
+        if self._by_code is not None:
+            self._by_code[:, changed] = self._every_code(changed)
