@@ -14,7 +14,7 @@ arrays" states them.  One module, connector, event or step per line (as pontoon.
 """
 from __future__ import annotations
 
-import json
+from pontoon.io.json_lines import dumps
 
 from pontoon.model.results import MatResult
 from pontoon.model.states import JointState
@@ -91,11 +91,4 @@ def to_dict(result: MatResult, steps: str = "events") -> dict:
 
 def to_json(result: MatResult, steps: str = "events") -> str:
     """``to_dict(result, steps)`` as JSON text, one list entry per line."""
-    parts = []
-    for key, value in to_dict(result, steps).items():
-        if isinstance(value, list) and value and isinstance(value[0], dict):
-            body = ",\n  ".join(json.dumps(v, allow_nan=False) for v in value)
-            parts.append(f" {json.dumps(key)}: [\n  {body}\n ]")
-        else:
-            parts.append(f" {json.dumps(key)}: {json.dumps(value, allow_nan=False)}")
-    return "{\n" + ",\n".join(parts) + "\n}\n"
+    return dumps(to_dict(result, steps))

@@ -15,7 +15,7 @@ Not a number (NaN, infinity) is refused (ValueError), never written.
 """
 from __future__ import annotations
 
-import json
+from pontoon.io.json_lines import dumps
 
 from pontoon.model.results import Result, State
 
@@ -91,29 +91,11 @@ def to_dict(result: Result, steps: str = "events") -> dict:
             "notes": list(result.notes)}
 
 
-#: one encoder for every list: the C encoder of ``json`` (no indent), NaN refused
-_ENCODER = json.JSONEncoder(allow_nan=False, separators=(", ", ": "))
-
-
-def _rows(rows: list[dict]) -> str:
-    """A list of flat rows, one per line, encoded in one call of the C encoder.  The rows hold
-    numbers, lists of numbers and words from fixed vocabularies (joint states, connections,
-    event changes), none of which contains the row separator '}, {'."""
-    return _ENCODER.encode(rows)[1:-1].replace("}, {", "},\n  {")
-
-
 def to_json(result: Result, steps: str = "events") -> str:
     """``to_dict(result, steps)`` as JSON text: one key per line, and one joint, member, event or
     step per line inside the lists (readable with ``grep`` and diff, and written in linear time
     by the C encoder)."""
-    data = to_dict(result, steps)
-    parts = []
-    for key, value in data.items():
-        if isinstance(value, list) and value and isinstance(value[0], dict):
-            parts.append(f' "{key}": [\n  {_rows(value)}\n ]')
-        else:
-            parts.append(f' "{key}": {_ENCODER.encode(value)}')
-    return "{\n" + ",\n".join(parts) + "\n}\n"
+    return dumps(to_dict(result, steps))
 
 
 __all__ = ["FORMAT", "STEPS", "to_dict", "to_json"]
