@@ -17,7 +17,9 @@ Docstrings, other strings and lines marked ``# pragma: no mutate`` are left alon
 seed and a commit name a sample.  The tree is copied to a temporary folder once (no .git, no
 caches, ``PYTHONDONTWRITEBYTECODE``); each mutant is written there, the tests that
 scripts/mutation.toml maps to its file run with ``pytest -x`` under the hypothesis profile
-``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored.  Each map
+``mutation`` (fixed draws, tests/conftest.py) and a timeout, and the file is restored with its
+stamp (a mutant of a numba file, or of a module one imports from, runs with an empty
+``NUMBA_CACHE_DIR``: see ``numba_family``).  Each map
 entry has two stages: ``tests`` (the tests that exercise the module most directly) and
 ``confirm`` (the rest of the tests that exercise it, slow ones among them), run only when the
 mutant survives the first, so that a kill is cheap and a survivor has met every test mapped to
@@ -25,7 +27,9 @@ its file.  A stage's timeout is 3 x the entry's unmutated ``seconds`` + 60 s (``
 overrides it).  A mutant is *killed* when a stage fails or times out, *survives* when both pass.
 A kill counts only when the test that failed passes on the unmutated tree (run once per failing
 test; otherwise the verdict is 'baseline-fails' and the mutant is not counted), which costs far
-less than a baseline run of every selection.  The packages' samples run interleaved (the first
+less than a baseline run of every selection; a stage pytest could not run ('error N': the
+mutant broke an import, so nothing collected) counts only if the unmutated selection collects.
+The packages' samples run interleaved (the first
 mutant of each, then the second, ...), so that a run cut short leaves a prefix of every sample.
 Results go line by line to ``--out`` (JSON lines: a rerun with the same file skips mutants
 already there); the summary lists the survivors, which docs/verification.md classifies
@@ -251,6 +255,17 @@ def run_tests(tree: Path, tests: list[str], timeout: float,
     return status, time.monotonic() - t0, failed
 
 
+def collects(tree: Path, tests: list[str], timeout: float) -> bool:
+    """Whether pytest collects ``tests`` in ``tree`` without an error (``--collect-only``)."""
+    env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
+               HYPOTHESIS_PROFILE="mutation")
+    env.pop("CI", None)
+    proc = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p",
+                           "no:cacheprovider", *tests], cwd=tree, env=env, capture_output=True,
+                          text=True, timeout=timeout)
+    return proc.returncode == 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--package", action="append", choices=["pontoon", "symbolic"], required=True)
@@ -331,6 +346,15 @@ def main(argv: list[str] | None = None) -> int:
                     if failed not in confirmed:
                         confirmed[failed] = run_tests(tree, [failed], timeout)[0] == "survived"
                     if not confirmed[failed]:
+                        status = "baseline-fails"
+                elif status.startswith("error"):
+                    # pytest could not run the selection (exit 2: collection interrupted, 4: no
+                    # collectors): a kill only if the unmutated selection collects (the mutant
+                    # broke an import), not if the map names a test that does not exist
+                    key = "collect: " + " ".join(selection)
+                    if key not in confirmed:
+                        confirmed[key] = collects(tree, selection, timeout)
+                    if not confirmed[key]:
                         status = "baseline-fails"
                 text = mutated.split(b"\n")[m.line - 1].decode(errors="replace").strip()
                 rec = dict(asdict(m), key=m.key, package=package, status=status,
