@@ -314,3 +314,40 @@ def test_the_fast_path_counts_a_whole_structure_update_as_a_refresh(formulation)
     ties = [lf for lf, k in at.items() if k > 1]
     assert len(ties) >= 4
     assert path.stats["refreshes"] == 1 + len(ties)
+
+
+def test_a_sweep_may_vary_the_lock_angles_of_joint_2_but_not_of_joint_1(tmp_path):
+    """locks.joints numbers a chain's joints from 1: joint 1 is the free end, the first joint a
+    lock tolerance can apply to is joint 2.  Survivor (run of seed 1217):
+    pontoon/sweep/spec.py:214, ``low=2`` as ``low=3`` (joint 2 refused as off the structure)."""
+    from pontoon.errors import ValidationError
+    from pontoon.sweep import load_spec
+    case = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
+    spec = tmp_path / "spec.toml"
+    text = (f'[base]\ncase = "{case}"\n[load]\nkind = "centre_force"\npositions = [1]\n'
+            'magnitudes = [147.15]\n[locks]\ntolerance = 0.001\nsamples = 2\njoints = JOINTS\n')
+    spec.write_text(text.replace("JOINTS", "[2, 9]"))
+    assert load_spec(spec).locks.joints == (2, 9)
+    spec.write_text(text.replace("JOINTS", "[1]"))
+    with pytest.raises(ValidationError, match=r"joint 1 is off the structure \(joints 2\.\.9\)"):
+        load_spec(spec)
+
+
+def test_every_printed_pontoon_statement_is_the_listing_s_line_of_its_number():
+    """symbolic.printed.pontoon.LINES: each row's statement is the line of that BASIC number in
+    legacy/sources/PONTOON.BAS (blanks and case aside), except where the listing was repaired
+    or the thesis text wraps: line 176 (the OCR's ``FA(2*I1)``, legacy/sources/REPAIRS.md),
+    line 321 (a REM drawing), and REM lines the thesis breaks (the printed text is the start of
+    the source's).  Survivor (run of seed 1217): symbolic/printed/pontoon.py:25, BASIC line 75
+    given as 76 (the guard compares only the decimals of each numbered line)."""
+    from symbolic.printed.pontoon import LINES
+    src = {}
+    for raw in (ROOT / "legacy" / "sources" / "PONTOON.BAS").read_text(encoding="latin-1").splitlines():
+        m = re.match(r"\s*(\d+) ?(.*)$", raw)
+        if m:
+            src[int(m.group(1))] = m.group(2)
+    norm = lambda t: re.sub(r"\s+", "", t).upper()          # noqa: E731
+    other = [(n, t) for n, _, t in LINES if norm(t) != norm(src.get(n, ""))
+             and not (t.startswith("REM ") and norm(src.get(n, "")).startswith(norm(t)))]
+    assert [n for n, _ in other] == [176, 321], other
+    assert len(LINES) > 250
