@@ -92,6 +92,98 @@ def run(size: int, seconds: float, every: int = 0, compare: bool = False) -> str
     return line
 
 
+class Breakdown:
+    """Exclusive CPU seconds (``time.process_time``) per part of the mat load path, by wrapping
+    the functions that do each part for the duration of a ``with`` block: a wrapped call's time
+    less the time of the wrapped calls inside it goes to its part, so the parts add up to the
+    path's time less the rest (the path's own bookkeeping).  The rates LP is counted whole (its
+    row-independence factorization, schur.independent_rows, included)."""
+
+    #: parts counted with every wrapped call inside them
+    WHOLE = ("rates LP (mat_rates)",)
+
+    PARTS = (("factorization (SuperLU of S)", "pontoon.formulations.schur", None, "_factor"),
+             ("Schur complement S assembly", "pontoon.formulations.schur", "SchurSolve", "factor"),
+             ("solves with the factors", "pontoon.formulations.schur", None, "_iterate"),
+             ("undetermined rows (probes)", "pontoon.formulations.schur", "SchurSolve",
+              "undetermined"),
+             ("rates LP (mat_rates)", "pontoon.formulations.rigid_mat", None, "admissible_rates"),
+             ("active rows G assembly", "pontoon.formulations.rigid_mat", "RigidMat",
+              "constraints"),
+             ("statics of the end state", "pontoon.formulations.mat_statics", None,
+              "connector_forces"))
+
+    def __init__(self):
+        self.seconds: dict[str, float] = {}
+        self._stack: list[float] = []
+        self._undo: list = []
+        self._whole = 0
+
+    def _timed(self, label: str, f):
+        whole = label in self.WHOLE
+
+        def g(*args, **kwargs):
+            if self._whole and not whole:
+                return f(*args, **kwargs)
+            self._whole += whole
+            t = time.process_time()
+            self._stack.append(0.0)
+            try:
+                return f(*args, **kwargs)
+            finally:
+                dt = time.process_time() - t
+                inner = self._stack.pop()
+                self._whole -= whole
+                self.seconds[label] = self.seconds.get(label, 0.0) + dt - inner
+                if self._stack:
+                    self._stack[-1] += dt
+        return g
+
+    def __enter__(self) -> "Breakdown":
+        import importlib
+        for label, module, owner, name in self.PARTS:
+            host = importlib.import_module(module)
+            host = getattr(host, owner) if owner else host
+            raw = host.__dict__[name]
+            f = raw.__func__ if isinstance(raw, classmethod) else raw
+            wrapped = self._timed(label, f)
+            setattr(host, name, classmethod(wrapped) if isinstance(raw, classmethod) else wrapped)
+            self._undo.append((host, name, raw))
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for host, name, raw in reversed(self._undo):
+            setattr(host, name, raw)
+        self._undo.clear()
+
+    def table(self, total: float) -> str:
+        rows = sorted(self.seconds.items(), key=lambda kv: -kv[1])
+        rest = total - sum(self.seconds.values())
+        lines = [f"      {label:32s} {sec:9.3f} CPU s {100 * sec / total:6.1f} %"
+                 for label, sec in rows + [("rest (load-path bookkeeping)", rest)]]
+        return "\n".join(lines)
+
+
+def breakdown(size: int) -> str:
+    """The full path of the ``size`` mat (as ``run``), and the statics of its end state (as
+    pontoon.solver.solve_mat reports it), with the CPU seconds of each part (Breakdown)."""
+    from pontoon.formulations import mat_statics
+    from pontoon.path.loadpath import _ufuncs
+    _ufuncs(True)                        # load the compiled rules before timing
+    mat = case(size)
+    with Breakdown() as parts:
+        c0 = time.process_time()
+        model = RigidMat(mat)
+        path = load_path(model, keep_steps=False)
+        final = path.final
+        mode, comp = model.slots.modes(final.states)
+        mat_statics.connector_forces(model, final.vector[:3 * model.n], mode, comp, final.load_factor)
+        cpu = time.process_time() - c0
+    head = (f"{size:>4} x {size:<4} events {len(path.events):>6}  solves {path.solves:>6}  "
+            f"CPU {cpu:9.2f} s  {cpu / max(len(path.events), 1):8.4f} CPU s/event")
+    return head + "\n" + parts.table(cpu)
+
+
 def baseline(model: RigidMat, final, repeat: int = 3) -> str:
     """One solve at the end state's slot modes by the path's solve (increment_for) and by the
     solve the path used before (RigidMat.solve: the minimum-norm multipliers of the whole mat
@@ -123,9 +215,14 @@ def main() -> None:
                         help="print a progress line every N events (default: none)")
     parser.add_argument("--compare", action="store_true",
                         help="also time one solve at the end state against the former solve")
+    parser.add_argument("--breakdown", action="store_true",
+                        help="split each size's CPU seconds into the parts of the path")
     args = parser.parse_args()
     print(__doc__.split("\n")[0])
     for size in args.sizes:
+        if args.breakdown:
+            print(breakdown(size), flush=True)
+            continue
         print(run(size, args.max_seconds, args.every, args.compare), flush=True)
 
 
