@@ -111,7 +111,16 @@ class Breakdown:
              ("active rows G assembly", "pontoon.formulations.rigid_mat", "RigidMat",
               "constraints"),
              ("statics of the end state", "pontoon.formulations.mat_statics", None,
-              "connector_forces"))
+              "connector_forces"),
+             # the fast path's parts (pontoon.formulations.schur_update)
+             ("border: solves through it", "pontoon.formulations.schur_update", "BorderedSchur",
+              "_apply"),
+             ("border: new columns (kept factor)", "pontoon.formulations.schur_update",
+              "KeptSchur", "_columns"),
+             ("border: capacitance matrix", "pontoon.formulations.schur_update",
+              "BorderedSchur", "__init__"),
+             ("undetermined rows (probes)", "pontoon.formulations.schur_update",
+              "BorderedSchur", "_probe"))
 
     def __init__(self):
         self.seconds: dict[str, float] = {}
@@ -164,22 +173,24 @@ class Breakdown:
         return "\n".join(lines)
 
 
-def breakdown(size: int) -> str:
-    """The full path of the ``size`` mat (as ``run``), and the statics of its end state (as
-    pontoon.solver.solve_mat reports it), with the CPU seconds of each part (Breakdown)."""
+def breakdown(size: int, fast: bool = False) -> str:
+    """The full path (or with ``fast`` the fast path, pontoon.path.mat_fast) of the ``size``
+    mat (as ``run``), and the statics of its end state (as pontoon.solver.solve_mat reports
+    it), with the CPU seconds of each part (Breakdown)."""
+    from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
     from pontoon.formulations import mat_statics
     from pontoon.path.loadpath import _ufuncs
     _ufuncs(True)                        # load the compiled rules before timing
     mat = case(size)
     with Breakdown() as parts:
         c0 = time.process_time()
-        model = RigidMat(mat)
-        path = load_path(model, keep_steps=False)
+        model = KeptRigidMat(mat) if fast else RigidMat(mat)
+        path = (mat_fast_load_path if fast else load_path)(model, keep_steps=False)
         final = path.final
         mode, comp = model.slots.modes(final.states)
         mat_statics.connector_forces(model, final.vector[:3 * model.n], mode, comp, final.load_factor)
         cpu = time.process_time() - c0
-    head = (f"{size:>4} x {size:<4} events {len(path.events):>6}  solves {path.solves:>6}  "
+    head = (f"{size:>4} x {size:<4} {'fast' if fast else 'full'} events {len(path.events):>6}  solves {path.solves:>6}  "
             f"CPU {cpu:9.2f} s  {cpu / max(len(path.events), 1):8.4f} CPU s/event")
     return head + "\n" + parts.table(cpu)
 
@@ -222,6 +233,7 @@ def main() -> None:
     for size in args.sizes:
         if args.breakdown:
             print(breakdown(size), flush=True)
+            print(breakdown(size, fast=True), flush=True)
             continue
         print(run(size, args.max_seconds, args.every, args.compare), flush=True)
 

@@ -1,0 +1,92 @@
+"""The mats' fast load path (issue 11 for mats): one factorization kept across events.
+
+The full mat path (pontoon.path.loadpath.load_path on pontoon.formulations.rigid_mat.RigidMat)
+factors the Schur complement of the whole mat's active rows at every solve.  An event locks or
+unlocks one slot, so its rows change by one; ``KeptRigidMat`` keeps the factorization of the
+last refactorized set and solves every later set through a border of the rows changed since
+(pontoon.formulations.schur_update: Woodbury with a capacitance matrix), refactorizing when the
+border grows past ``max_border`` rows or when the bordered solve's residual shows drift.  All
+else is the full path's code: the same load path and event rules (``arrive``, ``resolve``,
+``record_events``, Cycling), the same multiplier rates (``increment_for``: the linear
+programme of pontoon.formulations.mat_rates over the same undetermined rows), the same
+increments (the unique displacement rates, the multipliers solving the same system to
+round-off).  So the events and the end state are the full path's to round-off, which
+tests/test_mat_fast.py checks (and the QP certifies the end state, pontoon.checks.end_state).
+
+Cost per solve: one solve with the kept factor per iteration of the iterated regularization
+(2-5) and the probes for the undetermined rows (3 x 3 columns), each plus products with the
+border (O(rows x border)), instead of a sparse factorization (about 30 solves' worth); one solve
+per newly changed row for its border column; a factorization every ``max_border`` changed rows.
+The cost per event still grows with the mat (a solve with the factor touches every row: about
+n log n for a 2-D grid); benchmarks/README.md has the measurement.
+"""
+from __future__ import annotations
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from pontoon.formulations.rigid_mat import RigidMat
+from pontoon.formulations.schur_update import DRIFT, MAX_BORDER, KeptSchur
+from pontoon.model.mat import Mat
+from pontoon.path.loadpath import Path, Progress, load_path
+
+
+class KeptRigidMat(RigidMat):
+    """RigidMat whose increments come from a factorization kept across events (see the module
+    docstring); ``stats``: factorizations, bordered solves, refactorizations forced by drift."""
+
+    def __init__(self, mat: Mat, max_border: int = MAX_BORDER):
+        super().__init__(mat)
+        self.max_border = max_border
+        self.kept: KeptSchur | None = None
+        self.stats = {"factorizations": 0, "bordered": 0, "drift": 0}
+
+    def rates(self, mode: np.ndarray, compliance: np.ndarray):
+        """As RigidMat.rates (same outputs, cached for the last modes), solved through the kept
+        factorization where the border is narrow enough and the residual shows no drift."""
+        mode = np.asarray(mode)
+        key = mode.tobytes()
+        if self._rates is not None and self._rates[0] == key:
+            return self._rates[1]
+        G, d, active = self.constraints(mode, compliance)
+        ids = np.concatenate([np.arange(self.E), self.E + active])
+        kinv = 1.0 / self.kdiag
+        b = G @ (kinv * self.f)
+        schur = lam = None
+        if self.kept is not None:
+            width = self.kept.border_width(ids)
+            if width == 0:
+                schur = self.kept.base
+                lam = schur.solve(b)
+            elif width <= self.max_border:
+                schur = self.kept.bordered(ids, G, d)
+                lam = schur.solve(b)
+                self.stats["bordered"] += 1
+                if schur.residual(lam, b) > DRIFT:
+                    self.stats["drift"] += 1
+                    schur = None
+        if schur is None:
+            self.kept = KeptSchur(ids, G, kinv, d, 3 * self.E)
+            self.stats["factorizations"] += 1
+            schur = self.kept.base
+            lam = schur.solve(b)
+        u = kinv * (self.f - G.T @ lam)
+        out = (u, lam, G, active, schur)
+        self._rates = (key, out)
+        return out
+
+
+def mat_fast_load_path(model: RigidMat, keep_steps: bool = True, max_events: int | None = None,
+                       progress: Progress | None = None) -> Path:
+    """pontoon.path.loadpath.load_path on ``model`` with its increments from a kept
+    factorization (a KeptRigidMat of the same mat if ``model`` is not one); ``stats`` of the
+    Path: the model's counters.  BLAS runs on one thread here: the border's dense products are
+    small (at most max_border columns), and OpenBLAS's threads cost more than they give on a
+    shared machine (a 48 x 48 solve with 3 right-hand sides: 3.3 ms with 2 threads at load 7,
+    87 us with one, measured)."""
+    if not isinstance(model, KeptRigidMat):
+        model = KeptRigidMat(model.mat)
+    with threadpool_limits(1, user_api="blas"):
+        path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
+    path.stats = dict(model.stats)
+    return path
