@@ -65,7 +65,7 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
-        return solve_mat(structure, formulation, keep_steps, max_events, rules, progress)
+        return solve_mat(structure, formulation, keep_steps, max_events, rules, progress, path)
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
@@ -149,17 +149,21 @@ def state_of(model, step) -> State:
 
 def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = True,
               max_events: int | None = None, rules: str = "physical",
-              progress=None) -> MatResult:
+              progress=None, path: str = "auto") -> MatResult:
     """The load path of a mat of rigid modules (pontoon.formulations.rigid_mat); at every
     reported state the connector moments are the minimum-norm choice with the displacements
-    (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate."""
+    (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate.
+    ``path``: pontoon.path.mat_fast.mat_load_path ('fast': a factorization kept across events,
+    'full': one per solve, 'auto': chosen by the mat's size)."""
     if formulation != "rigid-modules":
         raise ValidationError("formulation", formulation,
                               "a mat is solved with 'rigid-modules' (the beam formulation is for chains)")
     if rules != "physical":
         raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
-    model = RigidMat(mat)
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
+    if path not in PATHS:
+        raise ValidationError("path", path, f"must be one of {PATHS}")
+    from pontoon.path.mat_fast import mat_load_path
+    model, path = mat_load_path(mat, path, keep_steps, max_events, progress)
     steps = [mat_state(model, s) for s in _changed(path.steps)]
     e = mat.edges
     notes = list(mat.notes)

@@ -77,7 +77,7 @@ def run_mat(args: argparse.Namespace, mat: Mat, formulation: str, outputs, write
     from pontoon.io.progress import Progress
     progress = Progress(args.progress)
     progress.start(f"{mat.rows} x {mat.columns} mat, {mat.n} modules ({formulation})")
-    result = solve(mat, formulation, progress=progress)
+    result = solve(mat, formulation, progress=progress, path=getattr(args, "path", "auto"))
     progress.done(len(result.events), result.solves)
     lines, ok = checks(mat, result) if args.check else ([], True)
     from pontoon.io.mat_json import to_json

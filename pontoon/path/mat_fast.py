@@ -90,3 +90,24 @@ def mat_fast_load_path(model: RigidMat, keep_steps: bool = True, max_events: int
         path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     path.stats = dict(model.stats)
     return path
+
+
+#: ``path='auto'``: the fast path from this many modules up, the full path below (see
+#: benchmarks/README.md, the mat section: both give the same events and end state)
+AUTO_FAST_FROM = None
+
+
+def mat_load_path(mat: Mat, path: str = "auto", keep_steps: bool = True,
+                  max_events: int | None = None, progress: Progress | None = None):
+    """(model, Path) of ``mat``'s load path: ``path='fast'`` through a kept factorization
+    (``mat_fast_load_path``), 'full' with a factorization per solve
+    (pontoon.path.loadpath.load_path), 'auto' fast from AUTO_FAST_FROM modules up (never
+    while it is None)."""
+    fast = path == "fast" or (path == "auto" and AUTO_FAST_FROM is not None
+                              and mat.n >= AUTO_FAST_FROM)
+    if fast:
+        model = KeptRigidMat(mat)
+        return model, mat_fast_load_path(model, keep_steps, max_events, progress)
+    model = RigidMat(mat)
+    return model, load_path(model, keep_steps=keep_steps, max_events=max_events,
+                            progress=progress)

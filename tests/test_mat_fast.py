@@ -1,0 +1,166 @@
+"""The mats' fast load path (issue 11; pontoon.path.mat_fast: the Schur complement factorized
+once and updated by a border, pontoon.formulations.schur_update) equals the full mat path
+(pontoon.path.loadpath.load_path on RigidMat: a factorization per solve) event for event (slot,
+change, load factor to 1e-10 relative) and in its states along the path and its end state (to
+1e-10), and its end state is certified by the independent QP (pontoon.checks.end_state).
+
+The border is kept narrow (``max_border`` 1 to 3 rows) in most cases so that a small mat
+refactorizes many times, wide (48) in the others so that rows locked and unlocked since the
+last factorization pile up in it."""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pontoon.checks.end_state import check_end_state
+from pontoon.formulations import schur_update
+from pontoon.formulations.rigid_mat import RigidMat
+from pontoon.model import Module, Water
+from pontoon.model.mat import Mat, MatConnection
+from pontoon.model.mat_loads import MatLoads
+from pontoon.path.loadpath import load_path
+from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
+from pontoon.solver import solve
+from mat_cases import mats
+from test_mat_loadpath import _loops_case, _mixed_loads_case
+from test_mat_symmetry import symmetrized
+
+EXAMPLES = 15 if os.environ.get("CI") else 8
+#: events at the same load factor to this (relative), displacements and rotations to this of
+#: their scale: the two paths solve the same systems, to round-off (measured: 5e-14 on
+#: the 5 x 5 to 20 x 20 benchmark mats, 3.3e-11 in the load factors of the 40 x 40 one)
+TOL = 1e-10
+
+
+def both_paths(mat: Mat, max_border: int):
+    full = load_path(RigidMat(mat))
+    model = KeptRigidMat(mat, max_border)
+    return full, mat_fast_load_path(model), model
+
+
+def assert_same_path(mat: Mat, full, fast) -> None:
+    assert [(e.joint, e.change) for e in fast.events] == [(e.joint, e.change) for e in full.events]
+    lf = np.array([[a.load_factor, b.load_factor] for a, b in zip(full.events, fast.events)])
+    if lf.size:
+        assert np.all(np.abs(lf[:, 0] - lf[:, 1]) <= TOL * lf[:, 0]), np.abs(lf[:, 0] - lf[:, 1]).max()
+    assert len(fast.steps) == len(full.steps)
+    n3 = 3 * mat.n
+    u = np.array([s.vector[:n3] for s in full.steps])
+    z = max(float(np.abs(u[:, 0::3]).max(initial=0.0)), 1e-300)
+    arm = float(RigidMat(mat).arms.max(initial=1.0))
+    scale = np.tile([z, z / arm, z / arm], mat.n)
+    for a, b in zip(full.steps, fast.steps):
+        assert np.array_equal(a.states, b.states)
+        assert abs(a.load_factor - b.load_factor) <= TOL * a.load_factor
+        assert np.all(np.abs(a.vector[:n3] - b.vector[:n3]) <= TOL * scale)
+        assert np.all(np.abs(a.phi - b.phi) <= TOL * z / arm)
+
+
+@settings(max_examples=EXAMPLES, deadline=None)
+@given(mat=mats(kinds=("hinged-rigid",), rows=(1, 4), columns=(1, 4)),
+       max_border=st.sampled_from([1, 2, 3, 48]))
+def test_fast_mat_path_equals_full_path_hinged_rigid(mat, max_border):
+    full, fast, _ = both_paths(mat, max_border)
+    assert_same_path(mat, full, fast)
+
+
+@settings(max_examples=EXAMPLES, deadline=None)
+@given(mat=mats(kinds=("hinged-rigid", "rigid", "elastic", "hinged"), rows=(2, 4),
+                columns=(2, 4)),
+       max_border=st.sampled_from([1, 3, 48]))
+def test_fast_mat_path_equals_full_path_every_kind(mat, max_border):
+    full, fast, _ = both_paths(mat, max_border)
+    assert_same_path(mat, full, fast)
+
+
+@settings(max_examples=EXAMPLES, deadline=None)
+@given(mat=mats(kinds=("hinged-rigid",), rows=(2, 4), columns=(2, 4), symmetric_twist=True),
+       which=st.sampled_from([(True, False), (False, True), (True, True)]),
+       max_border=st.sampled_from([2, 48]))
+def test_fast_mat_path_equals_full_path_on_symmetric_mats(mat, which, max_border):
+    """Mirror-symmetric loads (either mirror, or both): symmetric slots reach their events at
+    the same load factor (ties), which both paths must resolve alike."""
+    sym = symmetrized(mat, *which)
+    full, fast, _ = both_paths(sym, max_border)
+    assert_same_path(sym, full, fast)
+
+
+def _locks_rigid() -> Mat:
+    """3 x 4 hinged-rigid mat with stops at 1e-6 and 2e-6 rad under forces and moments of both
+    signs (numpy seed 2): slots lock and unlock (8 unlocks) until the mat is locked rigid,
+    every slot locked or held by the locked loops around it (closed loops everywhere: the
+    multipliers are indeterminate)."""
+    rng = np.random.default_rng(2)
+    f, m1, m2 = (rng.uniform(-1, 1, 12) * 4e4 for _ in range(3))
+    c = MatConnection("hinged-rigid", lock_positive=1e-6, lock_negative=2e-6)
+    return Mat.grid(3, 4, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                    loads=MatLoads(12, force=f, pitch_moment=m1, roll_moment=m2),
+                    water=Water(1000, 9.81), gap=0.05)
+
+
+@pytest.mark.parametrize("max_border", [1, 48])
+def test_fast_mat_path_equals_full_path_on_a_mat_that_locks_rigid(max_border):
+    mat = _locks_rigid()
+    full, fast, _ = both_paths(mat, max_border)
+    model = RigidMat(mat)
+    mode, comp = model.slots.modes(full.final.states)
+    assert not np.any(model.increment(mode, comp).phi), "the mat does not end locked rigid"
+    assert sum(e.change.startswith("unlock") for e in full.events) >= 4
+    assert_same_path(mat, full, fast)
+
+
+@pytest.mark.parametrize("case", [3, 11])
+def test_fast_mat_path_equals_full_path_unlocking_inside_locked_loops(case):
+    """tests/test_mat_loadpath.py's mats under loads of both signs: slots lock around closed
+    loops and unlock inside them (decided by the rates LP of pontoon.formulations.mat_rates,
+    over rows that the fast path finds through its border)."""
+    mat = _mixed_loads_case(case)
+    full, fast, model = both_paths(mat, 2)
+    assert sum(e.change.startswith("unlock") for e in full.events) >= 4
+    assert model.stats["bordered"] > 0 and model.stats["factorizations"] > 1
+    assert_same_path(mat, full, fast)
+
+
+def test_fast_mat_solve_is_certified_by_the_independent_qp():
+    """``solve(mat, path='fast')``: the end state against the QP assembled from the mat's data
+    (KKT residuals <= 1e-9), on a mat whose loops leave the moments indeterminate."""
+    mat = _loops_case()
+    result = solve(mat, path="fast")
+    reference = solve(mat, path="full")
+    assert result.final.indeterminate
+    assert [(e.joint, e.change) for e in result.events] == \
+        [(e.joint, e.change) for e in reference.events]
+    check = check_end_state(mat, result)
+    assert check.ok, check.summary()
+
+
+def _drop_coupling(monkeypatch) -> None:
+    """The planted error: the capacitance matrix without the couplings S(A0, Q) of the added
+    rows to the base rows (Z = M_QQ instead of M_QQ - C^T M0^-1 C for them)."""
+    original = schur_update.BorderedSchur.__init__
+
+    def wrong(self, kept, S, keep, add, W, BtW, GQ):
+        BtW = BtW.copy()
+        BtW[:len(add), :len(add)] = 0.0
+        original(self, kept, S, keep, add, W, BtW, GQ)
+    monkeypatch.setattr(schur_update.BorderedSchur, "__init__", wrong)
+
+
+def test_a_wrong_correction_term_is_caught(monkeypatch):
+    """With the drift guard off (the residual check of KeptRigidMat.rates), a wrong
+    capacitance matrix gives a different path, which ``assert_same_path`` rejects; with the
+    guard on, its residual forces refactorizations and the path is the full path's."""
+    mat = _mixed_loads_case(3)
+    full = load_path(RigidMat(mat))
+    _drop_coupling(monkeypatch)
+    model = KeptRigidMat(mat, 48)
+    guarded = mat_fast_load_path(model)
+    assert model.stats["drift"] > 0
+    assert_same_path(mat, full, guarded)
+    monkeypatch.setattr("pontoon.path.mat_fast.DRIFT", np.inf)
+    with pytest.raises(AssertionError):
+        assert_same_path(mat, full, mat_fast_load_path(KeptRigidMat(mat, 48)))
