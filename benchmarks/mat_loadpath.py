@@ -195,6 +195,57 @@ def breakdown(size: int, fast: bool = False) -> str:
     return head + "\n" + parts.table(cpu)
 
 
+def same_events(a, b) -> bool:
+    """The same events: slot, change, and load factor to 1e-10 relative."""
+    if [(e.joint, e.change) for e in a.events] != [(e.joint, e.change) for e in b.events]:
+        return False
+    la = np.array([e.load_factor for e in a.events])
+    lb = np.array([e.load_factor for e in b.events])
+    return bool(np.all(np.abs(la - lb) <= 1e-10 * np.abs(la)))
+
+
+SERIES_HEAD = (f"{'mat':>9s} {'modules':>7s} {'events':>6s} {'full s':>8s} {'fast s':>8s} "
+               f"{'full s/ev':>9s} {'fast s/ev':>9s} {'ratio':>6s} {'same':>4s} "
+               f"{'factor':>6s} {'border':>6s} {'drift':>5s}")
+
+
+def series_row(size: int, run_full: bool) -> tuple[str, float]:
+    """One row of the fast / full series (see the module docstring) and the full path's CPU
+    seconds (0 if not run)."""
+    from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
+    mat = case(size)
+    c0 = time.process_time()
+    fast = mat_fast_load_path(KeptRigidMat(mat), keep_steps=False)
+    t_fast = time.process_time() - c0
+    ev = max(len(fast.events), 1)
+    t_full, cells = 0.0, f"{'-':>8s}"
+    if run_full:
+        c0 = time.process_time()
+        full = load_path(RigidMat(mat), keep_steps=False)
+        t_full = time.process_time() - c0
+        cells = f"{t_full:8.2f}"
+    st = fast.stats
+    row = (f"{f'{size} x {size}':>9s} {mat.n:7d} {len(fast.events):6d} {cells} {t_fast:8.2f} "
+           + (f"{t_full / ev:9.4f} " if run_full else f"{'-':>9s} ")
+           + f"{t_fast / ev:9.4f} "
+           + (f"{t_full / t_fast:6.2f} {'yes' if same_events(full, fast) else 'NO':>4s} "
+              if run_full else f"{'-':>6s} {'-':>4s} ")
+           + f"{st['factorizations']:6d} {st['bordered']:6d} {st['drift']:5d}")
+    return row, t_full
+
+
+def series(sizes, full_limit: float) -> None:
+    """The fast path beside the full one, sizes in order (see the module docstring)."""
+    from pontoon.path.loadpath import _ufuncs
+    _ufuncs(True)
+    print(SERIES_HEAD, flush=True)
+    run_full = True
+    for size in sizes:
+        row, t_full = series_row(size, run_full)
+        print(row, flush=True)
+        run_full = run_full and t_full < full_limit
+
+
 def baseline(model: RigidMat, final, repeat: int = 3) -> str:
     """One solve at the end state's slot modes by the path's solve (increment_for) and by the
     solve the path used before (RigidMat.solve: the minimum-norm multipliers of the whole mat
@@ -228,8 +279,16 @@ def main() -> None:
                         help="also time one solve at the end state against the former solve")
     parser.add_argument("--breakdown", action="store_true",
                         help="split each size's CPU seconds into the parts of the path")
+    parser.add_argument("--series", action="store_true",
+                        help="the fast path beside the full one (see above)")
+    parser.add_argument("--full-limit", type=float, default=60.0,
+                        help="--series: run the full path while its previous size took under "
+                             "this many CPU seconds (default 60)")
     args = parser.parse_args()
     print(__doc__.split("\n")[0])
+    if args.series:
+        series(args.sizes, args.full_limit)
+        return
     for size in args.sizes:
         if args.breakdown:
             print(breakdown(size), flush=True)

@@ -136,6 +136,10 @@ class BorderedSchur:
 
     # -- what SchurSolve's factor gives: nullity and the undetermined rows -----------------------
     def _probe(self) -> None:
+        if self.nq == 0 and self.kept.base.nullity == 0:
+            # rows removed from independent rows stay independent: nothing to probe
+            self._nullity, self._undetermined = 0, np.zeros(0, dtype=np.int64)
+            return
         X = np.random.default_rng(0).standard_normal((self.size, 3))
         X = self._apply(X)
         X /= np.abs(X).max(axis=0)
