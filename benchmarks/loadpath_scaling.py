@@ -17,8 +17,9 @@ model and tables, the first full solve, and the Result: what does not depend on 
 and its event loop per event (``loop us/ev``: the rest, divided by the events), its mean
 window (unknowns) and full refreshes, and whether both paths gave the same events (joint,
 change, load factor to 1e-10) when both ran.  ``--mats``: square R x R mats of hinged-rigid
-connectors (benchmarks/mat_loadpath.py's case) on the full path, the only one mats have (no
-fast path for mats: their system is not banded), for scale beside the chains.  The best of ``--repeat`` runs is reported (the machine is shared).  A
+connectors (benchmarks/mat_loadpath.py's case and its ``--series``): the mats' fast path
+(pontoon.path.mat_fast: one factorization kept across events, updated by a border) beside
+their full path, for scale beside the chains.  The best of ``--repeat`` runs is reported (the machine is shared).  A
 first small run of each path and formulation (not timed) loads the compiled kernels (numba,
 cached on disk after the first compile) and symbolic's element functions.
 
@@ -86,20 +87,13 @@ def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_coun
     return best, res, start
 
 
-def mat_series(sizes, clock) -> None:
-    """The full load path of square hinged-rigid mats (benchmarks/mat_loadpath.py's case)."""
-    from benchmarks.mat_loadpath import case
-    from pontoon.formulations.rigid_mat import RigidMat
-    print(f"{'mat (full path)':14s} {'modules':>8s} {'events':>7s} {'solves':>7s} {'full s':>9s} "
-          f"{'full us/ev':>11s}   (mats have no fast path)")
-    for r in sizes:
-        mat = case(r)
-        t0 = clock()
-        path = load_path(RigidMat(mat), keep_steps=False)
-        t = clock() - t0
-        ev = max(len(path.events), 1)
-        print(f"{f'{r} x {r}':14s} {r * r:8d} {len(path.events):7d} {path.solves:7d} {t:9.3f} "
-              f"{1e6 * t / ev:11.1f}", flush=True)
+def mat_series(sizes, clock, full_limit: float = 60.0) -> None:
+    """Square hinged-rigid mats (benchmarks/mat_loadpath.py's case and series): the mats' fast
+    path (pontoon.path.mat_fast: a factorization kept across events) beside their full path,
+    timed by ``clock``, the full path while its previous size took under ``full_limit``
+    seconds."""
+    from benchmarks.mat_loadpath import series
+    series(sizes, full_limit, clock)
 
 
 def same_events(a, b) -> bool:
@@ -135,7 +129,7 @@ def main(argv=None) -> None:
     ap.add_argument("--formulation", default="rigid-modules",
                     choices=["rigid-modules", "beams", "both"])
     ap.add_argument("--mats", type=int, nargs="*", default=[],
-                    help="square mat sizes R for the mat series (full path)")
+                    help="square mat sizes R for the mat series (fast and full paths)")
     args = ap.parse_args(argv)
     forms = ["rigid-modules", "beams"] if args.formulation == "both" else [args.formulation]
     for form in forms:                  # warm-up: compiled kernels, symbolic's element functions

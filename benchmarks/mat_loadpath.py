@@ -1,4 +1,4 @@
-"""The full load path of square hinged-rigid mats (issue 10): events, linear solves and seconds.
+"""The load path of square hinged-rigid mats (issues 10, 11): events, linear solves and seconds, full path and fast path.
 
 Each R x R mat of 2 m x 1 m modules (draft 0.2 m, height 0.5 m, gap 0.05 m, water 1000 kgf/m^3
 with g = 1) has every connector hinged-rigid in both rotations (lock angles +-0.002 rad) and
@@ -209,20 +209,20 @@ SERIES_HEAD = (f"{'mat':>9s} {'modules':>7s} {'events':>6s} {'full s':>8s} {'fas
                f"{'factor':>6s} {'border':>6s} {'drift':>5s}")
 
 
-def series_row(size: int, run_full: bool) -> tuple[str, float]:
-    """One row of the fast / full series (see the module docstring) and the full path's CPU
-    seconds (0 if not run)."""
+def series_row(size: int, run_full: bool, clock=time.process_time) -> tuple[str, float]:
+    """One row of the fast / full series (see the module docstring) and the full path's
+    seconds (0 if not run) by ``clock`` (CPU seconds by default)."""
     from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
     mat = case(size)
-    c0 = time.process_time()
+    c0 = clock()
     fast = mat_fast_load_path(KeptRigidMat(mat), keep_steps=False)
-    t_fast = time.process_time() - c0
+    t_fast = clock() - c0
     ev = max(len(fast.events), 1)
     t_full, cells = 0.0, f"{'-':>8s}"
     if run_full:
-        c0 = time.process_time()
+        c0 = clock()
         full = load_path(RigidMat(mat), keep_steps=False)
-        t_full = time.process_time() - c0
+        t_full = clock() - c0
         cells = f"{t_full:8.2f}"
     st = fast.stats
     row = (f"{f'{size} x {size}':>9s} {mat.n:7d} {len(fast.events):6d} {cells} {t_fast:8.2f} "
@@ -234,14 +234,14 @@ def series_row(size: int, run_full: bool) -> tuple[str, float]:
     return row, t_full
 
 
-def series(sizes, full_limit: float) -> None:
+def series(sizes, full_limit: float, clock=time.process_time) -> None:
     """The fast path beside the full one, sizes in order (see the module docstring)."""
     from pontoon.path.loadpath import _ufuncs
     _ufuncs(True)
     print(SERIES_HEAD, flush=True)
     run_full = True
     for size in sizes:
-        row, t_full = series_row(size, run_full)
+        row, t_full = series_row(size, run_full, clock)
         print(row, flush=True)
         run_full = run_full and t_full < full_limit
 
