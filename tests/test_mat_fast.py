@@ -164,3 +164,59 @@ def test_a_wrong_correction_term_is_caught(monkeypatch):
     monkeypatch.setattr("pontoon.path.mat_fast.DRIFT", np.inf)
     with pytest.raises(AssertionError):
         assert_same_path(mat, full, mat_fast_load_path(KeptRigidMat(mat, 48)))
+
+
+def _grid_6x6() -> tuple[RigidMat, np.ndarray]:
+    """A 6 x 6 hinged-rigid mat, and per connector whether both its modules lie in the 3 x 3
+    block of rows and columns 0-2."""
+    c = MatConnection("hinged-rigid", lock_positive=0.002)
+    mat = Mat.grid(6, 6, Module(2.0, 1.0, 0.5, 0.2), c, c,
+                   loads=MatLoads(36, force=np.linspace(1.0, 2.0, 36)), water=Water(1000.0, 1.0),
+                   gap=0.05)
+    e = mat.edges
+    block = (mat.row[e.a] < 3) & (mat.column[e.a] < 3) & (mat.row[e.b] < 3) & (mat.column[e.b] < 3)
+    return RigidMat(mat), block
+
+
+def test_a_bordered_solve_equals_a_fresh_factorization_and_refuses_released_loop_rows():
+    """The base locks the 3 x 3 block of a 6 x 6 mat (closed loops: dependent rows) and two
+    single slots elsewhere (determined); the current set releases those two and locks a second
+    block (new loops) and one more slot.  Through the border: the same nullity test, the same
+    undetermined rows and the same displacements as a factorization of the current set.  A set
+    that releases a slot of the base's loops is refused (KeptSchur.borders)."""
+    from pontoon.formulations.schur import SchurSolve
+    from pontoon.formulations.schur_update import KeptSchur
+    from pontoon.model.states import FREE, LOCKED
+    model, block = _grid_6x6()
+    E, kinv = model.E, 1.0 / model.kdiag
+    e = model.mat.edges
+    lower = (model.mat.row[e.a] >= 3) & (model.mat.column[e.a] >= 3) & \
+        (model.mat.row[e.b] >= 3) & (model.mat.column[e.b] >= 3)
+    single = np.flatnonzero(~block & ~lower)[[0, 7]]
+    base = np.full(2 * E, FREE)
+    base[np.repeat(block, 2)] = LOCKED
+    base[2 * single] = LOCKED
+    now = base.copy()
+    now[2 * single] = FREE
+    now[np.repeat(lower, 2)] = LOCKED
+    now[2 * np.flatnonzero(~block & ~lower)[3] + 1] = LOCKED
+
+    def rows(mode):
+        G, d, active = model.constraints(mode, model.slots.compliance)
+        return np.concatenate([np.arange(E), E + active]), G, d
+    ids0, G0, d0 = rows(base)
+    kept = KeptSchur(ids0, G0, kinv, d0, 3 * E)
+    assert kept.base.nullity > 0
+    ids, G, d = rows(now)
+    assert kept.borders(ids)
+    bordered = kept.bordered(ids, G, d)
+    fresh = SchurSolve.factor(G, kinv, d)
+    assert fresh.nullity > kept.base.nullity and bordered.nullity > 0
+    assert np.array_equal(bordered.undetermined(), fresh.undetermined())
+    b = G @ (kinv * model.f)
+    u = kinv * (model.f - G.T @ bordered.solve(b))
+    u0 = kinv * (model.f - G.T @ fresh.solve(b))
+    assert np.abs(u - u0).max() <= 1e-12 * np.abs(u0).max()
+    released = now.copy()
+    released[2 * np.flatnonzero(block)[0]] = FREE
+    assert not kept.borders(rows(released)[0])

@@ -20,6 +20,18 @@ capacitance matrix Z = blockdiag(M_QQ, 0) - B^T W (k x k, dense) gives
 
     y = Z^-1 ([b_Q; 0] - W^T b_P),     x = M0^-1 b_P - W y.
 
+Which changes a border can take: an added row's column S(A0, q) = G_A0 K^-1 g_q lies in
+range(S0), orthogonal to null(S0), and so does a removed row's unit column where the row's
+multiplier is determined in the base; M0^-1 of either is bounded by 1 / (the smallest nonzero
+eigenvalue of S0).  A removed row inside a locked loop of the base (a row of the support of
+null(S0), SchurSolve.undetermined) has a unit column along null(S0): M0^-1 amplifies it by
+1 / delta0 = 1e10 / |S0|, the capacitance matrix holds 1/delta0 terms whose differences carry
+the answer, and round-off of 1e-16 / delta0 relative remains in it.  Measured on a 6 x 6 mat
+with every slot locked and 6 slots of its loops released: the probes of the undetermined rows
+then find |S x| / |x| of 1e-9 instead of 2e-18 (a fresh factorization), on the threshold of
+the null test, and steps of the probes' iteration made it worse.  Such a set is not bordered:
+``KeptSchur.borders`` says no and the caller refactorizes (an unlock inside a locked loop).
+
 A solve costs one solve with the kept factor, two products with W (O(|A0| k)) and a k x k
 solve, instead of a factorization (about 30 solves' worth, measured on 20 x 20 to 100 x 100
 benchmark mats).  The iterated regularization around M (pontoon.formulations.schur._iterate)
@@ -179,6 +191,23 @@ class KeptSchur:
         self.pos = np.full(rows_total, -1, dtype=np.int64)
         self.pos[ids] = np.arange(len(ids))
         self._cols: dict[int, np.ndarray] = {}
+        #: the base rows whose multiplier the base does not fix (the support of null(S0))
+        self.loose = np.zeros(rows_total, bool)
+        if self.base.nullity:
+            self.loose[ids[self.base.undetermined()]] = True
+
+    def removed(self, ids: np.ndarray) -> np.ndarray:
+        """The base rows that the current rows ``ids`` (sorted global numbers) lack."""
+        mark = np.zeros(len(self.pos), bool)
+        mark[ids] = True
+        return self.ids[~mark[self.ids]]
+
+    def borders(self, ids: np.ndarray) -> bool:
+        """Whether the current rows ``ids`` can be solved through a border: no removed row lies
+        in a locked loop of the base (``loose``), where its unit column would carry M0's
+        1 / delta0 amplification into the capacitance matrix and cancel it there (see the
+        module docstring)."""
+        return not self.loose[self.removed(ids)].any()
 
     def _columns(self, gids: np.ndarray, GQ: sp.csr_matrix | None) -> list[np.ndarray]:
         """M0^-1 of the border columns of the global rows ``gids``: S(A0, q) of an added row
@@ -209,9 +238,7 @@ class KeptSchur:
         in_base = self.pos[ids] >= 0
         keep_cur = np.flatnonzero(in_base)
         add_cur = np.flatnonzero(~in_base)
-        mark = np.zeros(len(self.pos), bool)
-        mark[ids] = True
-        rem_ids = self.ids[~mark[self.ids]]
+        rem_ids = self.removed(ids)
         GQ = G[add_cur]
         cols = self._columns(ids[add_cur], GQ) + self._columns(rem_ids, None)
         W = np.stack(cols, 1) if cols else np.zeros((self.size, 0))

@@ -5,7 +5,9 @@ factors the Schur complement of the whole mat's active rows at every solve.  An 
 unlocks one slot, so its rows change by one; ``KeptRigidMat`` keeps the factorization of the
 last refactorized set and solves every later set through a border of the rows changed since
 (pontoon.formulations.schur_update: Woodbury with a capacitance matrix), refactorizing when the
-border grows past ``max_border`` rows or when the bordered solve's residual shows drift.  All
+border grows past ``max_border`` rows, when a slot inside a locked loop of the factorized set
+is released (its row would bring the factor's regularization into the border), or when the
+bordered solve's residual shows drift.  All
 else is the full path's code: the same load path and event rules (``arrive``, ``resolve``,
 ``record_events``, Cycling), the same multiplier rates (``increment_for``: the linear
 programme of pontoon.formulations.mat_rates over the same undetermined rows), the same
@@ -33,13 +35,14 @@ from pontoon.path.loadpath import Path, Progress, load_path
 
 class KeptRigidMat(RigidMat):
     """RigidMat whose increments come from a factorization kept across events (see the module
-    docstring); ``stats``: factorizations, bordered solves, refactorizations forced by drift."""
+    docstring); ``stats``: factorizations, bordered solves, refactorizations forced by drift
+    and by a released row of a locked loop (pontoon.formulations.schur_update.KeptSchur.borders)."""
 
     def __init__(self, mat: Mat, max_border: int = MAX_BORDER):
         super().__init__(mat)
         self.max_border = max_border
         self.kept: KeptSchur | None = None
-        self.stats = {"factorizations": 0, "bordered": 0, "drift": 0}
+        self.stats = {"factorizations": 0, "bordered": 0, "drift": 0, "loops": 0}
 
     def rates(self, mode: np.ndarray, compliance: np.ndarray):
         """As RigidMat.rates (same outputs, cached for the last modes), solved through the kept
@@ -58,6 +61,8 @@ class KeptRigidMat(RigidMat):
             if width == 0:
                 schur = self.kept.base
                 lam = schur.solve(b)
+            elif width <= self.max_border and not self.kept.borders(ids):
+                self.stats["loops"] += 1             # a row of a locked loop released
             elif width <= self.max_border:
                 schur = self.kept.bordered(ids, G, d)
                 lam = schur.solve(b)
