@@ -351,3 +351,24 @@ def test_every_printed_pontoon_statement_is_the_listing_s_line_of_its_number():
              and not (t.startswith("REM ") and norm(src.get(n, "")).startswith(norm(t)))]
     assert [n for n, _ in other] == [176, 321], other
     assert len(LINES) > 250
+
+
+@pytest.mark.parametrize("end", [0, -1])
+def test_the_joint_conditions_check_sees_a_moment_at_a_free_end(end):
+    """``pontoon solve --check``'s joint conditions: a free end carries no moment.  A solved
+    chain passes; the same end state with 1 % of the largest joint moment planted on either free
+    end fails, and the check names that end.  Survivor (run of seed 1217):
+    pontoon/checks/solution.py:95, the free ends' note deleted."""
+    from pontoon.checks.solution import joint_conditions
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.solver import solve
+    n = 8
+    s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), n, Connection.hinged_rigid(0.003),
+                          Loads(n, centre_forces=[150.0, 0, 0, 40.0, 0, 0, 0, 90.0]))
+    res = solve(s, "rigid-modules")
+    assert joint_conditions(s, res).ok
+    mu = res.final.moment
+    mu[end] = 0.01 * np.abs(mu).max()
+    check = joint_conditions(s, res)
+    assert not check.ok
+    assert f"joint {(end % (n + 1)) + 1} (free end) moment" in check.detail
