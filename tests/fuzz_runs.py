@@ -83,15 +83,17 @@ def compile_clock():
 
 
 def warm_up() -> float:
-    """Compile the fast path's numba kernels (or load them from their on-disk cache) for every
-    entry point the fuzz's runs reach, so that a one-off compile (about 80 s of CPU on a fresh
-    clone of the shared machine) is not a case's cost; the CPU seconds it took.
+    """Compile the fast path's numba kernels (or load them from their on-disk cache) through
+    each of their entry points, so that a one-off compile (about 80 s of CPU on a fresh clone of
+    the shared machine) is not a case's cost; the CPU seconds it took.  Whether it covered what
+    the runs reach is measured, not assumed: scripts/fuzz_inputs.py counts the runs during which
+    numba still compiled (``compile_clock``).
 
     Each formulation (rigid modules, beams) runs the fast path (pontoon.solver takes it from
     AUTO_FAST_FROM joints up) on a chain whose events are all simple (the compiled loop,
     pontoon.path.fast_kernel.run) and on one that reaches the events the compiled loop leaves
     to loadpath's rules (``Engine.complex_event``: ties and held joints, which call the
-    kernels' other entry points from Python), with steps kept and without; then, with numba
+    kernels' other entry points from Python); then, with numba
     loaded (which makes the full path use its compiled rules, loadpath._ufuncs), the full path
     of the examples.  Run 2 of docs/fuzz.md charged 47.6 s to a 200-module case because the
     warm-up had only the first kind."""
@@ -107,10 +109,15 @@ def warm_up() -> float:
     with tempfile.TemporaryDirectory(prefix="fuzz-warm-") as tmp:
         folder = Path(tmp)
         (folder / "case.toml").write_text(COMPLEX_EVENTS)
-        for options in ([], ["--formulation", "beams", "--json", "out.json"]):
-            run_in_process(["case.toml", *options, "--progress", "never"], folder)
-        for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml", "chain_rigid.toml"):
-            run_in_process([str(root / "examples" / case), "--progress", "never"], folder)
+        runs = [run_in_process(["case.toml", *options, "--progress", "never"], folder)
+                for options in ([], ["--formulation", "beams", "--json", "out.json"])]
+        runs += [run_in_process([str(root / "examples" / case), "--progress", "never"], folder)
+                 for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml",
+                              "chain_rigid.toml")]
+    failed = [f"pontoon solve {' '.join(r.argv)}: exit {r.rc}: {r.err[:200]}" for r in runs
+              if r.rc != 0]
+    if failed:          # a warm-up that did not run warms nothing up
+        raise RuntimeError("the warm-up failed: " + "; ".join(failed))
     return time.process_time() - t0
 
 
