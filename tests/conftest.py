@@ -110,9 +110,10 @@ def reproduced_report(tmp_path_factory) -> Path:
 def fast_path_kernels(tmp_path_factory) -> None:
     """The fast path's numba kernels compiled (or loaded from their on-disk cache) before a
     test that times a solve: the one-off compile of a fresh checkout (about a minute of CPU) is
-    an installation cost, not a case's (docs/fuzz.md; tests/fuzz_runs.py's ``warm_up``).  One
-    worker compiles under a lock, the others then load the cache."""
+    an installation cost, not a case's (docs/fuzz.md; tests/fuzz_runs.py's ``warm_up``, here
+    without its complex-event cases).  One worker compiles under a lock, the others then load
+    the cache."""
     import fuzz_runs
 
     with _one_worker_at_a_time(_run_folder(tmp_path_factory), "numba"):
-        fuzz_runs.warm_up()
+        fuzz_runs.warm_up(complex_events=False)

@@ -82,7 +82,7 @@ def compile_clock():
         yield clock.found
 
 
-def warm_up() -> float:
+def warm_up(complex_events: bool = True) -> float:
     """Compile the fast path's numba kernels (or load them from their on-disk cache) through
     each of their entry points, so that a one-off compile (about 80 s of CPU on a fresh clone of
     the shared machine) is not a case's cost; the CPU seconds it took.  Whether it covered what
@@ -96,7 +96,10 @@ def warm_up() -> float:
     kernels' other entry points from Python); then, with numba
     loaded (which makes the full path use its compiled rules, loadpath._ufuncs), the full path
     of the examples.  Run 2 of docs/fuzz.md charged 47.6 s to a 200-module case because the
-    warm-up had only the first kind."""
+    warm-up had only the first kind.  ``complex_events=False`` leaves the second kind out (the
+    test's session fixture: on a fresh clone it would add about 30 s of compiling to CI for
+    entry points that the CI's few hundred examples seldom reach and tests/test_fast_path.py
+    compiles anyway; a compile during a run is not charged to it)."""
     from pontoon.model import Connection, Loads, Module, Structure
     from pontoon.solver import solve
     t0 = time.process_time()
@@ -110,7 +113,8 @@ def warm_up() -> float:
         folder = Path(tmp)
         (folder / "case.toml").write_text(COMPLEX_EVENTS)
         runs = [run_in_process(["case.toml", *options, "--progress", "never"], folder)
-                for options in ([], ["--formulation", "beams", "--json", "out.json"])]
+                for options in ([], ["--formulation", "beams", "--json", "out.json"])
+                if complex_events]
         runs += [run_in_process([str(root / "examples" / case), "--progress", "never"], folder)
                  for case in ("chain_hinged_rigid.toml", "beams_hinged_rigid.toml",
                               "chain_rigid.toml")]
