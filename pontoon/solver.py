@@ -22,13 +22,6 @@ from pontoon.model.mat import Mat
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
 PATHS = ("auto", "fast", "full")
-#: ``path='auto'`` takes the fast path from this many joints up.  Below it the full path is as
-#: fast or faster end to end: the fast path's compiled kernels (numba) cost about 2 CPU s to load
-#: from their cache in a new process (77 s to compile on a fresh install), while the full path
-#: of a 100-joint chain takes about 0.6 CPU s in all (benchmarks/README.md, the load-path
-#: section); both give the same events and end state to round-off.
-AUTO_FAST_FROM = 200
-
 
 def build(structure: Structure, formulation: str = "rigid-modules",
           coefficients: str = "derived"):
@@ -59,13 +52,15 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     structure) wherever the formulation supports it; printed beam coefficients (their global
     matrix depends on the order of past events) and mats (no banded terms yet) take the full
     path.  ``path='full'`` re-solves the whole structure at every increment
-    (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' from AUTO_FAST_FROM joints
-    up (where the structure has a hinged-rigid joint) and 'full' below, where the full path
-    costs less than loading the fast one."""
+    (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' wherever the structure
+    has a hinged-rigid joint (without one the path is a single banded solve, the full path's);
+    the fast path runs its kernels compiled (numba) from pontoon.path.fast.COMPILED_FROM joints
+    up or once they are loaded, and interpreted below (the same source and the same result bit
+    for bit, without loading numba: pontoon.path.interpreted)."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
-        return solve_mat(structure, formulation, keep_steps, max_events, rules, progress)
+        return solve_mat(structure, formulation, keep_steps, max_events, rules, progress, path)
     model = build(structure, formulation, coefficients)
     if rules == "pontoon":
         if formulation != "beams":
@@ -84,17 +79,15 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
 
 
 def _wants_fast(path: str, structure: Structure) -> bool:
-    """'fast', or 'auto' on a large structure with a hinged-rigid joint (without one the
-    path is a single solve, which the full path does at no extra cost)."""
+    """'fast', or 'auto' on a structure with a hinged-rigid joint (without one the path is a
+    single solve, which the full path does at no extra cost)."""
     if path != "auto":
         return path == "fast"
-    return (structure.n + 1 >= AUTO_FAST_FROM
-            and any(c.kind == Kind.HINGED_RIGID for c in structure.connections))
+    return any(c.kind == Kind.HINGED_RIGID for c in structure.connections)
 
 
 def _fast_or(full, model):
-    """The fast path where ``model`` supports it, else ``full`` (imported here: numba loads
-    only when the fast path runs)."""
+    """The fast path where ``model`` supports it, else ``full``."""
     from pontoon.path.fast import fast_load_path, supports
     return fast_load_path if supports(model) else full
 
@@ -111,7 +104,7 @@ def to_result(model, path: Path, formulation: str, coefficients: str,
         if held_rule:
             pull = s.states * s.moment
             s.held = hr & (pull < -1e-9 * max(np.abs(s.moment).max(initial=0.0), 1e-300))
-    held = joint_modes(model.structure, np.zeros(model.n + 1, int))[0] != FREE
+    held = joint_modes(model.structure, np.zeros(model.n + 1, int), model.slots)[0] != FREE
     rot = np.zeros(model.n + 1)
     prev_rot, prev_states = np.zeros(model.n + 1), np.zeros(model.n + 1, int)
     for s in states:       # ROTN.Z: increments of the rotation while the joint was locked
@@ -149,17 +142,21 @@ def state_of(model, step) -> State:
 
 def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = True,
               max_events: int | None = None, rules: str = "physical",
-              progress=None) -> MatResult:
+              progress=None, path: str = "auto") -> MatResult:
     """The load path of a mat of rigid modules (pontoon.formulations.rigid_mat); at every
     reported state the connector moments are the minimum-norm choice with the displacements
-    (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate."""
+    (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate.
+    ``path``: pontoon.path.mat_fast.mat_load_path ('fast': a factorization kept across events,
+    'full': one per solve, 'auto': chosen by the mat's size)."""
     if formulation != "rigid-modules":
         raise ValidationError("formulation", formulation,
                               "a mat is solved with 'rigid-modules' (the beam formulation is for chains)")
     if rules != "physical":
         raise ValidationError("rules", rules, "a mat follows the 'physical' rules only")
-    model = RigidMat(mat)
-    path = load_path(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
+    if path not in PATHS:
+        raise ValidationError("path", path, f"must be one of {PATHS}")
+    from pontoon.path.mat_fast import mat_load_path
+    model, path = mat_load_path(mat, path, keep_steps, max_events, progress)
     steps = [mat_state(model, s) for s in _changed(path.steps)]
     e = mat.edges
     notes = list(mat.notes)

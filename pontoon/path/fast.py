@@ -33,14 +33,16 @@ order of past events (PrintedHistory), and PONTOON's rules (pontoon.path.pontoon
 """
 from __future__ import annotations
 
+import sys
+from contextlib import nullcontext
+
 import numpy as np
 import scipy.sparse as sp
 
 from pontoon.errors import CyclingError, SingularSystemError
-from pontoon.formulations.system import ALWAYS
+from pontoon.formulations.system import ALWAYS, Terms
 from pontoon.model.states import Event
-from pontoon.path import fast_kernel as K
-from pontoon.path import fast_state as L
+from pontoon.path import fast_layout as L
 from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, record_events,
                                    resolve)
 
@@ -54,6 +56,31 @@ def supports(model) -> bool:
     if not hasattr(model, "terms") or getattr(model, "printed", False):
         return False
     return model.terms(model.slots.compliance).band is not None
+
+
+#: the compiled kernels pay from this many slots (joints) up: below it loading them (numba's
+#: import and its on-disk cache: about 1.5 CPU s in a new process) costs more than the whole
+#: path interpreted (benchmarks/README.md, the load-path section)
+COMPILED_FROM = 200
+
+
+def compiled_pays(model) -> bool:
+    """Whether to run ``model``'s path compiled: from COMPILED_FROM slots up, or whenever the
+    compiled kernels are already loaded in this process (then they cost nothing more)."""
+    if model.slots.size >= COMPILED_FROM:
+        return True
+    loaded = sys.modules.get("pontoon.path.fast_kernel")
+    return loaded is not None and bool(loaded.run.signatures)
+
+
+def kernels(compiled: bool):
+    """(event loop, update rules): pontoon.path.fast_kernel and fast_state compiled by numba,
+    or their interpreted copies (pontoon.path.interpreted; numba is then not imported)."""
+    if compiled:
+        from pontoon.path import fast_kernel, fast_state
+        return fast_kernel, fast_state
+    from pontoon.path.interpreted import module
+    return module("pontoon.path.fast_kernel"), module("pontoon.path.fast_state")
 
 
 def _by(index, n, *arrays):
@@ -70,7 +97,8 @@ def _pairs(keys, values, n):
     if len(keys) == 0:
         return np.zeros(n + 1, np.int64), np.zeros(0, np.int64)
     m = int(values.max()) + 1
-    u = np.unique(keys * m + values)     # sorted by key, then value
+    u = np.sort(keys * m + values)       # by key, then value
+    u = u[np.r_[True, u[1:] != u[:-1]]]
     return _by(u // m, n, u % m)
 
 
@@ -98,30 +126,38 @@ def _table(M, M0, rows):
                np.r_[M.values, M0.values], cond)
 
 
-def _map_tables(M, M0, size, n, keep=None):
-    """A map's tables: by row, rows by column, rows by slot (of the rows in ``keep``, default
-    all)."""
-    on = np.ones(len(M.rows), bool) if keep is None else keep[M.rows]
-    by_col = _pairs(M.cols[on], M.rows[on], size)
+def _map_tables(M, M0, size, n):
+    """A map's tables: by row, rows by column, rows by slot."""
+    by_col = _pairs(M.cols, M.rows, size)
     ks, kr = [], []
     for t in (M, M0):
-        sel = np.ones(len(t.rows), bool) if keep is None else keep[t.rows]
         for k in range(t.slot.shape[1]):
-            hit = sel & (t.slot[:, k] >= 0)
+            hit = t.slot[:, k] >= 0
             ks.append(t.slot[hit, k])
             kr.append(t.rows[hit])
     return _table(M, M0, M.shape[0]), by_col, _pairs(np.concatenate(ks), np.concatenate(kr), n)
 
 
+def _rows_of(t, keep):
+    """The entries of Terms ``t`` in the rows where ``keep`` (the others: no entries)."""
+    on = keep[t.rows]
+    return Terms(t.rows[on], t.cols[on], t.values[on], t.slot[on], t.mask[on], t.shape)
+
+
 def _spans(terms, n):
     """Per slot, the first and last unknown its matrix and right-hand-side terms touch."""
-    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
+    keys = []
     for t, idx in ((terms.A, (terms.A.rows, terms.A.cols)), (terms.b, (terms.b.rows,))):
         for k in range(t.slot.shape[1]):
             on = t.slot[:, k] >= 0
-            for ix in idx:
-                np.minimum.at(tlo, t.slot[on, k], ix[on])
-                np.maximum.at(thi, t.slot[on, k], ix[on])
+            keys += [t.slot[on, k] * terms.size + ix[on] for ix in idx]
+    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
+    u = np.sort(np.concatenate(keys)) if keys else np.zeros(0, np.int64)
+    if len(u):                           # by slot, then unknown: a slot's first and last entry
+        slot, ix = u // terms.size, u % terms.size
+        first = np.r_[True, slot[1:] != slot[:-1]]
+        last = np.r_[slot[1:] != slot[:-1], True]
+        tlo[slot[first]], thi[slot[last]] = ix[first], ix[last]
     return tlo, thi
 
 
@@ -130,7 +166,8 @@ class Engine:
     pontoon.path.fast_kernel for their fields."""
 
     def __init__(self, model: Formulation, max_events: int | None = None,
-                 refresh_every: int | None = None):
+                 refresh_every: int | None = None, compiled: bool = True):
+        self.K, self.rules = kernels(compiled)
         slots = model.slots
         terms = model.terms(slots.compliance)
         self.model, self.slots = model, slots
@@ -147,16 +184,15 @@ class Engine:
         self.out_rows = np.flatnonzero(kept).astype(np.int64)
         fixed = ~kept
         on = fixed[terms.out.rows]
-        self.out_fixed = sp.csr_matrix((terms.out.values[on], (terms.out.rows[on],
-                                                               terms.out.cols[on])),
-                                       shape=terms.out.shape)
+        self._out_fixed = (terms.out.values[on], terms.out.rows[on], terms.out.cols[on],
+                           terms.out.shape)
         on0 = fixed[terms.out0.rows]
         self.out0_fixed = np.bincount(terms.out0.rows[on0], terms.out0.values[on0],
                                       minlength=nout)
         self.fixed = fixed
         maps = [_map_tables(terms.phi, terms.phi0, size, n),
                 _map_tables(terms.mu, terms.mu0, size, n),
-                _map_tables(terms.out, terms.out0, size, n, kept)]
+                _map_tables(_rows_of(terms.out, kept), _rows_of(terms.out0, kept), size, n)]
         tlo, thi = _spans(terms, n)
         base = slots.base.astype(np.int64)
         mode0 = model.forced(base) if hasattr(model, "forced") else base
@@ -199,7 +235,7 @@ class Engine:
         self.held: set[int] = set()
         self.refreshes = 0
         self.solves = 0
-        K.setup(T, S)
+        self.K.setup(T, S)
 
     # -- state --------------------------------------------------------------------------------
     @property
@@ -218,6 +254,15 @@ class Engine:
         v[self.fixed] = (self.out_fixed @ X + lam * self.out0_fixed)[self.fixed]
         return v
 
+    @property
+    def out_fixed(self) -> sp.csr_matrix:
+        """The output rows that do not depend on the modes, as a matrix (made when a step is
+        first reported)."""
+        if not sp.issparse(self._out_fixed):
+            values, rows, cols, shape = self._out_fixed
+            self._out_fixed = sp.csr_matrix((values, (rows, cols)), shape=shape)
+        return self._out_fixed
+
     def step(self, lam: float) -> Step:
         states = self.S[L.S_SI][L.STATES].astype(int)
         return Step(lam, states, self.values(0, lam), self.values(1, lam), self.values(2, lam))
@@ -227,11 +272,11 @@ class Engine:
         need = 2 * (int(self.S[L.S_I][L.NSEEN]) + events + 1)
         if need > len(self.seen):
             new = np.zeros(1 << int(np.ceil(np.log2(2 * need))), np.int64)
-            L.seen_rehash(self.seen, new)
+            self.rules.seen_rehash(self.seen, new)
             self.seen = new
 
     def refresh(self) -> None:
-        if not K.refresh(self.T, self.S, self.out_rows):
+        if not self.K.refresh(self.T, self.S, self.out_rows):
             raise SingularSystemError(f"{self.model.__class__.__name__}: the system is singular")
         self.refreshes += 1
 
@@ -249,7 +294,7 @@ class Engine:
                 t0, t1 = min(tlo[j] for j in g), max(thi[j] for j in g)
                 if t1 < t0:   # the slot's mode touches nothing (cannot happen for a hinged rigid)
                     t0 = t1 = 0
-                a, b, status = K.window(T, S, t0, t1)
+                a, b, status = self.K.window(T, S, t0, t1)
                 if status < 0:
                     raise SingularSystemError(
                         f"{self.model.__class__.__name__}: the system is singular")
@@ -273,19 +318,19 @@ class Engine:
         saved = [(j, int(states[j])) for j in changed]
         hash0 = int(S[L.S_I][L.HASH])
         for j in changed:
-            K.set_state(T, S, j, int(states_new[j]))
+            self.K.set_state(T, S, j, int(states_new[j]))
         wins = self._windows(changed) if changed else []
         x = S[L.S_XU][L.X]
         keep = [x[a:b].copy() for a, b, _ in wins]
         for a, b, d in wins:
             x[a:b] += d
         mode = S[L.S_SI][L.MODE]
-        dphi = np.array([K.map_row(T, 0, j, x, mode) for j in crit])
-        dmu = np.array([K.map_row(T, 1, j, x, mode) for j in crit])
+        dphi = np.array([self.K.map_row(T, 0, j, x, mode) for j in crit])
+        dmu = np.array([self.K.map_row(T, 1, j, x, mode) for j in crit])
         for (a, b, _), k in zip(wins, keep):
             x[a:b] = k
         for j, st in saved:
-            K.set_state(T, S, j, st)
+            self.K.set_state(T, S, j, st)
         S[L.S_I][L.HASH] = hash0
         self.solves += 1
         return dphi, dmu, (np.array(states_new), changed, wins)
@@ -294,7 +339,7 @@ class Engine:
         states_new, changed, wins = payload
         T, S = self.T, self.S
         for j in changed:
-            K.set_state(T, S, j, int(states_new[j]))
+            self.K.set_state(T, S, j, int(states_new[j]))
         held = S[L.S_SI][L.HELD]
         flips = set(now_held) ^ self.held
         for j in flips:
@@ -304,11 +349,11 @@ class Engine:
         ch = np.array(sorted(set(changed) | flips), np.int64)
         if wins:
             for i, (a, b, d) in enumerate(wins):
-                K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
+                self.K.apply_window(T, S, a, b, d, ch, len(ch) if i == 0 else 0)
             for j in changed:
-                K.refactor(T, S, T[L.T_TLO][j], T[L.T_THI][j])
+                self.K.refactor(T, S, T[L.T_TLO][j], T[L.T_THI][j])
         elif len(ch):
-            K.new_candidates_py(T, S, ch, len(ch))
+            self.K.new_candidates_py(T, S, ch, len(ch))
         if wins and sum(b - a for a, b, _ in wins) >= self.size:
             self.refreshes += 1
 
@@ -316,7 +361,7 @@ class Engine:
     def complex_event(self, path: Path) -> float:
         T, S = self.T, self.S
         out = np.zeros(self.n, np.int64)
-        k, lam_next, dmin = K.tied_slots(S, out)
+        k, lam_next, dmin = self.K.tied_slots(S, out)
         tied = set(int(j) for j in out[:k])
         crit = sorted(tied | self.held)
         tied_c = np.array([j in tied for j in crit])
@@ -340,11 +385,11 @@ class Engine:
         record_events(path.events, lam, crit, states, new_states, at, now_held)
         self.commit(payload, now_held)
         aff = np.array(crit, np.int64)      # snapped slots: their candidates from the new values
-        K.new_candidates_py(T, S, aff, len(aff))
+        self.K.new_candidates_py(T, S, aff, len(aff))
         S[L.S_I][L.EVENTS] += len(path.events) - before
         S[L.S_I][L.SINCE] += 1
         self.room(1)
-        if K.guard(S, lam, dmin, self.seen):
+        if self.K.guard(S, lam, dmin, self.seen):
             raise _cycling(lam, len(path.events))
         return lam
 
@@ -356,11 +401,21 @@ def _cycling(lam: float, events: int) -> CyclingError:
 
 def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int | None = None,
                    progress: Progress | None = None, chunk: int = 2000,
-                   refresh_every: int | None = None) -> Path:
+                   refresh_every: int | None = None, compiled: bool | None = None) -> Path:
     """The load path of ``model`` from 0 to 1 by local updates; the same Path as
     loadpath.load_path (events, steps, solves) plus ``stats``.  ``progress(events,
-    load_factor)`` is called every ``chunk`` events and at the end."""
-    eng = Engine(model, max_events, refresh_every)
+    load_factor)`` is called every ``chunk`` events and at the end.  ``compiled``: run the
+    kernels compiled (numba) or interpreted (pontoon.path.interpreted: the same source, the
+    same path bit for bit); None: ``compiled_pays(model)``."""
+    if compiled is None:
+        compiled = compiled_pays(model)
+    with nullcontext() if compiled else np.errstate(over="ignore"):
+        return _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled)
+
+
+def _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled) -> Path:
+    eng = Engine(model, max_events, refresh_every, compiled)
+    K = eng.K
     path = Path()
     eng.refresh()
     path.solves = 1
@@ -394,7 +449,8 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     path.solves += int(I[L.SOLVES]) + eng.solves
     path.stats = {"refreshes": eng.refreshes, "local_updates": int(I[L.WINDOWS]),
                   "mean_window": float(I[L.WIDTH]) / max(1, int(I[L.WINDOWS])),
-                  "windows_solved": int(I[L.TRIES]), "twisted": int(I[L.TWISTED])}
+                  "windows_solved": int(I[L.TRIES]), "twisted": int(I[L.TWISTED]),
+                  "compiled": bool(compiled)}
     if progress is not None:
         progress(len(path.events), 1.0)
     return path
