@@ -1,4 +1,4 @@
-"""The load path of square hinged-rigid mats (issues 10, 11): events, linear solves and seconds, full path and fast path.
+"""Square hinged-rigid mats on the load path (issues 10, 11): full and fast path, events, seconds.
 
 Each R x R mat of 2 m x 1 m modules (draft 0.2 m, height 0.5 m, gap 0.05 m, water 1000 kgf/m^3
 with g = 1) has every connector hinged-rigid in both rotations (lock angles +-0.002 rad) and
@@ -21,6 +21,23 @@ marked 'cycled'), so the output always says how far it got.  The CPU time per so
 beside it (an event costs one or more solves); ``--every N`` prints a progress line every N
 events; ``--compare`` times one solve at the end state by the path's solve and by the former
 one (minimum-norm multipliers at every solve) in the same process.
+
+``--breakdown`` splits each path's CPU seconds, the full path's and then the fast path's, into
+where they go (``Breakdown``: the SuperLU factorizations of the Schur complement, its assembly,
+the solves with the factors, the probes for the undetermined rows, the linear programme of the
+multiplier rates, the assembly of the active rows, the statics of the reported end state, the
+fast path's border, and the rest: the load path's own bookkeeping):
+
+    PYTHONPATH=. python benchmarks/mat_loadpath.py --sizes 20 40 --breakdown
+
+``--series`` runs the fast path (pontoon.path.mat_fast: one factorization kept across events,
+updated by a border) beside the full one in the same process: CPU seconds and seconds per
+event for each, their ratio, whether they gave the same events (slot, change, load factor to
+1e-10 relative), and the fast path's factorizations, bordered solves and the refactorizations
+forced by drift and by a released slot of a locked loop (``loops``); the full path only while
+its previous size took under ``--full-limit`` CPU seconds:
+
+    PYTHONPATH=. python benchmarks/mat_loadpath.py --series --sizes 5 10 20 40 100 --full-limit 10
 """
 from __future__ import annotations
 
@@ -206,7 +223,7 @@ def same_events(a, b) -> bool:
 
 SERIES_HEAD = (f"{'mat':>9s} {'modules':>7s} {'events':>6s} {'full s':>8s} {'fast s':>8s} "
                f"{'full s/ev':>9s} {'fast s/ev':>9s} {'ratio':>6s} {'same':>4s} "
-               f"{'factor':>6s} {'border':>6s} {'drift':>5s}")
+               f"{'factor':>6s} {'border':>6s} {'drift':>5s} {'loops':>5s}")
 
 
 def series_row(size: int, run_full: bool, clock=time.process_time) -> tuple[str, float]:
@@ -230,7 +247,7 @@ def series_row(size: int, run_full: bool, clock=time.process_time) -> tuple[str,
            + f"{t_fast / ev:9.4f} "
            + (f"{t_full / t_fast:6.2f} {'yes' if same_events(full, fast) else 'NO':>4s} "
               if run_full else f"{'-':>6s} {'-':>4s} ")
-           + f"{st['factorizations']:6d} {st['bordered']:6d} {st['drift']:5d}")
+           + f"{st['factorizations']:6d} {st['bordered']:6d} {st['drift']:5d} {st['loops']:5d}")
     return row, t_full
 
 
