@@ -147,7 +147,7 @@ def solve_mat(mat: Mat, formulation: str = "rigid-modules", keep_steps: bool = T
     reported state the connector moments are the minimum-norm choice with the displacements
     (pontoon.formulations.mat_statics), flagged where locked loops leave them indeterminate.
     ``path``: pontoon.path.mat_fast.mat_load_path ('fast': a factorization kept across events,
-    'full': one per solve, 'auto': chosen by the mat's size)."""
+    'full' and 'auto': one per solve)."""
     if formulation != "rigid-modules":
         raise ValidationError("formulation", formulation,
                               "a mat is solved with 'rigid-modules' (the beam formulation is for chains)")

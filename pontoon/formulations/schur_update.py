@@ -56,6 +56,8 @@ error is relative to |S X|, which the first step has made small.
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import scipy.linalg as la
 import scipy.sparse as sp
@@ -111,8 +113,10 @@ class BorderedSchur:
             Z[:self.nq, :self.nq] += (GQ @ sp.diags(kept.kinv) @ GQ.T).toarray() \
                 + self.delta * np.eye(self.nq)
         try:
-            self.Z = la.lu_factor(0.5 * (Z + Z.T), check_finite=False) if k else None
-        except (ValueError, la.LinAlgError) as exc:
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", la.LinAlgWarning)     # singular: refactorize
+                self.Z = la.lu_factor(0.5 * (Z + Z.T), check_finite=False) if k else None
+        except (ValueError, la.LinAlgError, la.LinAlgWarning) as exc:
             raise SingularSystemError(f"mat capacitance matrix: {exc}") from None
         self.inverse = _Inverse(self._apply)
 

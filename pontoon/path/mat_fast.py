@@ -7,26 +7,32 @@ last refactorized set and solves every later set through a border of the rows ch
 (pontoon.formulations.schur_update: Woodbury with a capacitance matrix), refactorizing when the
 border grows past ``max_border`` rows, when a slot inside a locked loop of the factorized set
 is released (its row would bring the factor's regularization into the border), or when the
-bordered solve's residual shows drift.  All
-else is the full path's code: the same load path and event rules (``arrive``, ``resolve``,
-``record_events``, Cycling), the same multiplier rates (``increment_for``: the linear
-programme of pontoon.formulations.mat_rates over the same undetermined rows), the same
-increments (the unique displacement rates, the multipliers solving the same system to
-round-off).  So the events and the end state are the full path's to round-off, which
-tests/test_mat_fast.py checks (and the QP certifies the end state, pontoon.checks.end_state).
+bordered solve's residual shows drift.  All else is the full path's code: the same load path
+and event rules (``arrive``, ``resolve``, ``record_events``, Cycling), the same multiplier
+rates (``increment_for``: the linear programme of pontoon.formulations.mat_rates over the same
+undetermined rows), the same increments (the unique displacement rates, the multipliers solving
+the same system to round-off).  The events and the end state are therefore the full path's up
+to the round-off of the increments: tests/test_mat_fast.py checks it on small mats and the
+benchmark's ``same`` column on 5 x 5 to 40 x 40 (a tie decided by round-off could go either
+way, as it could for the full path itself under a rescaling); the QP certifies the end state
+(pontoon.checks.end_state).
 
-Cost per solve: one solve with the kept factor per iteration of the iterated regularization
-(2-5) and the probes for the undetermined rows (3 x 3 columns), each plus products with the
-border (O(rows x border)), instead of a sparse factorization (about 30 solves' worth); one solve
-per newly changed row for its border column; a factorization every ``max_border`` changed rows.
-The cost per event still grows with the mat (a solve with the factor touches every row: about
-n log n for a 2-D grid); benchmarks/README.md has the measurement.
+Not the default (``mat_load_path``: 'auto' is the full path for mats).  Cost per solve: one
+solve with the kept factor per iteration of the iterated regularization (2-5) and the probes
+for the undetermined rows (3 x 3 columns), each plus products with the border
+(O(rows x border)), instead of a sparse factorization (about 30 solves' worth); one solve per
+newly changed row for its border column; a factorization every ``max_border`` changed rows and
+at every release of a slot inside a locked loop.  The cost per event still grows with the mat
+(a solve with the factor touches every row: about n log n for a 2-D grid; so do the assembly
+of the active rows and the rates LP's scipy overhead); benchmarks/README.md has the
+measurement.
 """
 from __future__ import annotations
 
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from pontoon.errors import SingularSystemError
 from pontoon.formulations.rigid_mat import RigidMat
 from pontoon.formulations.schur_update import DRIFT, MAX_BORDER, KeptSchur
 from pontoon.model.mat import Mat
@@ -64,10 +70,14 @@ class KeptRigidMat(RigidMat):
             elif width <= self.max_border and not self.kept.borders(ids):
                 self.stats["loops"] += 1             # a row of a locked loop released
             elif width <= self.max_border:
-                schur = self.kept.bordered(ids, G, d)
-                lam = schur.solve(b)
                 self.stats["bordered"] += 1
-                if schur.residual(lam, b) > DRIFT:
+                try:
+                    schur = self.kept.bordered(ids, G, d)
+                    lam = schur.solve(b)
+                    drift = not schur.residual(lam, b) <= DRIFT      # NaN is drift too
+                except SingularSystemError:          # a singular capacitance matrix
+                    drift = True
+                if drift:
                     self.stats["drift"] += 1
                     schur = None
         if schur is None:
@@ -97,20 +107,14 @@ def mat_fast_load_path(model: RigidMat, keep_steps: bool = True, max_events: int
     return path
 
 
-#: ``path='auto'``: the fast path from this many modules up, the full path below (see
-#: benchmarks/README.md, the mat section: both give the same events and end state)
-AUTO_FAST_FROM = None
-
-
 def mat_load_path(mat: Mat, path: str = "auto", keep_steps: bool = True,
                   max_events: int | None = None, progress: Progress | None = None):
     """(model, Path) of ``mat``'s load path: ``path='fast'`` through a kept factorization
-    (``mat_fast_load_path``), 'full' with a factorization per solve
-    (pontoon.path.loadpath.load_path), 'auto' fast from AUTO_FAST_FROM modules up (never
-    while it is None)."""
-    fast = path == "fast" or (path == "auto" and AUTO_FAST_FROM is not None
-                              and mat.n >= AUTO_FAST_FROM)
-    if fast:
+    (``mat_fast_load_path``), 'full' or 'auto' with a factorization per solve
+    (pontoon.path.loadpath.load_path).  'auto' is the full path for mats: the fast one gives
+    the same events but was not faster on every size measured (0.5 to 0.9 times the full
+    path's speed on 5 x 5 to 20 x 20 benchmark mats, 1.1 on 40 x 40; benchmarks/README.md)."""
+    if path == "fast":
         model = KeptRigidMat(mat)
         return model, mat_fast_load_path(model, keep_steps, max_events, progress)
     model = RigidMat(mat)
