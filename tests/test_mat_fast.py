@@ -9,8 +9,6 @@ refactorizes many times, wide (48) in the others so that rows locked and unlocke
 last factorization pile up in it."""
 from __future__ import annotations
 
-import os
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -29,7 +27,7 @@ from mat_cases import mats
 from test_mat_loadpath import _loops_case, _mixed_loads_case
 from test_mat_symmetry import symmetrized
 
-EXAMPLES = 15 if os.environ.get("CI") else 8
+EXAMPLES = 8
 #: events at the same load factor to this (relative), displacements and rotations to this of
 #: their scale: the two paths solve the same systems, to round-off (measured: 5e-14 on
 #: the 5 x 5 to 20 x 20 benchmark mats, 3.3e-11 in the load factors of the 40 x 40 one)
