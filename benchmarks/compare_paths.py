@@ -8,7 +8,8 @@ the full path with the same system scaled differently (rigid modules: the moment
 mu / sc with sc three times the mean arm; beams: the rows r = 0 and the moment unknowns three
 times the largest heave stiffness, as tests/test_fast_path.py's ``Rescaled``): the same
 equations, different round-off.  Printed per case: events equal (load factors to 1e-10
-relative), the largest relative difference of the JSON numbers, and how many lines of the
+relative), whether the command's stdout summary (pontoon.io.summary) is the same text, the
+largest relative difference of the JSON numbers, and how many lines of the
 Appendix H text report differ (and the first of them), for fast / full and for rescaled /
 full.  A difference that the rescaling makes too is the full path's own round-off.
 """
@@ -26,6 +27,7 @@ from pontoon.formulations.rigid import RigidModules
 from pontoon.io.inputs import load_case
 from pontoon.io.report import report
 from pontoon.io.result_json import to_json
+from pontoon.io.summary import summary
 from pontoon.path.loadpath import load_path
 from pontoon.solver import solve, to_result
 
@@ -74,7 +76,8 @@ def compare(structure, a, b) -> str:
     minus = [d[1:] for d in diff if d[0] == "-"]
     plus = [d[1:] for d in diff if d[0] == "+"]
     first = f" (first: {plus[0]!r} / {minus[0]!r})" if minus and plus else ""
-    return (f"events {'same' if same else 'DIFFER'}, json rel diff {rel:.1e}, "
+    text = "same" if summary(structure, a) == summary(structure, b) else "DIFFERS"
+    return (f"events {'same' if same else 'DIFFER'}, summary {text}, json rel diff {rel:.1e}, "
             f"report lines differing {len(minus)}{first}")
 
 

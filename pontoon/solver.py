@@ -54,9 +54,10 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     path.  ``path='full'`` re-solves the whole structure at every increment
     (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' wherever the structure
     has a hinged-rigid joint (without one the path is a single banded solve, the full path's);
-    the fast path runs its kernels compiled (numba) from pontoon.path.fast.COMPILED_FROM joints
-    up or once they are loaded, and interpreted below (the same source and the same result bit
-    for bit, without loading numba: pontoon.path.interpreted)."""
+    the fast path runs its kernels compiled (numba) where that pays (from 200 joints, or once
+    they are loaded, or once interpreting has cost this process as much as loading them) and
+    interpreted otherwise: the same source and the same result bit for bit, without loading
+    numba (pontoon.path.interpreted.compiled_pays)."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):

@@ -290,10 +290,27 @@ def test_small_chains_take_the_fast_path_without_loading_numba():
             "taken = []; follow = fast._follow\n"
             "fast._follow = lambda *a: taken.append(a[-1]) or follow(*a)\n"
             "n = 30; cf = np.zeros(n); cf[::4] = 150.0\n"
-            "s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), n, Connection.hinged_rigid(0.003), "
-            "Loads(n, centre_forces=cf))\n"
+            "s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), n, "
+            "Connection.hinged_rigid(0.003), Loads(n, centre_forces=cf))\n"
             "r = solve(s)\nassert r.events, 'no events'\n"
             "assert taken == [False], taken\n"
             "assert 'numba' not in sys.modules, 'numba was imported'\n")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
+
+
+def test_compiled_kernels_where_they_pay(monkeypatch):
+    """compiled_pays: interpreted on a small chain in a process that has not loaded numba's
+    kernels, compiled from COMPILED_FROM joints, and compiled once the process has spent
+    LOAD_COST CPU seconds interpreting (a sweep of small cases)."""
+    from pontoon.path import interpreted
+    monkeypatch.delitem(sys.modules, "pontoon.path.fast_kernel", raising=False)
+    monkeypatch.setitem(interpreted._interpreted, "seconds", 0.0)
+    small = build(chain(10, np.full(10, 100.0)), "rigid-modules")
+    n = interpreted.COMPILED_FROM - 1
+    assert not interpreted.compiled_pays(small)
+    assert interpreted.compiled_pays(build(chain(n, np.full(n, 100.0)), "rigid-modules"))
+    interpreted.spent_interpreted(0.5 * interpreted.LOAD_COST)
+    assert not interpreted.compiled_pays(small)
+    interpreted.spent_interpreted(0.5 * interpreted.LOAD_COST)
+    assert interpreted.compiled_pays(small)

@@ -290,7 +290,7 @@ def _conditional(parts, shape) -> Terms:
     none), in their order: what Terms.concat of Terms.of would give, without its broadcasting."""
     size = [len(p[0]) for p in parts]
     rows, cols, values = (np.concatenate([np.asarray(p[i]) for p in parts]) for i in range(3))
-    slot = np.concatenate([np.broadcast_to(np.asarray(p[3], np.int64), k) for p, k in zip(parts, size)])
-    mask = np.concatenate([np.broadcast_to(np.asarray(p[4], np.int64), k) for p, k in zip(parts, size)])
+    slot, mask = (np.concatenate([np.broadcast_to(np.asarray(p[i], np.int64), k)
+                                  for p, k in zip(parts, size)]) for i in (3, 4))
     return Terms(rows.astype(np.int64), cols.astype(np.int64), values.astype(float),
                  slot[:, None], mask[:, None], shape)

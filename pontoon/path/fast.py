@@ -27,22 +27,27 @@ O(window log n) for the trees; the start and each refresh O(n).  ``Path.solves``
 increments as the full path does (the first, and one per trial of ``resolve``); ``Path.stats``
 the windows and refreshes.
 
+The kernels run compiled (numba) or interpreted, the same source and the same path bit for bit
+(pontoon.path.interpreted: ``compiled_pays`` chooses; the tables are built by
+pontoon.path.fast_tables).
+
 Not on this path (pontoon.solver keeps the full one): formulations without ``terms`` or with a
 band-less (sparse) system, and printed beam coefficients, whose global matrix depends on the
 order of past events (PrintedHistory), and PONTOON's rules (pontoon.path.pontoon_rules).
 """
 from __future__ import annotations
 
-import sys
-from contextlib import nullcontext
+import time
 
 import numpy as np
 import scipy.sparse as sp
 
 from pontoon.errors import CyclingError, SingularSystemError
-from pontoon.formulations.system import ALWAYS, Terms
 from pontoon.model.states import Event
 from pontoon.path import fast_layout as L
+from pontoon.path.fast_tables import (by_index, conditioned, conditions, map_tables, rows_of,
+                                      spans)
+from pontoon.path.interpreted import compiled_pays, kernels, spent_interpreted
 from pontoon.path.loadpath import (Formulation, Path, Progress, Step, arrive, record_events,
                                    resolve)
 
@@ -58,109 +63,6 @@ def supports(model) -> bool:
     return model.terms(model.slots.compliance).band is not None
 
 
-#: the compiled kernels pay from this many slots (joints) up: below it loading them (numba's
-#: import and its on-disk cache: about 1.5 CPU s in a new process) costs more than the whole
-#: path interpreted (benchmarks/README.md, the load-path section)
-COMPILED_FROM = 200
-
-
-def compiled_pays(model) -> bool:
-    """Whether to run ``model``'s path compiled: from COMPILED_FROM slots up, or whenever the
-    compiled kernels are already loaded in this process (then they cost nothing more)."""
-    if model.slots.size >= COMPILED_FROM:
-        return True
-    loaded = sys.modules.get("pontoon.path.fast_kernel")
-    return loaded is not None and bool(loaded.run.signatures)
-
-
-def kernels(compiled: bool):
-    """(event loop, update rules): pontoon.path.fast_kernel and fast_state compiled by numba,
-    or their interpreted copies (pontoon.path.interpreted; numba is then not imported)."""
-    if compiled:
-        from pontoon.path import fast_kernel, fast_state
-        return fast_kernel, fast_state
-    from pontoon.path.interpreted import module
-    return module("pontoon.path.fast_kernel"), module("pontoon.path.fast_state")
-
-
-def _by(index, n, *arrays):
-    """Sort entries by ``index`` (stable): (ptr, *arrays sorted)."""
-    order = np.argsort(index, kind="stable")
-    ptr = np.zeros(n + 1, np.int64)
-    np.cumsum(np.bincount(index, minlength=n), out=ptr[1:])
-    return (ptr,) + tuple(np.ascontiguousarray(a[order]) for a in arrays)
-
-
-def _pairs(keys, values, n):
-    """Unique (key, value) pairs as (ptr by key, values)."""
-    keys, values = np.asarray(keys, np.int64), np.asarray(values, np.int64)
-    if len(keys) == 0:
-        return np.zeros(n + 1, np.int64), np.zeros(0, np.int64)
-    m = int(values.max()) + 1
-    u = np.sort(keys * m + values)       # by key, then value
-    u = u[np.r_[True, u[1:] != u[:-1]]]
-    return _by(u // m, n, u % m)
-
-
-def _cond(t) -> np.ndarray:
-    """A Terms' conditions as one (nnz, 2k) array of (slot, mask) pairs (pontoon.path.kernels)."""
-    c = np.empty((len(t.rows), 2 * t.slot.shape[1]), np.int64)
-    c[:, 0::2], c[:, 1::2] = t.slot, t.mask
-    return c
-
-
-def _conditioned(t):
-    """Per entry of a Terms: whether it depends on a mode (a condition that is not ALWAYS)."""
-    return ((t.slot >= 0) & ((t.mask & ALWAYS) != ALWAYS)).any(axis=1)
-
-
-def _table(M, M0, rows):
-    """A map with its offsets as one table by row: (ptr, col (-1: an offset), value, cond)."""
-    cm, c0 = _cond(M), _cond(M0)
-    k = max(cm.shape[1], c0.shape[1])
-    cond = np.full((len(M.rows) + len(M0.rows), k), -1, np.int64)
-    cond[:, 1::2] = ALWAYS
-    cond[:len(M.rows), :cm.shape[1]] = cm
-    cond[len(M.rows):, :c0.shape[1]] = c0
-    return _by(np.r_[M.rows, M0.rows], rows, np.r_[M.cols, np.full(len(M0.rows), -1)],
-               np.r_[M.values, M0.values], cond)
-
-
-def _map_tables(M, M0, size, n):
-    """A map's tables: by row, rows by column, rows by slot."""
-    by_col = _pairs(M.cols, M.rows, size)
-    ks, kr = [], []
-    for t in (M, M0):
-        for k in range(t.slot.shape[1]):
-            hit = t.slot[:, k] >= 0
-            ks.append(t.slot[hit, k])
-            kr.append(t.rows[hit])
-    return _table(M, M0, M.shape[0]), by_col, _pairs(np.concatenate(ks), np.concatenate(kr), n)
-
-
-def _rows_of(t, keep):
-    """The entries of Terms ``t`` in the rows where ``keep`` (the others: no entries)."""
-    on = keep[t.rows]
-    return Terms(t.rows[on], t.cols[on], t.values[on], t.slot[on], t.mask[on], t.shape)
-
-
-def _spans(terms, n):
-    """Per slot, the first and last unknown its matrix and right-hand-side terms touch."""
-    keys = []
-    for t, idx in ((terms.A, (terms.A.rows, terms.A.cols)), (terms.b, (terms.b.rows,))):
-        for k in range(t.slot.shape[1]):
-            on = t.slot[:, k] >= 0
-            keys += [t.slot[on, k] * terms.size + ix[on] for ix in idx]
-    tlo, thi = np.full(n, terms.size, np.int64), np.full(n, -1, np.int64)
-    u = np.sort(np.concatenate(keys)) if keys else np.zeros(0, np.int64)
-    if len(u):                           # by slot, then unknown: a slot's first and last entry
-        slot, ix = u // terms.size, u % terms.size
-        first = np.r_[True, slot[1:] != slot[:-1]]
-        last = np.r_[slot[1:] != slot[:-1], True]
-        tlo[slot[first]], thi[slot[last]] = ix[first], ix[last]
-    return tlo, thi
-
-
 class Engine:
     """The fast path's tables (T) and state (S) for ``model``; see the module docstring and
     pontoon.path.fast_kernel for their fields."""
@@ -174,13 +76,13 @@ class Engine:
         n, size = slots.size, terms.size
         kl, ku = terms.band
         A, b = terms.A, terms.b
-        At = _by(A.cols, size, A.rows, A.values, _cond(A))
-        Rt = _by(b.rows, size, b.cols, b.values, _cond(b))
+        At = by_index(A.cols, size, A.rows, A.values, conditions(A))
+        Rt = by_index(b.rows, size, b.cols, b.values, conditions(b))
         nout = terms.out.shape[0]
         # output rows that depend on the modes are kept per row; the others come from X
         kept = np.zeros(nout, bool)
-        kept[terms.out.rows[_conditioned(terms.out)]] = True
-        kept[terms.out0.rows[_conditioned(terms.out0)]] = True
+        kept[terms.out.rows[conditioned(terms.out)]] = True
+        kept[terms.out0.rows[conditioned(terms.out0)]] = True
         self.out_rows = np.flatnonzero(kept).astype(np.int64)
         fixed = ~kept
         on = fixed[terms.out.rows]
@@ -190,10 +92,10 @@ class Engine:
         self.out0_fixed = np.bincount(terms.out0.rows[on0], terms.out0.values[on0],
                                       minlength=nout)
         self.fixed = fixed
-        maps = [_map_tables(terms.phi, terms.phi0, size, n),
-                _map_tables(terms.mu, terms.mu0, size, n),
-                _map_tables(_rows_of(terms.out, kept), _rows_of(terms.out0, kept), size, n)]
-        tlo, thi = _spans(terms, n)
+        maps = [map_tables(terms.phi, terms.phi0, size, n),
+                map_tables(terms.mu, terms.mu0, size, n),
+                map_tables(rows_of(terms.out, kept), rows_of(terms.out0, kept), size, n)]
+        tlo, thi = spans(terms, n)
         base = slots.base.astype(np.int64)
         mode0 = model.forced(base) if hasattr(model, "forced") else base
         zob = np.random.default_rng(20261217).integers(-2**62, 2**62, (n, 3), dtype=np.int64)
@@ -409,8 +311,14 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
     same path bit for bit); None: ``compiled_pays(model)``."""
     if compiled is None:
         compiled = compiled_pays(model)
-    with nullcontext() if compiled else np.errstate(over="ignore"):
-        return _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled)
+    if compiled:
+        return _follow(model, keep_steps, max_events, progress, chunk, refresh_every, True)
+    start = time.process_time()
+    try:
+        with np.errstate(over="ignore"):
+            return _follow(model, keep_steps, max_events, progress, chunk, refresh_every, False)
+    finally:
+        spent_interpreted(time.process_time() - start)
 
 
 def _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compiled) -> Path:
@@ -422,7 +330,8 @@ def _follow(model, keep_steps, max_events, progress, chunk, refresh_every, compi
     T, S = eng.T, eng.S
     I = S[L.S_I]
     limit = 1 if keep_steps else chunk
-    ev_lam, ev_joint, ev_code = np.zeros(limit), np.zeros(limit, np.int64), np.zeros(limit, np.int64)
+    ev_lam = np.zeros(limit)
+    ev_joint, ev_code = np.zeros(limit, np.int64), np.zeros(limit, np.int64)
     while True:
         room = max(1, min(limit, eng.refresh_every - int(I[L.SINCE])))
         eng.room(room)

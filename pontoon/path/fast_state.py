@@ -5,9 +5,10 @@ fields of pontoon.path.fast_layout; pontoon.path.fast_kernel's entry points unpa
 call these functions with plain arrays.  ``commit`` is what an accepted change costs: the
 accumulated unknowns restart on its window (X: base + (lambda - lambda0) x per unknown), the
 rates of the slot rows (phi, mu) and of the mode-dependent output rows that depend on it
-restart (only where they changed), and the candidates (the next event load factor of each slot, ``loadpath.slot_step``, in a
-segment tree) of the slots whose rates changed: O(window log n).  ``seen_add`` is the cycling
-guard's set of visited (load factor, states) keys.
+restart (only where they changed), and the candidates (the next event load factor of each
+slot, ``loadpath.slot_step``, in a segment tree) of the slots whose rates changed:
+O(window log n).  ``seen_add`` is the cycling guard's set of visited (load factor, states)
+keys.
 """
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""The fast load path's kernels run by the Python interpreter: the same source, not compiled.
+"""The fast load path's kernels run by the Python interpreter (the same source, not compiled), and
+when to run them compiled instead (``compiled_pays``).
 
 pontoon.path.kernels, twisted, fast_state and fast_kernel are numba kernels (``@njit``).  On a
 small structure loading them costs more than the whole load path: numba's import and its
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import builtins
 import importlib.util
+import sys
 import types
 from pathlib import Path
 
@@ -67,3 +69,39 @@ def module(name: str) -> types.ModuleType:
         del _copies[name]
         raise
     return copy
+
+
+#: the compiled kernels pay from this many slots (joints) up: below it loading them (numba's
+#: import and its on-disk cache: about 1.5 CPU s in a new process) costs more than the whole
+#: path interpreted (benchmarks/README.md, the load-path section)
+COMPILED_FROM = 200
+#: CPU seconds that loading the compiled kernels costs in a new process (measured: 1.45-1.5)
+LOAD_COST = 1.5
+_interpreted = {"seconds": 0.0}      # CPU seconds this process has spent on interpreted paths
+
+
+def compiled_pays(model) -> bool:
+    """Whether to run ``model``'s path compiled: from COMPILED_FROM slots up, once the compiled
+    kernels are loaded in this process (they cost nothing more then), and once this process has
+    spent LOAD_COST CPU seconds on interpreted paths (many small solves: a sweep, a
+    reproduction; the rule of renting until the rent paid equals the price, so that a process
+    never spends more than twice what the better choice in hindsight would have).  Which one
+    runs does not change a result: both are the same code, bit for bit."""
+    if model.slots.size >= COMPILED_FROM or _interpreted["seconds"] >= LOAD_COST:
+        return True
+    loaded = sys.modules.get("pontoon.path.fast_kernel")
+    return loaded is not None and bool(loaded.run.signatures)
+
+
+def spent_interpreted(seconds: float) -> None:
+    """Count CPU ``seconds`` spent on an interpreted path (compiled_pays' rent)."""
+    _interpreted["seconds"] += seconds
+
+
+def kernels(compiled: bool):
+    """(event loop, update rules): pontoon.path.fast_kernel and fast_state compiled by numba,
+    or their interpreted copies (numba is then not imported)."""
+    if compiled:
+        from pontoon.path import fast_kernel, fast_state
+        return fast_kernel, fast_state
+    return module("pontoon.path.fast_kernel"), module("pontoon.path.fast_state")
