@@ -1,4 +1,4 @@
-"""The full load path of square hinged-rigid mats (issue 10): events, linear solves and seconds.
+"""The load path of square hinged-rigid mats (issues 10, 11): events, linear solves and seconds, full path and fast path.
 
 Each R x R mat of 2 m x 1 m modules (draft 0.2 m, height 0.5 m, gap 0.05 m, water 1000 kgf/m^3
 with g = 1) has every connector hinged-rigid in both rotations (lock angles +-0.002 rad) and
@@ -92,6 +92,160 @@ def run(size: int, seconds: float, every: int = 0, compare: bool = False) -> str
     return line
 
 
+class Breakdown:
+    """Exclusive CPU seconds (``time.process_time``) per part of the mat load path, by wrapping
+    the functions that do each part for the duration of a ``with`` block: a wrapped call's time
+    less the time of the wrapped calls inside it goes to its part, so the parts add up to the
+    path's time less the rest (the path's own bookkeeping).  The rates LP is counted whole (its
+    row-independence factorization, schur.independent_rows, included)."""
+
+    #: parts counted with every wrapped call inside them
+    WHOLE = ("rates LP (mat_rates)",)
+
+    PARTS = (("factorization (SuperLU of S)", "pontoon.formulations.schur", None, "_factor"),
+             ("Schur complement S assembly", "pontoon.formulations.schur", "SchurSolve", "factor"),
+             ("solves with the factors", "pontoon.formulations.schur", None, "_iterate"),
+             ("undetermined rows (probes)", "pontoon.formulations.schur", "SchurSolve",
+              "undetermined"),
+             ("rates LP (mat_rates)", "pontoon.formulations.rigid_mat", None, "admissible_rates"),
+             ("active rows G assembly", "pontoon.formulations.rigid_mat", "RigidMat",
+              "constraints"),
+             ("statics of the end state", "pontoon.formulations.mat_statics", None,
+              "connector_forces"),
+             # the fast path's parts (pontoon.formulations.schur_update)
+             ("border: solves through it", "pontoon.formulations.schur_update", "BorderedSchur",
+              "_apply"),
+             ("border: new columns (kept factor)", "pontoon.formulations.schur_update",
+              "KeptSchur", "_columns"),
+             ("border: capacitance matrix", "pontoon.formulations.schur_update",
+              "BorderedSchur", "__init__"),
+             ("undetermined rows (probes)", "pontoon.formulations.schur_update",
+              "BorderedSchur", "_probe"))
+
+    def __init__(self):
+        self.seconds: dict[str, float] = {}
+        self._stack: list[float] = []
+        self._undo: list = []
+        self._whole = 0
+
+    def _timed(self, label: str, f):
+        whole = label in self.WHOLE
+
+        def g(*args, **kwargs):
+            if self._whole and not whole:
+                return f(*args, **kwargs)
+            self._whole += whole
+            t = time.process_time()
+            self._stack.append(0.0)
+            try:
+                return f(*args, **kwargs)
+            finally:
+                dt = time.process_time() - t
+                inner = self._stack.pop()
+                self._whole -= whole
+                self.seconds[label] = self.seconds.get(label, 0.0) + dt - inner
+                if self._stack:
+                    self._stack[-1] += dt
+        return g
+
+    def __enter__(self) -> "Breakdown":
+        import importlib
+        for label, module, owner, name in self.PARTS:
+            host = importlib.import_module(module)
+            host = getattr(host, owner) if owner else host
+            raw = host.__dict__[name]
+            f = raw.__func__ if isinstance(raw, classmethod) else raw
+            wrapped = self._timed(label, f)
+            setattr(host, name, classmethod(wrapped) if isinstance(raw, classmethod) else wrapped)
+            self._undo.append((host, name, raw))
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for host, name, raw in reversed(self._undo):
+            setattr(host, name, raw)
+        self._undo.clear()
+
+    def table(self, total: float) -> str:
+        rows = sorted(self.seconds.items(), key=lambda kv: -kv[1])
+        rest = total - sum(self.seconds.values())
+        lines = [f"      {label:32s} {sec:9.3f} CPU s {100 * sec / total:6.1f} %"
+                 for label, sec in rows + [("rest (load-path bookkeeping)", rest)]]
+        return "\n".join(lines)
+
+
+def breakdown(size: int, fast: bool = False) -> str:
+    """The full path (or with ``fast`` the fast path, pontoon.path.mat_fast) of the ``size``
+    mat (as ``run``), and the statics of its end state (as pontoon.solver.solve_mat reports
+    it), with the CPU seconds of each part (Breakdown)."""
+    from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
+    from pontoon.formulations import mat_statics
+    from pontoon.path.loadpath import _ufuncs
+    _ufuncs(True)                        # load the compiled rules before timing
+    mat = case(size)
+    with Breakdown() as parts:
+        c0 = time.process_time()
+        model = KeptRigidMat(mat) if fast else RigidMat(mat)
+        path = (mat_fast_load_path if fast else load_path)(model, keep_steps=False)
+        final = path.final
+        mode, comp = model.slots.modes(final.states)
+        mat_statics.connector_forces(model, final.vector[:3 * model.n], mode, comp, final.load_factor)
+        cpu = time.process_time() - c0
+    head = (f"{size:>4} x {size:<4} {'fast' if fast else 'full'} events {len(path.events):>6}  solves {path.solves:>6}  "
+            f"CPU {cpu:9.2f} s  {cpu / max(len(path.events), 1):8.4f} CPU s/event")
+    return head + "\n" + parts.table(cpu)
+
+
+def same_events(a, b) -> bool:
+    """The same events: slot, change, and load factor to 1e-10 relative."""
+    if [(e.joint, e.change) for e in a.events] != [(e.joint, e.change) for e in b.events]:
+        return False
+    la = np.array([e.load_factor for e in a.events])
+    lb = np.array([e.load_factor for e in b.events])
+    return bool(np.all(np.abs(la - lb) <= 1e-10 * np.abs(la)))
+
+
+SERIES_HEAD = (f"{'mat':>9s} {'modules':>7s} {'events':>6s} {'full s':>8s} {'fast s':>8s} "
+               f"{'full s/ev':>9s} {'fast s/ev':>9s} {'ratio':>6s} {'same':>4s} "
+               f"{'factor':>6s} {'border':>6s} {'drift':>5s}")
+
+
+def series_row(size: int, run_full: bool, clock=time.process_time) -> tuple[str, float]:
+    """One row of the fast / full series (see the module docstring) and the full path's
+    seconds (0 if not run) by ``clock`` (CPU seconds by default)."""
+    from pontoon.path.mat_fast import KeptRigidMat, mat_fast_load_path
+    mat = case(size)
+    c0 = clock()
+    fast = mat_fast_load_path(KeptRigidMat(mat), keep_steps=False)
+    t_fast = clock() - c0
+    ev = max(len(fast.events), 1)
+    t_full, cells = 0.0, f"{'-':>8s}"
+    if run_full:
+        c0 = clock()
+        full = load_path(RigidMat(mat), keep_steps=False)
+        t_full = clock() - c0
+        cells = f"{t_full:8.2f}"
+    st = fast.stats
+    row = (f"{f'{size} x {size}':>9s} {mat.n:7d} {len(fast.events):6d} {cells} {t_fast:8.2f} "
+           + (f"{t_full / ev:9.4f} " if run_full else f"{'-':>9s} ")
+           + f"{t_fast / ev:9.4f} "
+           + (f"{t_full / t_fast:6.2f} {'yes' if same_events(full, fast) else 'NO':>4s} "
+              if run_full else f"{'-':>6s} {'-':>4s} ")
+           + f"{st['factorizations']:6d} {st['bordered']:6d} {st['drift']:5d}")
+    return row, t_full
+
+
+def series(sizes, full_limit: float, clock=time.process_time) -> None:
+    """The fast path beside the full one, sizes in order (see the module docstring)."""
+    from pontoon.path.loadpath import _ufuncs
+    _ufuncs(True)
+    print(SERIES_HEAD, flush=True)
+    run_full = True
+    for size in sizes:
+        row, t_full = series_row(size, run_full, clock)
+        print(row, flush=True)
+        run_full = run_full and t_full < full_limit
+
+
 def baseline(model: RigidMat, final, repeat: int = 3) -> str:
     """One solve at the end state's slot modes by the path's solve (increment_for) and by the
     solve the path used before (RigidMat.solve: the minimum-norm multipliers of the whole mat
@@ -123,9 +277,23 @@ def main() -> None:
                         help="print a progress line every N events (default: none)")
     parser.add_argument("--compare", action="store_true",
                         help="also time one solve at the end state against the former solve")
+    parser.add_argument("--breakdown", action="store_true",
+                        help="split each size's CPU seconds into the parts of the path")
+    parser.add_argument("--series", action="store_true",
+                        help="the fast path beside the full one (see above)")
+    parser.add_argument("--full-limit", type=float, default=60.0,
+                        help="--series: run the full path while its previous size took under "
+                             "this many CPU seconds (default 60)")
     args = parser.parse_args()
     print(__doc__.split("\n")[0])
+    if args.series:
+        series(args.sizes, args.full_limit)
+        return
     for size in args.sizes:
+        if args.breakdown:
+            print(breakdown(size), flush=True)
+            print(breakdown(size, fast=True), flush=True)
+            continue
         print(run(size, args.max_seconds, args.every, args.compare), flush=True)
 
 

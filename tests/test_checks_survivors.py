@@ -158,3 +158,159 @@ def test_a_port_output_longer_or_shorter_than_expected_is_told_where_it_ends():
     assert "the text differs" in longer.note
     (shorter,) = compare_bytes("fort.1", expected, b"line 1\r\n")
     assert (shorter.where, shorter.expected, shorter.got) == ("line 2", " 0.14715E+03", "<end of file>")
+
+
+@pytest.mark.skipif(not __import__("importlib").util.find_spec("legacy.pontoon"),
+                    reason="legacy.pontoon missing")
+def test_the_findings_are_measured_and_agree_with_appendix_h_and_the_physics():
+    """audit._findings() run with the real measurements (the effect tests replace it by a
+    stand-in): its numbers agree with what they must be independently of the audit: R(1) as
+    printed is Appendix H's R( 1 )= .1074984... (golden), with every coefficient exact the joints
+    balance and the free beam under p settles by p/K = 1 to round-off, and the checked-in
+    docs/errata.md holds the section as generated.  Survivor (run of seed 1217):
+    symbolic/audit.py:283, ``h = allc["appendix_h"]`` deleted (a NameError whenever
+    docs/errata.md is regenerated)."""
+    from golden import appendix_h as gh
+    from symbolic import audit
+    lines = audit._findings()
+    text = "\n".join(lines)
+    r1 = next(float(f.value) for f in gh.load() if f.cycle == 1 and f.kind == "R")
+    moves = re.search(r"R\(1\) moves from (\d\.\d{4}) to (\d\.\d{4})", text)
+    assert moves and float(moves.group(1)) == round(r1, 4) != float(moves.group(2))
+    balance = re.search(r"With every coefficient exact the joints balance to (\S+) and the axis "
+                        r"shear is (\S+);", text)
+    assert balance and abs(float(balance.group(1))) < 1e-5 and abs(float(balance.group(2))) < 1e-5
+    settle = re.search(r"largest \|y - p/K\| = (\S+)\)", text)
+    assert settle and float(settle.group(1)) < 1e-9
+    md = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+    assert "\n".join(lines[2:]).strip() in md
+
+
+@pytest.mark.parametrize("foreign", ['{"writer": "a spreadsheet", "fingerprint": "x"}', "not json"])
+def test_a_sweep_json_that_pontoon_sweep_did_not_write_is_refused_and_left_alone(
+        tmp_path, capsys, foreign):
+    """A --out folder whose sweep.json another program wrote (or that is not JSON) is refused
+    with its own rule, one line, and left as it was.  Survivor (run of seed 1217):
+    pontoon/sweep/store.py:93, ``if not ok:`` deleted (a foreign sweep.json was taken for a
+    sweep of another spec, or, not JSON, crashed)."""
+    from pontoon.cli import main
+    case = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
+    spec = tmp_path / "spec.toml"
+    spec.write_text(f'[base]\ncase = "{case}"\n[load]\nkind = "centre_force"\npositions = [1]\n'
+                    'magnitudes = [147.15]\n')
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "sweep.json").write_text(foreign)
+    assert main(["sweep", str(spec), "--out", str(out), "--in-process"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert f"--out = '{out}': holds a sweep.json that pontoon sweep did not write" in err
+    assert sorted(p.name for p in out.iterdir()) == ["sweep.json"]
+    assert (out / "sweep.json").read_text() == foreign
+
+
+def test_every_derived_integrand_of_chapter_4_integrates_to_its_element_entry():
+    """Each chapter 4 integrand the audit derives (eqs 4.48-4.54: EI y_r'' y_c'', K y_r y_c,
+    p y_r) integrates over the member to its entry of the derived bending or foundation matrix
+    or load vector (themselves checked against the textbook 12-6-4-2 and 156-22-54-13 /420
+    matrices in tests/test_symbolic_elements.py), so the audit compares the thesis's printed
+    integrands with the right ones.  Survivor (run of seed 1217): symbolic/audit_text.py:81,
+    ``EI * y_r'' * y_c''`` as ``EI / y_r'' * y_c''`` (only the derived column of the A
+    integrands' errata changed)."""
+    from symbolic import audit_text as T
+    from symbolic.elements.derive import bending_matrix, foundation_matrix, load_vector
+    from symbolic.symbols import L, mu
+    seen = set()
+    for e in T.chapter4_entries():
+        if not e.item.endswith("integrand"):
+            continue
+        kind, name = e.item.split(" ", 1)
+        m, r = name[0], int(name[1]) - 1
+        ends = T.KIND[kind]
+        target = (load_vector(ends)[r] if m == "P" else
+                  (bending_matrix(ends) if m == "A" else foundation_matrix(ends))[r, int(name[2]) - 1])
+        integral = sp.integrate(sp.sympify(e.derived, locals=T._LOC4), (mu, 0, L))
+        assert sp.simplify(integral - target) == 0, (e.id, e.derived, target)
+        seen.add(m)
+    assert seen == {"A", "B", "P"}
+
+
+def test_a_symmetric_half_reports_the_slopes_of_the_whole():
+    """Beams: the slopes a symmetric half reports on both sides of each of its joints are the
+    whole structure's (and zero at the axis, by symmetry) at every step, Appendix H's half
+    (derived coefficients) against its mirror image.  Survivor (run of seed 1217):
+    pontoon/formulations/beams.py:261, the centre element's left-end slope written to row
+    ``slrow(e1, 2)`` (the axis) instead of ``slrow(e1, 1)`` (the joint left of it): the
+    displacements, moments and shears, which the half = whole property compares, are unchanged."""
+    from pontoon.reproduction.examples import appendix_h
+    from pontoon.solver import solve
+    half = appendix_h()
+    n = half.n
+    h, w = solve(half, "beams"), solve(half.mirrored(), "beams")
+    assert [round(s.load_factor, 9) for s in h.steps] == sorted(
+        {round(s.load_factor, 9) for s in w.steps})
+    scale = max(np.abs(w.final.slope).max(), 1e-300)
+    assert scale > 1e-3
+    for sh in h.steps:
+        sw = next(s for s in w.steps if abs(s.load_factor - sh.load_factor) < 1e-9)
+        np.testing.assert_allclose(sh.slope[:n], sw.slope[:n], rtol=0, atol=1e-9 * scale)
+        assert abs(sh.slope[n, 0]) < 1e-9 * scale
+
+
+def _l_shaped_mat():
+    """Three modules at (0, 0), (1, 0), (1, 1) of a 2 x 2 grid, (0, 1) empty: the Mat API
+    accepts a grid with an empty position (pontoon.model.mat_checks refuses only negative or
+    repeated positions); the TOML cases build full grids (Mat.grid)."""
+    from pontoon.model.mat import COLUMN, ROW, Edges, Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    c = MatConnection()
+    edges = Edges.from_list([(0, 1, COLUMN, c), (1, 2, ROW, c)])
+    return Mat(np.array([0, 1, 1]), np.array([0, 0, 1]), np.full(3, 0.6), np.full(3, 0.28),
+               np.full(3, 0.2), np.full(3, 0.03), edges, MatLoads(3), gap=0.01)
+
+
+def test_an_empty_grid_position_holds_no_module():
+    """Mat.index() marks an empty grid position -1, which centres() and the mat plots skip: the
+    module numbers of a full column and a full row of an L-shaped mat keep their places.
+    Survivor (run of seed 1217): pontoon/model/mat.py:169, ``np.full(..., -1)`` as
+    ``np.full(..., 1)`` (the empty position taken for module 2: its centre moved to row 1)."""
+    mat = _l_shaped_mat()
+    assert mat.index().tolist() == [[0, -1], [1, 2]]
+    x, y = mat.centres()
+    np.testing.assert_allclose(y[[0, 1]], [0.14, 0.28 + 0.01 + 0.14])   # column 1, full
+    np.testing.assert_allclose(x[[1, 2]], [0.3, 0.6 + 0.01 + 0.3])      # row 2, full
+
+
+@pytest.mark.xfail(strict=True, reason="found while classifying mat.py:169 (seed 1217): "
+                   "centres() adds the sizes up over the modules present, so a module after an "
+                   "empty position moves towards the origin (module (1, 1) at y = 0.14, beside "
+                   "(1, 0) at y = 0.43); not fixed here: the Mat model gives an empty position "
+                   "no size")
+def test_the_modules_of_one_grid_row_share_their_y_when_a_position_is_empty():
+    x, y = _l_shaped_mat().centres()
+    assert y[1] == pytest.approx(y[2])
+
+
+@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+def test_the_fast_path_counts_a_whole_structure_update_as_a_refresh(formulation):
+    """Path.stats['refreshes'] (the benchmarks' column) counts the first solve, the periodic
+    refreshes and each commit whose windows cover the whole structure.  A 9-module chain is
+    shorter than one window, and under mirror-symmetric loads the events come in tied mirror pairs, which
+    the fast path commits outside its compiled loop (loadpath.resolve): one refresh per tie.
+    Survivor (run of seed 1217): pontoon/path/fast.py:312, that count deleted (refreshes 1)."""
+    from collections import Counter
+
+    from pontoon.model import Connection, Loads, Module, Structure, Water
+    from pontoon.path.fast import fast_load_path
+    from pontoon.solver import build
+    n = 9
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150
+    cf = 0.5 * (cf + cf[::-1])
+    s = Structure([Module(0.6, 0.28, 0.2, 0.03, EI=50.0)] * n,
+                  [Connection.hinged_rigid(0.004)] * (n - 1), Loads(n, centre_forces=cf),
+                  Water(1000.0, 9.81))
+    path = fast_load_path(build(s, formulation))
+    at = Counter(round(e.load_factor, 9) for e in path.events)
+    ties = [lf for lf, k in at.items() if k > 1]
+    assert len(ties) >= 4
+    assert path.stats["refreshes"] == 1 + len(ties)
