@@ -70,7 +70,10 @@ def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_coun
     does (build the model, follow the path, make the Result), the path, and (fast path) the
     best start-up: model, tables and first full solve (timed apart on the same model) and the
     Result."""
-    follow = fast_load_path if path == "fast" else load_path
+    def follow(model, keep_steps):      # the fast path's kernels compiled: the large case
+        if path == "fast":
+            return fast_load_path(model, keep_steps=keep_steps, compiled=True)
+        return load_path(model, keep_steps=keep_steps)
     best, start, res = np.inf, np.inf, None
     for _ in range(repeat):
         t0 = clock()
