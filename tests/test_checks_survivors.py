@@ -281,14 +281,14 @@ def test_an_empty_grid_position_holds_no_module():
     np.testing.assert_allclose(x[[1, 2]], [0.3, 0.6 + 0.01 + 0.3])      # row 2, full
 
 
-@pytest.mark.xfail(strict=True, reason="found while classifying mat.py:169 (seed 1217): "
-                   "centres() adds the sizes up over the modules present, so a module after an "
-                   "empty position moves towards the origin (module (1, 1) at y = 0.14, beside "
-                   "(1, 0) at y = 0.43); not fixed here: the Mat model gives an empty position "
-                   "no size")
 def test_the_modules_of_one_grid_row_share_their_y_when_a_position_is_empty():
+    """Found while classifying mat.py:169 (seed 1217): centres() added the sizes up over the
+    modules present only, so module (1, 1) after the empty (0, 1) sat at y = 0.14, beside
+    (1, 0) at y = 0.43.  An empty position now takes its grid row's and column's size."""
     x, y = _l_shaped_mat().centres()
-    assert y[1] == pytest.approx(y[2])
+    assert y[1] == pytest.approx(y[2]) == pytest.approx(0.28 + 0.01 + 0.14)
+    assert x[0] == pytest.approx(x[1]) == pytest.approx(0.3)
+    assert x[2] == pytest.approx(0.6 + 0.01 + 0.3)
 
 
 @pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])

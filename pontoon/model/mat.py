@@ -187,24 +187,38 @@ class Mat:
 
     def centres(self) -> tuple[np.ndarray, np.ndarray]:
         """Plan positions (x, y) of the module centres: along each row the lengths and gaps add
-        up from x = 0, along each column the breadths and gaps from y = 0."""
+        up from x = 0, along each column the breadths and gaps from y = 0.  An empty grid
+        position takes the size of its grid column (length: the first module present in that
+        column) and of its grid row (breadth: the first module present in that row), so that the
+        modules after it keep their places beside their neighbours in the other direction; a
+        column or row with no module at all takes no room."""
         grid = self.index()
         x, y = np.zeros(self.n), np.zeros(self.n)
+        column_length = [self._first_size(grid[:, c], self.length) for c in range(self.columns)]
+        row_breadth = [self._first_size(grid[r, :], self.breadth) for r in range(self.rows)]
         for r in range(self.rows):
             at = 0.0
             for c in range(self.columns):
                 m = grid[r, c]
+                size = self.length[m] if m >= 0 else column_length[c]
                 if m >= 0:
-                    x[m] = at + self.length[m] / 2
-                    at += self.length[m] + self.gap
+                    x[m] = at + size / 2
+                at += size + self.gap if size else 0.0
         for c in range(self.columns):
             at = 0.0
             for r in range(self.rows):
                 m = grid[r, c]
+                size = self.breadth[m] if m >= 0 else row_breadth[r]
                 if m >= 0:
-                    y[m] = at + self.breadth[m] / 2
-                    at += self.breadth[m] + self.gap
+                    y[m] = at + size / 2
+                at += size + self.gap if size else 0.0
         return x, y
+
+    @staticmethod
+    def _first_size(line: np.ndarray, size: np.ndarray) -> float:
+        """The size of the first module present in one grid line (0 if it has none)."""
+        present = line[line >= 0]
+        return float(size[present[0]]) if present.size else 0.0
 
     def arms(self) -> np.ndarray:
         """(E, 2) distances from the centres of a and b to their connector: (L+L1)/2 along a
