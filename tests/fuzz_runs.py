@@ -89,8 +89,8 @@ def warm_up(complex_events: bool = True) -> float:
     the runs reach is measured, not assumed: scripts/fuzz_inputs.py counts the runs during which
     numba still compiled (``compile_clock``).
 
-    Each formulation (rigid modules, beams) runs the fast path (pontoon.solver takes it from
-    AUTO_FAST_FROM joints up) on a chain whose events are all simple (the compiled loop,
+    Each formulation (rigid modules, beams) runs the fast path (compiled from
+    pontoon.path.interpreted.COMPILED_FROM joints up) on a chain whose events are all simple (the compiled loop,
     pontoon.path.fast_kernel.run) and on one that reaches the events the compiled loop leaves
     to loadpath's rules (``Engine.complex_event``: ties and held joints, which call the
     kernels' other entry points from Python); then, with numba
