@@ -38,11 +38,13 @@ def _event(e) -> str:
 TIE = 1e-9
 
 
-def _largest(values: np.ndarray) -> list[int]:
-    """Indices of the largest |value|, the first one first, with every other one tied to it."""
-    a = np.abs(values)
-    top = a.max(initial=0.0)
-    return [int(i) for i in np.flatnonzero(a >= top * (1 - TIE))]
+def largest(values: np.ndarray, absolute: bool = True) -> list[int]:
+    """Indices of the largest value (of |value| if ``absolute``), the first one first, with every
+    other one tied to it within ``TIE`` of its size: which of two mirror-image joints is named
+    does not depend on round-off."""
+    a = np.abs(values) if absolute else np.asarray(values, dtype=float)
+    top = a.max(initial=-np.inf if not absolute else 0.0)
+    return [int(i) for i in np.flatnonzero(a >= top - abs(top) * TIE)]
 
 
 def _place(kind: str, tied: list[int], labels) -> str:
@@ -82,13 +84,13 @@ def summary(structure: Structure, result: Result, rules: str = "physical") -> st
     lines.append("end state (load factor 1): "
                  + ", ".join(f"{counts[s]} {s}" for s in order))
     w = np.asarray(f.displacement, float)
-    tied = _largest(w)
+    tied = largest(w)
     j = tied[0]
     direction = "down" if w[j] >= 0 else "up"
     lines.append(f"largest displacement: {abs(w[j]):.6g} {length} {direction}, "
                  + _place("joint", tied, labels))
     mu = np.asarray(f.moment, float)
-    tied = _largest(mu)
+    tied = largest(mu)
     k = tied[0]
     if mu[k] == 0:
         lines.append("largest joint moment: 0 (every joint is free)")

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from golden import appendix_h as gh
+from pontoon.io.summary import largest
 from pontoon.reproduction.report import Figure, Section, Table
 from pontoon.reproduction.sections.common import optional, shape_figure
 
@@ -116,7 +117,7 @@ def build() -> Section:
         finals, rows = port
     if rows is not None:
         for r, w in zip(rows, clean):
-            r += [float(w.max()), int(np.argmax(w)) + 1]
+            r += [float(w.max()), largest(w, absolute=False)[0] + 1]
         s.tables.append(Table("moving_load", [
             "loaded unit", "load cycles (port)", "max deflection m (port)", "at joint (port)",
             "joints locked at the end (port)", "max deflection m (clean sweep)",
