@@ -281,14 +281,14 @@ def test_an_empty_grid_position_holds_no_module():
     np.testing.assert_allclose(x[[1, 2]], [0.3, 0.6 + 0.01 + 0.3])      # row 2, full
 
 
-@pytest.mark.xfail(strict=True, reason="found while classifying mat.py:169 (seed 1217): "
-                   "centres() adds the sizes up over the modules present, so a module after an "
-                   "empty position moves towards the origin (module (1, 1) at y = 0.14, beside "
-                   "(1, 0) at y = 0.43); not fixed here: the Mat model gives an empty position "
-                   "no size")
 def test_the_modules_of_one_grid_row_share_their_y_when_a_position_is_empty():
+    """Found while classifying mat.py:169 (seed 1217): centres() added the sizes up over the
+    modules present only, so module (1, 1) after the empty (0, 1) sat at y = 0.14, beside
+    (1, 0) at y = 0.43.  An empty position now takes its grid row's and column's size."""
     x, y = _l_shaped_mat().centres()
-    assert y[1] == pytest.approx(y[2])
+    assert y[1] == pytest.approx(y[2]) == pytest.approx(0.28 + 0.01 + 0.14)
+    assert x[0] == pytest.approx(x[1]) == pytest.approx(0.3)
+    assert x[2] == pytest.approx(0.6 + 0.01 + 0.3)
 
 
 @pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
@@ -351,3 +351,24 @@ def test_every_printed_pontoon_statement_is_the_listing_s_line_of_its_number():
              and not (t.startswith("REM ") and norm(src.get(n, "")).startswith(norm(t)))]
     assert [n for n, _ in other] == [176, 321], other
     assert len(LINES) > 250
+
+
+@pytest.mark.parametrize("end", [0, -1])
+def test_the_joint_conditions_check_sees_a_moment_at_a_free_end(end):
+    """``pontoon solve --check``'s joint conditions: a free end carries no moment.  A solved
+    chain passes; the same end state with 1 % of the largest joint moment planted on either free
+    end fails, and the check names that end.  Survivor (run of seed 1217):
+    pontoon/checks/solution.py:95, the free ends' note deleted."""
+    from pontoon.checks.solution import joint_conditions
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.solver import solve
+    n = 8
+    s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), n, Connection.hinged_rigid(0.003),
+                          Loads(n, centre_forces=[150.0, 0, 0, 40.0, 0, 0, 0, 90.0]))
+    res = solve(s, "rigid-modules")
+    assert joint_conditions(s, res).ok
+    mu = res.final.moment
+    mu[end] = 0.01 * np.abs(mu).max()
+    check = joint_conditions(s, res)
+    assert not check.ok
+    assert f"joint {(end % (n + 1)) + 1} (free end) moment" in check.detail
