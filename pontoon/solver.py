@@ -50,8 +50,8 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     ``path='fast'`` follows the load by local updates (pontoon.path.fast: the same events and
     end state as the full path, to round-off, at a cost per event that does not grow with the
     structure) wherever the formulation supports it; printed beam coefficients (their global
-    matrix depends on the order of past events) and mats (no banded terms yet) take the full
-    path.  ``path='full'`` re-solves the whole structure at every increment
+    matrix depends on the order of past events) take the full path; a mat takes its own fast
+    path (pontoon.path.mat_fast, not the default there: see ``solve_mat``).  ``path='full'`` re-solves the whole structure at every increment
     (pontoon.path.loadpath).  ``path='auto'`` (the default) is 'fast' wherever the structure
     has a hinged-rigid joint (without one the path is a single banded solve, the full path's);
     the fast path runs its kernels compiled (numba) where that pays (from 200 joints, or once
