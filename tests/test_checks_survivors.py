@@ -372,3 +372,42 @@ def test_the_joint_conditions_check_sees_a_moment_at_a_free_end(end):
     check = joint_conditions(s, res)
     assert not check.ok
     assert f"joint {(end % (n + 1)) + 1} (free end) moment" in check.detail
+
+
+def test_a_mat_case_without_a_module_table_names_the_table():
+    """A mat case file needs its [module] table: one ValidationError naming ``case.module``, not
+    a KeyError (exit 3).  Survivor (fresh sample, seed 1219 on 64db845):
+    pontoon/io/mat_case.py:143, that refusal deleted."""
+    from pontoon.errors import ValidationError
+    from pontoon.io.mat_case import mat_from_case
+    with pytest.raises(ValidationError) as info:
+        mat_from_case({"mat": {"rows": 2, "columns": 2}})
+    assert info.value.field == "case.module"
+    assert "[module] table is required" in info.value.rule
+
+
+def test_the_subroutine_of_each_pontoon_line_is_the_listing_s():
+    """symbolic.printed.pontoon.subroutine_of against the transcribed listing's own
+    ``REM SUBROUTINE NO.k`` lines (line 453 spells it ``SUBROUTIN``): every line from such a REM up to the next one belongs to
+    subroutine k (3 and 5-22: the subroutines the printed forms are looked up in).  Survivor
+    (fresh sample, seed 1219 on 64db845): symbolic/printed/pontoon.py:326, ``return 3``
+    deleted (subroutine 3's lines 171-210 taken for the main program)."""
+    import re
+    from pathlib import Path
+
+    from symbolic.printed.pontoon import subroutine_of
+    text = (Path(__file__).parents[1] / "legacy" / "sources" / "PONTOON.BAS").read_text()
+    numbers = [int(m.group(1)) for m in re.finditer(r"^(\d+) ", text, re.M)]
+    starts = {int(m.group(1)): int(m.group(2))
+              for m in re.finditer(r"^(\d+) REM SUBROUTINE? NO\.(\d+)", text, re.M)}
+    bounds = sorted(starts) + [max(numbers) + 1]
+    checked = 0
+    for start, end in zip(bounds, bounds[1:]):
+        k = starts[start]
+        if k == 3 or k >= 5:
+            for n in numbers:
+                if start <= n < end:
+                    assert subroutine_of(n) == k, (n, k)
+                    checked += 1
+    assert subroutine_of(95) is None
+    assert checked > 100

@@ -386,18 +386,6 @@ class BeamModules:
                         system.out_map @ x + load_factor * system.out0)
         return self.unpack(inc.vector, inc.mu, inc.phi)
 
-    def _axis(self, ends: Ends, delta: np.ndarray, f: np.ndarray, load_factor: float):
-        """Deflection, slope (0) and sagging moment at the centre of the centre module, the
-        moment by statics of its left half: M_L - T_L L/2 - q L^2/8 + K int_0^{L/2} y (L/2 - x)."""
-        L = self.L[-1]
-        dd = delta * np.array([1.0, L, 1.0, L])
-        yc = float(self.coef.shape(ends, 0.5) @ dd)
-        arm = np.array([(q * (0.5 - X)).integ()(0.5) - (q * (0.5 - X)).integ()(0.0)
-                        for q in shape_polys(ends)])
-        moment = (f[1] - f[0] * L / 2 - self.q[-1] * load_factor * L**2 / 8
-                  + self.K[-1] * L**2 * float(arm @ dd))
-        return yc, 0.0, moment
-
     # -- the load-path interface (pontoon.path.loadpath.Formulation) ---------------------------------
     def commit(self, mode: np.ndarray) -> None:
         """The load path accepted the joint modes ``mode`` (printed coefficients keep a history)."""
