@@ -411,3 +411,57 @@ def test_the_subroutine_of_each_pontoon_line_is_the_listing_s():
                     checked += 1
     assert subroutine_of(95) is None
     assert checked > 100
+
+
+def test_pontoon_rules_on_rigid_modules_are_refused_by_name(tmp_path, capsys):
+    """``--rules pontoon`` acts on beam elements: with rigid modules it is one line naming
+    ``--rules``, exit 2, nothing written.  Survivor (fresh sample, seed 1219 on 64db845):
+    pontoon/commands/solve.py:173, that refusal deleted (the rigid chain solved with the
+    physical rules instead)."""
+    from pathlib import Path
+
+    from pontoon.cli import main
+    case = Path(__file__).parents[1] / "examples" / "chain_hinged_rigid.toml"
+    out = tmp_path / "r.json"
+    rc = main(["solve", str(case), "--formulation", "rigid-modules", "--rules", "pontoon",
+               "--json", str(out), "--progress", "never"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "--rules" in err and "beam formulation only" in err
+    assert len(err.strip().splitlines()) == 1 and not out.exists()
+
+
+def test_solve_mat_keeps_the_steps_unless_told_not_to():
+    """pontoon.solver.solve_mat's documented default keeps every step (keep_steps=True).
+    Survivor (fresh sample, seed 1219 on 64db845): pontoon/solver.py:144, that default False."""
+    from pontoon.model import Module, Water
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.solver import solve_mat
+    f = np.zeros(6)
+    f[[1, 4]] = 3e4
+    c = MatConnection("hinged-rigid", lock_positive=0.004)
+    mat = Mat.grid(2, 3, Module(2.0, 1.5, 0.6, 0.3), c, c, loads=MatLoads(6, force=f),
+                   water=Water(1000, 9.81), gap=0.05)
+    kept = solve_mat(mat)
+    assert len(kept.events) >= 1
+    assert len(kept.steps) > len(solve_mat(mat, keep_steps=False).steps)
+
+
+def test_the_fortran_cond_latent_error_is_reported_as_not_exact():
+    """The audit's COND entry says the symmetrising COND with ALPHA != 0 is NOT the exact
+    condensation (docs/errata.md: 'equal to exact with alpha != 0: False'), from the
+    symmetrising branch.  Survivor (fresh sample, seed 1219 on 64db845):
+    symbolic/audit_fortran.py:76, ``run(C.fortran_cond, True)`` as ``False`` (the
+    non-symmetrising branch, which is exact, reported instead)."""
+    from symbolic.audit_fortran import fortran_entries
+    texts = [str(e) for e in fortran_entries() if "equal to exact with alpha" in str(e)]
+    assert texts and all("equal to exact with alpha != 0: False" in t for t in texts)
+
+
+def test_the_hydrostatic_stiffness_is_of_heave_and_pitch_by_default():
+    """symbolic.hydrostatics.stiffness_matrix() is the (z, theta) stiffness of eqs 3.2-3.5
+    unless three DOFs are asked for.  Survivor (fresh sample, seed 1219 on 64db845):
+    symbolic/hydrostatics.py:52, the default 2 as 3."""
+    from symbolic.hydrostatics import stiffness_matrix
+    assert stiffness_matrix().shape == (2, 2)
+    assert stiffness_matrix(3).shape == (3, 3)
