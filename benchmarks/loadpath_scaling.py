@@ -100,6 +100,8 @@ def mat_series(sizes, clock, full_limit: float = 60.0) -> None:
 
 
 def same_events(a, b) -> bool:
+    """The same events: slot, change, and load factor to 1e-10 relative (of the chain's or
+    mat's path ``b``)."""
     if [(e.joint, e.change) for e in a.events] != [(e.joint, e.change) for e in b.events]:
         return False
     la = np.array([e.load_factor for e in a.events])

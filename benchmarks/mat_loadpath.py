@@ -46,6 +46,7 @@ import time
 
 import numpy as np
 
+from benchmarks.loadpath_scaling import same_events
 from pontoon.errors import CyclingError
 from pontoon.formulations.rigid_mat import RigidMat
 from pontoon.model import Module, Water
@@ -210,15 +211,6 @@ def breakdown(size: int, fast: bool = False) -> str:
     head = (f"{size:>4} x {size:<4} {'fast' if fast else 'full'} events {len(path.events):>6}  solves {path.solves:>6}  "
             f"CPU {cpu:9.2f} s  {cpu / max(len(path.events), 1):8.4f} CPU s/event")
     return head + "\n" + parts.table(cpu)
-
-
-def same_events(a, b) -> bool:
-    """The same events: slot, change, and load factor to 1e-10 relative."""
-    if [(e.joint, e.change) for e in a.events] != [(e.joint, e.change) for e in b.events]:
-        return False
-    la = np.array([e.load_factor for e in a.events])
-    lb = np.array([e.load_factor for e in b.events])
-    return bool(np.all(np.abs(la - lb) <= 1e-10 * np.abs(la)))
 
 
 SERIES_HEAD = (f"{'mat':>9s} {'modules':>7s} {'events':>6s} {'full s':>8s} {'fast s':>8s} "
