@@ -1,0 +1,115 @@
+"""Which tests execute which line of pontoon/ and symbolic/: the coverage map that
+scripts/mutation_test.py --coverage uses to run a mutant's covering tests first.
+
+    nice -n 10 python scripts/coverage_map.py --out docs/mutation/coverage-<commit>.json
+
+runs, once, the union of the tests that scripts/mutation.toml maps to any source (both stages,
+every entry; the options ``-k`` and ``--deselect`` are the entries' own and are not applied
+here, the map being a superset) under coverage.py with one context per test
+(scripts/coverage_contexts.py: the node id, also in the ``pontoon`` processes a test starts),
+hypothesis profile ``mutation`` as in a mutant's run, and writes per source file its sha256 and,
+per executed line, the node ids of the tests that executed it.  Left out (``SLOW``): the
+conformance tests that run the whole suite through the command line (> 10 min each under
+coverage); the lines only they execute are absent from the map, which scripts/mutation_test.py
+allows for (a mutant the map's tests do not kill still runs its entry's whole lists).
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import mutation_test  # noqa: E402 - the map's own reader
+
+ROOT = mutation_test.ROOT
+SLOW = ["tests/test_conformance.py::test_the_projects_own_command_line_passes_the_whole_suite",
+        "tests/test_conformance.py::test_regenerating_the_suite_from_the_originals_reproduces_it",
+        "tests/test_conformance.py::test_a_planted_erratum_fails_and_the_report_names_cases_fields_and_the_erratum",
+        "tests/test_conformance.py::test_a_changed_coefficient_that_no_erratum_explains_fails_unexplained"]
+RC = """[run]
+source = pontoon, symbolic
+data_file = {data}
+parallel = true
+patch = subprocess
+plugins = coverage_contexts
+"""
+
+
+def selection(config: dict) -> list[str]:
+    """The union of every entry's test files and node ids, without the entries' options."""
+    out: list[str] = []
+    for entry in config["map"]:
+        args = list(entry["tests"]) + list(entry.get("confirm", []))
+        skip = False
+        for a in args:
+            if skip:
+                skip = False
+            elif a in ("-k", "--deselect"):
+                skip = True
+            elif a not in out:
+                out.append(a)
+    files = {a for a in out if "::" not in a}
+    return [a for a in out if a.split("::")[0] not in files or "::" not in a]
+
+
+def build(tree: Path, out: Path) -> dict:
+    config = mutation_test.load_config(tree / "scripts" / "mutation.toml")
+    tests = selection(config)
+    with tempfile.TemporaryDirectory(prefix="coverage-map-") as tmp:
+        rc = Path(tmp) / "coveragerc"
+        rc.write_text(RC.format(data=Path(tmp) / "cov"))
+        env = dict(os.environ, HYPOTHESIS_PROFILE="mutation", PYTHONDONTWRITEBYTECODE="1",
+                   PYTHONPATH=f"{tree}{os.pathsep}{tree / 'scripts'}", COVERAGE_RCFILE=str(rc))
+        env.pop("CI", None)
+        cmd = [sys.executable, "-m", "coverage", "run", "-m", "pytest", "-q", "-p",
+               "no:cacheprovider", "-p", "no:randomly", *tests,
+               *[x for t in SLOW for x in ("--deselect", t)]]
+        t0 = time.monotonic()
+        proc = subprocess.run(cmd, cwd=tree, env=env)
+        wall = time.monotonic() - t0
+        subprocess.run([sys.executable, "-m", "coverage", "combine", "-q"], cwd=tree, env=env,
+                       check=True)
+        import coverage
+        data = coverage.CoverageData(basename=str(Path(tmp) / "cov"))
+        data.read()
+        names: dict[str, int] = {}
+        files = {}
+        for filename in sorted(data.measured_files()):
+            rel = Path(filename).resolve().relative_to(tree.resolve()).as_posix()
+            by_line = data.contexts_by_lineno(filename)
+            lines = {}
+            for line, contexts in sorted(by_line.items()):
+                ids = sorted({names.setdefault(c, len(names)) for c in contexts})
+                lines[str(line)] = ids
+            files[rel] = {"sha256": hashlib.sha256((tree / rel).read_bytes()).hexdigest(),
+                          "lines": lines}
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=tree,
+                            capture_output=True, text=True).stdout.strip()
+    record = {"commit": commit, "command": "nice -n 10 python scripts/coverage_map.py --out "
+              f"{out.as_posix()}", "pytest_exit": proc.returncode, "wall_seconds": round(wall),
+              "selection": tests, "left_out": SLOW,
+              "contexts": [c for c, _ in sorted(names.items(), key=lambda kv: kv[1])],
+              "files": files}
+    return record
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    record = build(ROOT, args.out)
+    (ROOT / args.out).write_text(json.dumps(record, separators=(",", ":")) + "\n")
+    print(f"{len(record['files'])} files, {len(record['contexts'])} contexts, "
+          f"pytest exit {record['pytest_exit']}, {record['wall_seconds']} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
