@@ -8,7 +8,8 @@ every entry; the options ``-k`` and ``--deselect`` are the entries' own and are 
 here, the map being a superset) under coverage.py with one context per test
 (scripts/coverage_contexts.py: the node id, also in the ``pontoon`` processes a test starts),
 hypothesis profile ``mutation`` as in a mutant's run, and writes per source file its sha256 and,
-per executed line, the node ids of the tests that executed it.  Left out (``SLOW``): the
+per executed line, the tests that executed it (node ids without parameters; '' for code run
+outside any test, such as a module's import).  Left out (``SLOW``): the
 conformance tests that run the whole suite through the command line (> 10 min each under
 coverage); the lines only they execute are absent from the map, which scripts/mutation_test.py
 allows for (a mutant the map's tests do not kill still runs its entry's whole lists).
@@ -59,6 +60,13 @@ def selection(config: dict) -> list[str]:
     return [a for a in out if a.split("::")[0] not in files or "::" not in a]
 
 
+def function_id(context: str) -> str:
+    """A test's node id without its parameters (``tests/t.py::test_f[2]`` -> ``tests/t.py::test_f``):
+    the unit the map records ('' is code run outside any test: imports, collection)."""
+    head, sep, rest = context.partition("::")
+    return head + sep + rest.split("[", 1)[0] if sep else context
+
+
 def build(tree: Path, out: Path) -> dict:
     config = mutation_test.load_config(tree / "scripts" / "mutation.toml")
     tests = selection(config)
@@ -86,7 +94,7 @@ def build(tree: Path, out: Path) -> dict:
             by_line = data.contexts_by_lineno(filename)
             lines = {}
             for line, contexts in sorted(by_line.items()):
-                ids = sorted({names.setdefault(c, len(names)) for c in contexts})
+                ids = sorted({names.setdefault(function_id(c), len(names)) for c in contexts})
                 lines[str(line)] = ids
             files[rel] = {"sha256": hashlib.sha256((tree / rel).read_bytes()).hexdigest(),
                           "lines": lines}
