@@ -40,6 +40,7 @@ from __future__ import annotations
 import argparse
 import ast
 import fnmatch
+import hashlib
 import itertools
 import json
 import os
@@ -168,6 +169,25 @@ def apply(src: bytes, m: Mutant) -> bytes:
     return src[:m.start] + m.new.encode() + src[m.end:]
 
 
+def replayed(record: Path, package: str, every: list[Mutant]) -> list[Mutant]:
+    """The mutants of ``record`` (a --out file, maybe of another commit) of ``package`` that this
+    tree still has: the same file, kind and change, and the same mutated line (byte offsets
+    move when a file changes), in the record's order."""
+    out = []
+    for line in record.read_text().splitlines():
+        rec = json.loads(line)
+        if rec["package"] != package:
+            continue
+        for m in every:
+            if (m.path, m.kind, m.what) == (rec["path"], rec["kind"], rec["what"]):
+                src = (ROOT / m.path).read_bytes()
+                text = apply(src, m).split(b"\n")[m.line - 1].decode(errors="replace").strip()
+                if text == rec["mutated_line"]:
+                    out.append(m)
+                    break
+    return out
+
+
 def load_config(path: Path = CONFIG) -> dict:
     with open(path, "rb") as fh:
         return tomllib.load(fh)
@@ -227,6 +247,76 @@ def numba_family(tree: Path) -> set[str]:
     return out
 
 
+class CoverageMap:
+    """scripts/coverage_map.py's record: per source file its sha256 and, per executed line, the
+    tests (node ids without parameters) that executed it; '' is code run outside a test."""
+
+    def __init__(self, path: Path) -> None:
+        record = json.loads(path.read_text())
+        self.commit = record["commit"]
+        self.contexts = record["contexts"]
+        self.files = record["files"]
+
+    def tests_for(self, rel: str, src: bytes, m: "Mutant") -> set[str] | None:
+        """The tests that execute the statement holding mutant ``m`` of ``rel`` (whose unmutated
+        bytes are ``src``): None when the map does not describe these bytes (another commit's
+        file), an empty set when no mapped test executes it.  A mutant in a ``def`` line (a
+        default, an annotation) is executed by the function's callers: the tests of its body."""
+        entry = self.files.get(rel)
+        if entry is None:
+            return set()                    # never imported by any mapped test
+        if entry["sha256"] != hashlib.sha256(src).hexdigest():
+            return None
+        lines = entry["lines"]
+        lo, hi = statement_lines(src, m.start)
+        out: set[str] = set()
+        for ln in range(lo, hi + 1):
+            out.update(self.contexts[i] for i in lines.get(str(ln), []))
+        return out - {""} if out - {""} else out
+
+
+def statement_lines(src: bytes, offset: int) -> tuple[int, int]:
+    """The lines a line tracer reports for the innermost statement holding byte ``offset``: its
+    own lines (a compound statement's header only); for a ``def`` or ``class`` line, the body."""
+    tree = ast.parse(src)
+    off = _offsets(src)
+    best: ast.stmt | None = None
+    for node in ast.walk(tree):
+        if isinstance(node, ast.stmt):
+            s = off[node.lineno - 1] + node.col_offset
+            e = off[node.end_lineno - 1] + node.end_col_offset
+            if s <= offset < e and (best is None or s >= off[best.lineno - 1] + best.col_offset):
+                best = node
+    if best is None:
+        return 1, 0
+    body = getattr(best, "body", None)
+    if isinstance(best, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) and body \
+            and offset < off[body[0].lineno - 1]:
+        return body[0].lineno, best.end_lineno
+    if isinstance(body, list) and body:
+        return best.lineno, body[0].lineno - 1
+    return best.lineno, best.end_lineno
+
+
+def collected(tree: Path, selection: list[str], timeout: float) -> list[str]:
+    """The tests pytest collects for ``selection`` (its options applied), as node ids without
+    parameters, in pytest's order."""
+    env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
+               HYPOTHESIS_PROFILE="mutation")
+    env.pop("CI", None)
+    proc = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p",
+                           "no:cacheprovider", "-p", "no:randomly", *selection], cwd=tree,
+                          env=env, capture_output=True, text=True, timeout=timeout)
+    out: list[str] = []
+    for line in proc.stdout.splitlines():
+        if "::" in line and not line.startswith(("ERROR", "FAILED")):
+            head, _, rest = line.partition("::")
+            fid = head + "::" + rest.split("[", 1)[0]
+            if fid not in out:
+                out.append(fid)
+    return out
+
+
 def run_tests(tree: Path, tests: list[str], timeout: float,
               numba_cache: str | None = None) -> tuple[str, float, str]:
     """pytest ``tests`` in ``tree``: ('survived' | 'killed' | 'timeout' | 'error N', seconds,
@@ -255,6 +345,31 @@ def run_tests(tree: Path, tests: list[str], timeout: float,
     return status, time.monotonic() - t0, failed
 
 
+def run_mutant(tree: Path, target: Path, mutated: bytes, original: bytes, stamp: os.stat_result,
+               stages: list[list[str]], first: int, timeout: float, cold: bool,
+               tmp: str) -> tuple[str, float, str, int]:
+    """Write the mutant, run ``stages`` (numbered from ``first``: 0 is the covering tests of a
+    coverage map, where only a kill decides) until one does not pass, and restore the file with
+    its stamp: (status, seconds, first failing test, the stage that decided)."""
+    target.write_bytes(mutated)
+    status, secs, failed, stage = "survived", 0.0, "", first
+    try:
+        with tempfile.TemporaryDirectory(prefix="numba-", dir=tmp) as cache:
+            for stage, selection in enumerate(stages, first):
+                status, s, failed = run_tests(tree, selection, timeout=timeout,
+                                              numba_cache=cache if cold else None)
+                secs += s
+                if stage == 0 and status != "killed":
+                    continue
+                if status != "survived":
+                    break
+    finally:
+        # the original bytes and stamp back: the tree's numba cache stays valid
+        target.write_bytes(original)
+        os.utime(target, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
+    return status, secs, failed, stage
+
+
 def collects(tree: Path, tests: list[str], timeout: float) -> bool:
     """Whether pytest collects ``tests`` in ``tree`` without an error (``--collect-only``)."""
     env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
@@ -277,15 +392,28 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=None,
                     help="seconds per stage of a mutant's tests; a run over it kills the mutant "
                          "(default: 3 x the map entry's seconds + 60)")
+    ap.add_argument("--coverage", type=Path, default=None,
+                    help="a map from scripts/coverage_map.py: run a mutant's covering tests first "
+                         "(a kill there counts; a mutant they do not kill runs its entry's whole "
+                         "lists as without the map)")
+    ap.add_argument("--replay", type=Path, default=None,
+                    help="rerun the mutants of this record (matched by file, kind, change and "
+                         "mutated line) instead of drawing a sample; --sample caps their number "
+                         "per package")
     args = ap.parse_args(argv)
     config = load_config()
     check_map(config, args.package)
+    cmap = CoverageMap(args.coverage) if args.coverage else None
     samples: list[list[tuple[str, Mutant]]] = []
     for package in args.package:
         every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)]
         every.sort(key=lambda m: (m.path, m.start, m.kind, m.what))
-        sample = random.Random(args.seed).sample(every, min(args.sample, len(every)))
-        print(f"{package}: {len(every)} mutation sites, {len(sample)} sampled (seed {args.seed})")
+        if args.replay:
+            sample = replayed(args.replay, package, every)[:args.sample]
+            print(f"{package}: {len(sample)} mutants of {args.replay} found in this tree")
+        else:
+            sample = random.Random(args.seed).sample(every, min(args.sample, len(every)))
+            print(f"{package}: {len(every)} mutation sites, {len(sample)} sampled (seed {args.seed})")
         samples.append([(package, m) for m in sample])
     plan = [pm for group in itertools.zip_longest(*samples) for pm in group if pm is not None]
     if args.list:
@@ -306,6 +434,12 @@ def main(argv: list[str] | None = None) -> int:
         if (ROOT.parent / "shared").is_dir():
             (Path(tmp) / "shared").symlink_to(ROOT.parent / "shared")
         confirmed: dict[str, bool] = {}     # failing test -> passes unmutated
+        selected: dict[str, list[str]] = {}  # an entry's tests -> what pytest collects of them
+
+        def passes_unmutated(test: str) -> bool:
+            if test not in confirmed:
+                confirmed[test] = run_tests(tree, [test], timeout)[0] == "survived"
+            return confirmed[test]
         family = numba_family(tree)
         with open(args.out, "a") as log:
             for i, (package, m) in enumerate(plan, 1):
@@ -322,35 +456,42 @@ def main(argv: list[str] | None = None) -> int:
                 mutated = apply(original, m)
                 failed, stage = "", 0
                 cold = m.path in family
+                covering, executed = None, None
+                if cmap is not None:
+                    covering = cmap.tests_for(m.path, original, m)
+                    if covering is not None:
+                        executed = bool(covering)
+                        key = "entry: " + " ".join(tests)
+                        if key not in selected:
+                            selected[key] = [t for sel in stages
+                                             for t in collected(tree, sel, timeout)]
+                        covering = [t for t in selected[key] if t in covering]
+                        if covering:
+                            stages = [covering] + stages
                 try:
                     compile(mutated, m.path, "exec")
                 except SyntaxError:
                     status, secs = "invalid", 0.0
                 else:
-                    target.write_bytes(mutated)
-                    try:
-                        secs = 0.0
-                        with tempfile.TemporaryDirectory(prefix="numba-", dir=tmp) as cache:
-                            for stage, selection in enumerate(stages, 1):
-                                status, s, failed = run_tests(tree, selection, timeout=timeout,
-                                                              numba_cache=cache if cold else None)
-                                secs += s
-                                if status != "survived":
-                                    break
-                    finally:
-                        # the original bytes and stamp back: the tree's numba cache stays valid
-                        target.write_bytes(original)
-                        os.utime(target, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
+                    first = 0 if covering else 1
+                    status, secs, failed, stage = run_mutant(
+                        tree, target, mutated, original, stamp, stages, first, timeout,
+                        cold, tmp)
+                    if stage == 0 and not (failed and passes_unmutated(failed)):
+                        # a covering test that fails unmutated decides nothing: the whole lists
+                        status, s, failed, stage = run_mutant(
+                            tree, target, mutated, original, stamp, stages[1:], 1, timeout,
+                            cold, tmp)
+                        secs += s
                 if status == "killed" and failed:
                     # the kill counts only if the failing test passes without the mutant
-                    if failed not in confirmed:
-                        confirmed[failed] = run_tests(tree, [failed], timeout)[0] == "survived"
-                    if not confirmed[failed]:
+                    if not passes_unmutated(failed):
                         status = "baseline-fails"
                 elif status.startswith("error"):
                     # pytest could not run the selection (exit 2: collection interrupted, 4: no
                     # collectors): a kill only if the unmutated selection collects (the mutant
                     # broke an import), not if the map names a test that does not exist
+                    selection = stages[stage - (0 if covering else 1)]
                     key = "collect: " + " ".join(selection)
                     if key not in confirmed:
                         confirmed[key] = collects(tree, selection, timeout)
@@ -360,6 +501,10 @@ def main(argv: list[str] | None = None) -> int:
                 rec = dict(asdict(m), key=m.key, package=package, status=status,
                            seconds=round(secs, 1), tests=list(tests), stage=stage,
                            killed_by=failed, mutated_line=text, numba_cold=cold)
+                if cmap is not None:
+                    # stage 0: the covering tests; 'executed' False: no mapped test runs the line
+                    rec.update(coverage_map=cmap.commit, executed=executed,
+                               covering_tests=len(covering) if covering is not None else None)
                 log.write(json.dumps(rec) + "\n")
                 log.flush()
                 done[m.key] = rec

@@ -1,0 +1,186 @@
+"""Each public default is the one its documentation states: a call or a file without the
+argument gives what the documented value gives (or the documented value itself), so a changed
+default fails here.  The documented values are read from docs/sweep.md's tables, the thesis
+(Table 2, section 4.1.10.1) or the function's own docstring, never from the code under test."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLE1 = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
+
+
+def _documented_defaults(section: str) -> dict[str, str]:
+    """The 'default' column of the table under ``### `[section]` `` of docs/sweep.md: key -> the
+    first `code` span of its default cell ('' when the cell has none)."""
+    text = (ROOT / "docs" / "sweep.md").read_text()
+    start = text.index(f"### `[{section}]`")
+    out = {}
+    for line in text[start:].splitlines()[1:]:
+        if line.startswith("### "):
+            break
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 4 and cells[0].startswith("`"):
+            code = re.findall(r"`([^`]*)`", cells[2])
+            out[cells[0].strip("`")] = code[0] if code else ""
+    return out
+
+
+def _spec(tmp_path, text: str):
+    from pontoon.sweep import load_spec
+    path = tmp_path / "spec.toml"
+    path.write_text(text)
+    return load_spec(path)
+
+
+MINIMAL = f"""[base]
+case = "{TABLE1}"
+[load]
+positions = [1, 5]
+magnitudes = [10.0]
+[locks]
+"""
+
+
+def test_a_sweep_spec_without_optional_keys_takes_the_defaults_docs_sweep_md_states(tmp_path):
+    spec = _spec(tmp_path, MINIMAL)
+    load, locks, sweep = (_documented_defaults(s) for s in ("load", "locks", "sweep"))
+    assert spec.load.kind == load["kind"] == "uniform"
+    assert spec.load.keep_base_loads is (load["keep_base_loads"] == "true")
+    assert locks["joints"] == '"all"'
+    assert spec.locks.joints == tuple(range(2, 10))        # Table 1's chain: joints 2..9
+    assert spec.locks.distribution == locks["distribution"]
+    assert spec.locks.tolerance == float(locks["tolerance"])
+    assert spec.locks.relative is (locks["relative"] == "true")
+    assert spec.locks.truncate == float(locks["truncate"])
+    assert spec.locks.sides == locks["sides"]
+    assert spec.locks.samples == int(locks["samples"])
+    assert spec.mode == sweep["mode"]
+    assert spec.seed == int(sweep["seed"]) and spec.batch == int(sweep["batch"])
+    assert spec.formulation == "rigid-modules" and spec.coefficients == "derived"
+
+
+def test_the_sweep_dataclasses_default_as_the_spec_file_does(tmp_path):
+    """Built from Python without the optional fields, a LockTolerance, a MovingLoad and a Spec
+    are the ones a spec file without those keys gives."""
+    from pontoon.sweep.spec import LockTolerance, MovingLoad, Spec
+    read = _spec(tmp_path, MINIMAL)
+    assert LockTolerance(joints=read.locks.joints) == read.locks
+    assert MovingLoad("uniform", (1, 5), (10.0,)) == read.load
+    built = Spec(read.base, "rigid-modules", "derived", read.load)
+    assert (built.locks, built.mode, built.cases, built.seed, built.batch) == \
+        (None, read.mode, 0, read.seed, read.batch)
+
+
+def test_a_mat_sweep_s_load_kind_defaults_to_a_centre_force():
+    """docs/sweep.md: `kind` defaults to `uniform`, for a mat to `centre_force`."""
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat
+    from pontoon.sweep import from_dict
+    mat = Mat.grid(2, 2, Module(0.6, 0.28, 0.2, 0.03))
+    spec = from_dict({"load": {"positions": [1], "magnitudes": [1.0]}}, mat)
+    assert re.search(r"\(a mat: `(\w+)`\)", (ROOT / "docs" / "sweep.md").read_text())[1] == \
+        spec.load.kind == "centre_force"
+
+
+def _guide_defaults(section: str) -> dict[str, str]:
+    """The 'default' column of docs/user-guide.md's table under the heading starting
+    ``### `[section]` ``: key -> the cell as written."""
+    text = (ROOT / "docs" / "user-guide.md").read_text()
+    start = text.index(f"### `[{section}]`")
+    out = {}
+    for line in text[start:].splitlines()[1:]:
+        if line.startswith("### "):
+            break
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 4 and cells[0].startswith("`"):
+            out[cells[0].strip("`")] = cells[2]
+    return out
+
+
+def test_a_case_file_with_only_the_required_keys_takes_the_user_guide_s_defaults(tmp_path):
+    """docs/user-guide.md: [water] density 1000.0 and g 9.81, [structure] gap 0.0 and
+    symmetric_half false, [connection] kind "hinged" and lock_negative = lock_positive, [loads]
+    all zero, [solve] formulation rigid-modules and coefficients derived."""
+    from pontoon.io.inputs import load_case
+    from pontoon.model import Water
+    water, st, con = (_guide_defaults(s) for s in ("water", "structure", "connection"))
+    case = tmp_path / "case.toml"
+    case.write_text("[module]\nlength = 0.6\nbreadth = 0.28\nheight = 0.2\ndraft = 0.03\n"
+                    "[structure]\nmodules = 3\n")
+    structure, options = load_case(case)
+    assert structure.water == Water(float(water["density"]), float(water["g"]))
+    assert structure.gap == float(st["gap"])
+    assert structure.symmetric_half is (st["symmetric_half"] == "true")
+    assert [c.kind.name.lower() for c in structure.connections] == [con["kind"].strip('`"')] * 2
+    loads = structure.loads
+    for name in ("joint_forces", "joint_moments", "centre_forces", "centre_moments", "uniform"):
+        assert not np.any(getattr(loads, name) if getattr(loads, name) is not None else 0), name
+    assert options == {}
+    case.write_text(case.read_text() + '[connection]\nkind = "hinged-rigid"\nlock_positive = 0.02\n')
+    assert con["lock_negative"] == "`lock_positive`"
+    structure, _ = load_case(case)
+    assert {(c.lock_positive, c.lock_negative) for c in structure.connections} == {(0.02, 0.02)}
+
+
+def test_a_uniform_structure_is_whole_and_without_gaps_by_default():
+    """Structure.uniform defaults as the case file does (docs/user-guide.md [structure])."""
+    from pontoon.model import Connection, Loads, Module
+    from pontoon.model.structure import Structure
+    st = _guide_defaults("structure")
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    s = Structure.uniform(m, 3, Connection("hinged"), Loads(3))
+    assert (s.gap, s.symmetric_half) == (float(st["gap"]), st["symmetric_half"] == "true")
+
+
+def test_a_mat_grid_has_no_gaps_by_default():
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    assert Mat.grid(2, 3, m).gap == 0.0 == Mat.grid(2, 3, m, gap=0.0).gap
+
+
+def test_largest_compares_magnitudes_by_default():
+    """pontoon.io.summary.largest: ``absolute`` defaults to True (the summary names the largest
+    |moment|, the sign aside)."""
+    from pontoon.io.summary import largest
+    v = np.array([1.0, -5.0, 4.0])
+    assert largest(v) == [1] == largest(v, absolute=True)
+    assert largest(v, absolute=False) == [2]
+
+
+def test_the_section_4_1_10_1_pont_dat_has_the_thesis_foundation_stiffness_by_default():
+    """K = 1000 kg/m^3 x b (Table 2: b = 0.28 m) = 280 kgf/m per m; EI the docstring's 17000."""
+    from golden import tables
+    from symbolic.effect import section_4_1_10_1_dat
+    breadth = float(next(r.value for r in tables.rows() if (r.table, r.key) == (2, "width")))
+    fields = section_4_1_10_1_dat().split("\r\n")
+    assert float(fields[6]) == pytest.approx(1000 * breadth) == 280.0
+    assert float(fields[2]) == 17000.0
+    assert section_4_1_10_1_dat() == section_4_1_10_1_dat(ei=17000.0, k=280.0)
+
+
+def test_the_checks_use_their_documented_tolerances_by_default():
+    """pontoon.checks.solution: vertical equilibrium to 1e-9 of the load, the joint conditions
+    to 1e-7 (their signatures' documented values); pontoon.checks.end_state to 1e-7."""
+    from pontoon.checks.end_state import check_end_state
+    from pontoon.checks.solution import joint_conditions, vertical_equilibrium
+    from pontoon.io.inputs import load_case
+    from pontoon.solver import solve
+    structure, _ = load_case(TABLE1)
+    result = solve(structure)
+    assert vertical_equilibrium(structure, result).tol == 1e-9
+    assert joint_conditions(structure, result).tol == 1e-7
+    assert check_end_state(structure, result).tol == 1e-7
+
+
+def test_solve_keeps_every_step_by_default():
+    from pontoon.io.inputs import load_case
+    from pontoon.solver import solve
+    structure, _ = load_case(TABLE1)
+    kept, dropped = solve(structure), solve(structure, keep_steps=False)
+    assert len(kept.events) > 1 and len(dropped.steps) == 1 < len(kept.steps)
