@@ -67,9 +67,9 @@ def function_id(context: str) -> str:
     return head + sep + rest.split("[", 1)[0] if sep else context
 
 
-def build(tree: Path, out: Path) -> dict:
+def build(tree: Path, out: Path, tests: list[str] | None = None) -> dict:
     config = mutation_test.load_config(tree / "scripts" / "mutation.toml")
-    tests = selection(config)
+    tests = tests or selection(config)
     with tempfile.TemporaryDirectory(prefix="coverage-map-") as tmp:
         rc = Path(tmp) / "coveragerc"
         rc.write_text(RC.format(data=Path(tmp) / "cov"))
@@ -108,11 +108,35 @@ def build(tree: Path, out: Path) -> dict:
     return record
 
 
+def merge(old: dict, new: dict) -> dict:
+    """``old`` with ``new``'s tests added (the same sources: a file whose sha256 differs is
+    refused), e.g. the tests written after the map was made."""
+    names = {c: i for i, c in enumerate(old["contexts"])}
+    for rel, entry in new["files"].items():
+        mine = old["files"].setdefault(rel, {"sha256": entry["sha256"], "lines": {}})
+        if mine["sha256"] != entry["sha256"]:
+            raise SystemExit(f"{rel}: the map's sources differ from this tree's (another commit)")
+        for line, ids in entry["lines"].items():
+            got = set(mine["lines"].get(line, []))
+            got.update(names.setdefault(new["contexts"][i], len(names)) for i in ids)
+            mine["lines"][line] = sorted(got)
+    old["contexts"] = [c for c, _ in sorted(names.items(), key=lambda kv: kv[1])]
+    old["selection"] = old["selection"] + [t for t in new["selection"] if t not in old["selection"]]
+    old["added"] = old.get("added", []) + [{"commit": new["commit"], "tests": new["selection"],
+                                            "wall_seconds": new["wall_seconds"],
+                                            "pytest_exit": new["pytest_exit"]}]
+    return old
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--add", nargs="+", metavar="TEST", default=None,
+                    help="run only these tests and add them to the map --out already holds")
     args = ap.parse_args(argv)
-    record = build(ROOT, args.out)
+    record = build(ROOT, args.out, args.add)
+    if args.add:
+        record = merge(json.loads((ROOT / args.out).read_text()), record)
     (ROOT / args.out).write_text(json.dumps(record, separators=(",", ":")) + "\n")
     print(f"{len(record['files'])} files, {len(record['contexts'])} contexts, "
           f"pytest exit {record['pytest_exit']}, {record['wall_seconds']} s")

@@ -31,6 +31,13 @@ less than a baseline run of every selection; a stage pytest could not run ('erro
 mutant broke an import, so nothing collected) counts only if the unmutated selection collects.
 The packages' samples run interleaved (the first
 mutant of each, then the second, ...), so that a run cut short leaves a prefix of every sample.
+With ``--coverage MAP`` (scripts/coverage_map.py: the tests that execute each line) a mutant
+first runs only the tests of its entry that execute its statement (stage 0; for a ``def`` line
+the function's body): a failure there, by a test that passes unmutated, is a kill; anything else
+runs the entry's stages as without the map, so that a survivor has met every mapped test.  A
+mutant whose statement no test of the map executes is recorded as surviving at once ('executed':
+false), if the map ran every test of its entry on these very bytes (the file's sha256);
+otherwise it runs the stages too.  ``--quick`` (training runs) stops after stage 0.
 Results go line by line to ``--out`` (JSON lines: a rerun with the same file skips mutants
 already there); the summary lists the survivors, which docs/verification.md classifies
 (equivalent, or the test that now kills it).
@@ -256,6 +263,16 @@ class CoverageMap:
         self.commit = record["commit"]
         self.contexts = record["contexts"]
         self.files = record["files"]
+        self.selection = set(record["selection"])
+        self.left_out = set(record.get("left_out", []))
+
+    def complete_for(self, stages: list[list[str]]) -> bool:
+        """Whether the map ran every test of these stages (each file or node id named, none of
+        them left out): only then does 'no mapped test executes the line' hold for the stages."""
+        names = [a for sel in stages for i, a in enumerate(sel)
+                 if not a.startswith("-") and not (i and sel[i - 1] in ("-k", "--deselect"))]
+        return all((a in self.selection or a.split("::")[0] in self.selection)
+                   and a not in self.left_out for a in names)
 
     def tests_for(self, rel: str, src: bytes, m: "Mutant") -> set[str] | None:
         """The tests that execute the statement holding mutant ``m`` of ``rel`` (whose unmutated
@@ -281,14 +298,18 @@ def statement_lines(src: bytes, offset: int) -> tuple[int, int]:
     tree = ast.parse(src)
     off = _offsets(src)
     best: ast.stmt | None = None
+    best_start = -1
     for node in ast.walk(tree):
         if isinstance(node, ast.stmt):
-            s = off[node.lineno - 1] + node.col_offset
+            first = min([node] + getattr(node, "decorator_list", []), key=lambda n: n.lineno)
+            s = off[first.lineno - 1] + first.col_offset
             e = off[node.end_lineno - 1] + node.end_col_offset
-            if s <= offset < e and (best is None or s >= off[best.lineno - 1] + best.col_offset):
-                best = node
+            if s <= offset < e and s >= best_start:
+                best, best_start = node, s
     if best is None:
         return 1, 0
+    if offset < off[best.lineno - 1] + best.col_offset:
+        return best.decorator_list[0].lineno, best.lineno    # in a decorator
     body = getattr(best, "body", None)
     if isinstance(best, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) and body \
             and offset < off[body[0].lineno - 1]:
@@ -400,7 +421,13 @@ def main(argv: list[str] | None = None) -> int:
                     help="rerun the mutants of this record (matched by file, kind, change and "
                          "mutated line) instead of drawing a sample; --sample caps their number "
                          "per package")
+    ap.add_argument("--quick", action="store_true",
+                    help="with --coverage, a training run: only the covering tests (a mutant "
+                         "they do not kill is recorded 'not killed by the covering tests', "
+                         "without running its entry's lists; no score is made of such a run)")
     args = ap.parse_args(argv)
+    if args.quick and not args.coverage:
+        raise SystemExit("--quick needs --coverage")
     config = load_config()
     check_map(config, args.package)
     cmap = CoverageMap(args.coverage) if args.coverage else None
@@ -461,23 +488,45 @@ def main(argv: list[str] | None = None) -> int:
                     covering = cmap.tests_for(m.path, original, m)
                     if covering is not None:
                         executed = bool(covering)
+                        if not executed and cmap.complete_for(stages):
+                            # no test of the entry executes the line: it cannot fail them
+                            text = apply(original, m).split(b"\n")[m.line - 1].decode(
+                                errors="replace").strip()
+                            rec = dict(asdict(m), key=m.key, package=package, status="survived",
+                                       seconds=0.0, tests=list(tests), stage=0, killed_by="",
+                                       mutated_line=text, numba_cold=cold,
+                                       coverage_map=cmap.commit, executed=False,
+                                       covering_tests=0)
+                            log.write(json.dumps(rec) + "\n")
+                            log.flush()
+                            done[m.key] = rec
+                            print(f"[{i}/{len(plan)}] survived     0 s  {m.path}:{m.line} "
+                                  f"{m.kind}: {m.what} (not executed)", flush=True)
+                            continue
                         key = "entry: " + " ".join(tests)
                         if key not in selected:
                             selected[key] = [t for sel in stages
                                              for t in collected(tree, sel, timeout)]
                         covering = [t for t in selected[key] if t in covering]
                         if covering:
-                            stages = [covering] + stages
+                            stages = [covering] + ([] if args.quick else stages)
+                        elif args.quick:
+                            stages = []
                 try:
                     compile(mutated, m.path, "exec")
                 except SyntaxError:
                     status, secs = "invalid", 0.0
                 else:
                     first = 0 if covering else 1
-                    status, secs, failed, stage = run_mutant(
-                        tree, target, mutated, original, stamp, stages, first, timeout,
-                        cold, tmp)
-                    if stage == 0 and not (failed and passes_unmutated(failed)):
+                    if not stages:          # --quick: no covering test but the import
+                        status, secs, failed, stage = "survived", 0.0, "", 0
+                    else:
+                        status, secs, failed, stage = run_mutant(
+                            tree, target, mutated, original, stamp, stages, first, timeout,
+                            cold, tmp)
+                    if args.quick and status != "killed":
+                        status = "not killed by the covering tests"
+                    elif stage == 0 and stages and not (failed and passes_unmutated(failed)):
                         # a covering test that fails unmutated decides nothing: the whole lists
                         status, s, failed, stage = run_mutant(
                             tree, target, mutated, original, stamp, stages[1:], 1, timeout,
@@ -518,12 +567,14 @@ def summarize(records: list[dict]) -> int:
     for package in sorted({r["package"] for r in records}):
         rs = [r for r in records if r["package"] == package
               and r["status"] not in ("invalid", "baseline-fails")]
-        killed = sum(r["status"] != "survived" for r in rs)
+        alive = ("survived", "not killed by the covering tests")
+        killed = sum(r["status"] not in alive for r in rs)
         print(f"{package}: {killed} of {len(rs)} mutants killed "
               f"({100 * killed / max(len(rs), 1):.0f} % before removing equivalent ones)")
         for r in rs:
-            if r["status"] == "survived":
-                print(f"  survived  {r['path']}:{r['line']}  {r['kind']}: {r['what']}   | "
+            if r["status"] in alive:
+                note = "" if r.get("executed", True) else " (not executed)"
+                print(f"  {r['status']}{note}  {r['path']}:{r['line']}  {r['kind']}: {r['what']}   | "
                       f"{r['mutated_line']}")
     return 0
 
