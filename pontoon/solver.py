@@ -22,6 +22,9 @@ from pontoon.model.mat import Mat
 FORMULATIONS = ("rigid-modules", "beams")
 COEFFICIENTS = ("printed", "derived")
 PATHS = ("auto", "fast", "full")
+#: what ``path='auto'`` takes on a structure with a hinged-rigid joint; 'full' lets
+#: benchmarks/compare_paths.py run a whole ``pontoon reproduce`` on the full path
+AUTO = "fast"
 
 def build(structure: Structure, formulation: str = "rigid-modules",
           coefficients: str = "derived"):
@@ -84,7 +87,7 @@ def _wants_fast(path: str, structure: Structure) -> bool:
     single solve, which the full path does at no extra cost)."""
     if path != "auto":
         return path == "fast"
-    return any(c.kind == Kind.HINGED_RIGID for c in structure.connections)
+    return AUTO == "fast" and any(c.kind == Kind.HINGED_RIGID for c in structure.connections)
 
 
 def _fast_or(full, model):

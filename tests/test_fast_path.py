@@ -17,10 +17,12 @@ halves.
 """
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -314,3 +316,31 @@ def test_compiled_kernels_where_they_pay(monkeypatch):
     assert not interpreted.compiled_pays(small)
     interpreted.spent_interpreted(0.5 * interpreted.LOAD_COST)
     assert interpreted.compiled_pays(small)
+
+
+REFERENCE_CASES = sorted((Path(__file__).parent.parent / "golden" / "reference" / "cases")
+                         .glob("*.toml"))
+
+
+@pytest.mark.parametrize("case", REFERENCE_CASES, ids=[c.stem for c in REFERENCE_CASES])
+def test_outputs_are_the_same_bytes_on_both_paths(case):
+    """``pontoon solve``'s human-readable outputs (the stdout summary, the Appendix H report) are
+    the same bytes on the fast and the full path, on every reference case: they print only
+    digits that mean something (pontoon.io.report: unsigned rounded zeros, load factors to 10
+    digits, docs/user-guide.md); the JSON keeps every digit and agrees field by field to 1e-12
+    of each unit's scale (benchmarks/compare_paths.py's ``field_differences``; measured <= 7e-13)."""
+    from benchmarks.compare_paths import field_differences
+    from pontoon.io.inputs import load_case
+    from pontoon.io.report import report
+    from pontoon.io.result_json import to_json
+    from pontoon.io.summary import summary
+    structure, opts = load_case(case)
+    form = opts.get("formulation", "rigid-modules")
+    coef = opts.get("coefficients", "derived")
+    fast = solve(structure, form, coef, path="fast")
+    full = solve(structure, form, coef, path="full")
+    assert summary(structure, fast) == summary(structure, full)
+    assert report(structure, fast) == report(structure, full)
+    rel = field_differences(json.loads(to_json(fast)), json.loads(to_json(full)),
+                            float(np.min(structure.lengths)))
+    assert max(rel.values()) <= 1e-12, {k: v for k, v in rel.items() if v > 1e-12}

@@ -4,7 +4,12 @@ One block per load step ("cycle"): the cumulative load factor R(s) at the end of
 displacement, rotation and state of every joint, and the shear and moment at both ends of every
 member, all accumulated up to R(s).  Numbers are printed as the thesis prints them in Appendix H:
 6 decimals for displacements and rotations, 4 for forces (the program's PRINT USING images
-"#####.#####" are OCR-damaged in the listing).  The rotation column is, as PONTOON prints it,
+"#####.#####" are OCR-damaged in the listing).  Only digits that mean something are printed
+(docs/user-guide.md, "Which digits mean something"): a value that rounds to zero has no sign
+(``0.0000``, never ``-0.0000``: the sign of a round-off), and a load factor R has 10
+significant digits (the path's load factors are good to about 1e-13 relative; the digits
+below are round-off, and differ between the fast and the full path).  The JSON result keeps
+every digit.  The rotation column is, as PONTOON prints it,
 the joint rotation accumulated while the joint was locked (a pinned joint has no rotation DOF).
 The events are listed after the header, before the cycles.
 
@@ -43,6 +48,30 @@ def _num(x: float) -> str:
     elif text.startswith("-0."):
         text = "-" + text[2:]
     return (" " if x >= 0 else "") + text
+
+
+#: significant digits of a load factor in the report (the path's values are good to ~1e-13)
+FACTOR_DIGITS = 10
+
+
+def _factor(x: float) -> str:
+    """A load factor R as _num prints it, to FACTOR_DIGITS significant digits."""
+    return _num(float(f"{float(x):.{FACTOR_DIGITS}g}"))
+
+
+#: a fixed-decimal value is first rounded to this many more decimals than it prints
+GUARD_PLACES = 4
+
+
+def _fixed(x: float, width: int, places: int) -> str:
+    """``x`` with ``places`` decimals right-aligned in ``width``.  It is rounded first to
+    GUARD_PLACES more decimals, below the path's precision, so that a value on a half-way point
+    (a load of simple fractions: -0.0203125) prints the same whatever its last bits (a value
+    within 5e-(places + 5) of a half-way point may round either way, the same way on either
+    path); a value that rounds to zero is printed without a sign (``-0.0000`` is the sign of a
+    round-off)."""
+    text = f"{round(float(x), places + GUARD_PLACES):{width}.{places}f}"
+    return f"{0.0:{width}.{places}f}" if float(text) == 0 else text
 
 
 def _ei(value: float | None) -> str:
@@ -96,17 +125,19 @@ def report(structure: Structure, result: Result) -> str:
     lines.append(f"FORMULATION: {result.formulation}  COEFFICIENTS: {result.coefficients}")
     lines.append("EVENTS:")
     for e in result.events:
-        lines.append(f"R={_num(e.load_factor)} JOINT {e.joint + 1} {e.change}")
+        lines.append(f"R={_factor(e.load_factor)} JOINT {e.joint + 1} {e.change}")
     for s, step in enumerate(result.steps, start=1):
-        lines += ["CYCLE LOADS;", f"R({_num(s)} )={_num(step.load_factor)}", " ",
+        lines += ["CYCLE LOADS;", f"R({_num(s)} )={_factor(step.load_factor)}", " ",
                   "  DISPLACEMENTS OF ALL JOINTS:", "  JNT  DEFL.Y    ROTN.Z    COND."]
         rot = step.dof_rotation if step.dof_rotation is not None else step.rotation
         labels = step.conds()
         for j in range(len(step.displacement)):
-            lines.append(f"{j + 1:5d} {step.displacement[j]:12.6f} {rot[j]:12.6f}    {labels[j]}")
+            lines.append(f"{j + 1:5d} {_fixed(step.displacement[j], 12, 6)} {_fixed(rot[j], 12, 6)}"
+                         f"    {labels[j]}")
         lines += [" ", " FORCES AT END OF MEMBERS", " MBR JNT  SHEAR.Y    MOMENT.Z"]
         for m in range(len(step.end_shear)):
-            lines.append(f"{m + 1:5d}{m + 1:5d} {step.end_shear[m, 0]:14.4f} {step.end_moment[m, 0]:14.4f}")
-            lines.append(f"{'':5s}{m + 2:5d} {step.end_shear[m, 1]:14.4f} {step.end_moment[m, 1]:14.4f}")
+            for end, (label, joint) in enumerate(((f"{m + 1:5d}", m + 1), (f"{'':5s}", m + 2))):
+                lines.append(f"{label}{joint:5d} {_fixed(step.end_shear[m, end], 14, 4)} "
+                             f"{_fixed(step.end_moment[m, end], 14, 4)}")
         lines.append("*****")
     return "\n".join(lines) + "\n"
