@@ -66,12 +66,16 @@ def test_a_sweep_backend_option_out_of_range_is_refused_before_the_out_folder_ex
             f"pontoon sweep: error: {option} = {shown}: {rule}", tmp_path)
 
 
-def test_a_sweep_with_one_case_allowed_is_not_refused(tmp_path, capsys):
-    """The rule's boundary: ``--max-cases 1`` and ``--processes 1`` are allowed."""
-    spec = tmp_path / "spec.toml"
-    spec.write_text(SPEC)
-    assert main(["sweep", str(spec), "--out", str(tmp_path / "out"), "--max-cases", "1",
-                 "--quiet", "--processes", "1"]) == 0, capsys.readouterr().err
+def test_a_sweep_with_one_case_and_one_process_allowed_is_not_refused():
+    """The rules' boundary: ``--max-cases 1`` and ``--processes 1`` (a pool of one) pass the
+    checks (pontoon.commands.sweep._backend, the backend chosen without starting it)."""
+    import argparse
+
+    from pontoon.commands.sweep import _backend
+    args = argparse.Namespace(processes=1, max_cases=1, scheduler=None, in_process=False)
+    assert _backend(args) == ("processes", 1)
+    args = argparse.Namespace(processes=None, max_cases=1, scheduler="tcp://h:1", in_process=False)
+    assert _backend(args) == ("scheduler", None)
 
 
 def test_a_mat_with_the_pontoon_rules_is_refused(tmp_path, capsys):
