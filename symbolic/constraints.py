@@ -131,11 +131,6 @@ def fortran_cond(K: sp.Matrix, p: sp.Matrix, i: int, alpha, beta, gamma, psi,
     return A[:n, :n].applyfunc(sp.expand), F[:n, :].applyfunc(sp.expand)
 
 
-def solve_augmented(A: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
-    """Solve an inserted (augmented) system exactly."""
-    return A.LUsolve(b).applyfunc(sp.simplify)
-
-
 def pontoon_matrix(npont: int, A=sp.Symbol("A"), B=sp.Symbol("B")) -> sp.Matrix:
     """Eq 3.6/3.7: diag(A, B, A, B, ...) for ``npont`` unconnected pontoons, dofs z_1, theta_1, ..."""
     return sp.diag(*([A, B] * npont))

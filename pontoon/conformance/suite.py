@@ -49,9 +49,6 @@ class Case:
     def path(self, name: str) -> Path:
         return self.folder / name
 
-    def stdin_text(self) -> str:
-        return self.path(self.stdin).read_text(encoding="latin-1") if self.stdin else ""
-
 
 def load_case(folder: Path) -> Case:
     data = json.loads((folder / "case.json").read_text())

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path
 
 import numpy as np
 
@@ -155,9 +154,3 @@ def read_pont_dat(text: str) -> Structure:
         conn = Connection.hinged_rigid(t1, t2)
     return Structure(modules, [conn] * (n - 1), Loads(n, jf, jm, cf, None, P), Water(1.0, 1.0),
                      0.0, half)
-
-
-def read_pont_dat_file(path: str | Path) -> Structure:
-    """:func:`read_pont_dat` of the file ``path`` (Latin-1, as GW-BASIC wrote it)."""
-    from pontoon.io.inputs import read_text
-    return read_pont_dat(read_text("PONT.DAT", path, "latin-1"))

@@ -1,5 +1,5 @@
-"""The thesis's two worked examples as clean-solver structures (section 4.1.10), and the event
-sequence of section 4.1.10.1 beside the thesis's.
+"""The thesis's two worked examples as clean-solver structures (section 4.1.10), and their event
+sequences grouped by load factor (``event_steps``).
 
 * ``appendix_h()``: section 4.1.10.2 / Appendix H, the full-scale example as PONTOON ran it
   (symmetric half, 9 joints, E = 2.1e10 kgf/m^2, I = 3.2 m^4, K = 12000 kgf/m per m, lock angles
@@ -15,7 +15,6 @@ from __future__ import annotations
 import numpy as np
 
 from pontoon.model import Connection, Loads, Module, Structure, Water
-from pontoon.solver import solve
 
 EI_SECTION_4_1_10_1 = 17000.0
 
@@ -51,26 +50,3 @@ def event_steps(result) -> list[tuple[float, list[tuple[int, str]]]]:
         else:
             out.append((float(e.load_factor), [(e.joint + 1, e.change)]))
     return out
-
-
-def compare_section_4_1_10_1(formulation: str = "beams", coefficients: str = "printed",
-                             EI: float = EI_SECTION_4_1_10_1, load: str = "centre",
-                             gap: float = 0.0) -> list[dict]:
-    """One row per thesis step: the printed R and events beside this solver's (None past the end)."""
-    from golden import section_4_1_10_1 as golden
-    ours = event_steps(solve(section_4_1_10_1(EI, load, gap), formulation, coefficients))
-    rows = []
-    thesis = [s for s in golden.steps() if s.events]
-    for k in range(max(len(thesis), len(ours))):
-        t = thesis[k] if k < len(thesis) else None
-        o = ours[k] if k < len(ours) else None
-        rows.append({
-            "step": k + 1,
-            "thesis_r": None if t is None or t.r is None else float(t.r),
-            "thesis_events": None if t is None else sorted(
-                (e.joint, f"{e.action} {'+' if e.direction == 'positive' else '-'}")
-                for e in t.events),
-            "r": None if o is None else o[0],
-            "events": None if o is None else sorted(o[1]),
-        })
-    return rows

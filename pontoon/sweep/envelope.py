@@ -101,14 +101,6 @@ BY_LOAD_COLUMNS = ["position", "magnitude", "cases", "max_displacement", "max_ab
                    "min_freeboard", "mean_events", "failed"]
 
 
-def joint_positions(structure) -> np.ndarray:
-    """Where the points of ``structure`` are drawn: a chain's joints at x along it (module
-    lengths and gaps added up), a mat's modules by number (pontoon.sweep.layouts)."""
-    from pontoon.sweep.layouts import layout_of
-
-    return layout_of(structure).x()
-
-
 def envelope(table: pa.Table, structure, total: int) -> Envelope:
     """The envelope of the rows ``table`` of a sweep over ``structure`` (``total`` cases)."""
     from pontoon.sweep.layouts import layout_of
