@@ -184,3 +184,61 @@ def test_solve_keeps_every_step_by_default():
     structure, _ = load_case(TABLE1)
     kept, dropped = solve(structure), solve(structure, keep_steps=False)
     assert len(kept.events) > 1 and len(dropped.steps) == 1 < len(kept.steps)
+
+
+def _same(a, b) -> bool:
+    """Two solution dataclasses with equal arrays."""
+    from dataclasses import fields
+    return all(np.array_equal(getattr(a, f.name), getattr(b, f.name)) for f in fields(a))
+
+
+def test_a_formulation_solves_for_the_whole_load_by_default():
+    """RigidModules.solve / .fields: ``load_factor`` 1.0 (the loads as given), so a call without
+    it is the call with 1.0 and not the one with 0.5.  (BeamModules.solve alike is left out: its
+    first solve costs 9 s of set-up.)"""
+    from pontoon.formulations.rigid import RigidModules
+    from pontoon.model.states import FREE
+    from pontoon.model import Connection, Loads, Module
+    from pontoon.model.structure import Structure
+    structure = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), 4,
+                                  Connection("elastic", stiffness=30.0),
+                                  Loads(4, centre_forces=[0.0, 2.0, 0.0, 1.0]))
+    n = structure.n
+    free, zero = np.full(n + 1, FREE), np.zeros(n + 1)
+    rigid = RigidModules(structure)
+    whole = rigid.solve(free, zero, zero)
+    assert _same(whole, rigid.solve(free, zero, zero, load_factor=1.0))
+    assert not _same(whole, rigid.solve(free, zero, zero, load_factor=0.5))
+    s = rigid.solve(free, zero, zero)
+    assert _same(rigid.fields(s.w, s.mu), rigid.fields(s.w, s.mu, 1.0))
+    assert not _same(rigid.fields(s.w, s.mu), rigid.fields(s.w, s.mu, 0.5))
+
+
+def test_a_mat_model_solves_for_the_whole_load_by_default():
+    """RigidMat.solve / .forces and mat_statics.connector_forces / side_resultants:
+    ``load_factor`` 1.0; RigidMat.forces draws no null-space probes by default."""
+    from pontoon.formulations import mat_statics
+    from pontoon.formulations.rigid_mat import RigidMat
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.states import FREE
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    loads = MatLoads(4, force=[9.81, 0.0, 0.0, 0.0])
+    mat = Mat.grid(2, 2, m, MatConnection("elastic", stiffness=50.0),
+                   MatConnection("hinged"), loads=loads)
+    model = RigidMat(mat)
+    slots = 2 * len(mat.edges.a)
+    free, comp = np.full(slots, FREE), np.full(slots, 1 / 50.0)
+    whole = model.solve(free, comp)
+    assert _same(whole, model.solve(free, comp, 1.0))
+    assert not _same(whole, model.solve(free, comp, 0.5))
+    u = np.concatenate([whole.heave, whole.pitch, whole.roll])
+    f1, f2 = model.forces(u, free, comp), model.forces(u, free, comp, 1.0, 0)
+    assert all(np.array_equal(a, b) for a, b in zip(f1, f2)) and f1[2].shape[0] == 0
+    c1 = mat_statics.connector_forces(model, u, free, comp)
+    assert all(np.array_equal(a, b) for a, b in
+               zip(c1, mat_statics.connector_forces(model, u, free, comp, 1.0)))
+    assert mat_statics.side_resultants(model, u, 0, 0) == \
+        mat_statics.side_resultants(model, u, 0, 0, 1.0) != \
+        mat_statics.side_resultants(model, u, 0, 0, 0.5)
