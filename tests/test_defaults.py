@@ -242,3 +242,21 @@ def test_a_mat_model_solves_for_the_whole_load_by_default():
     assert mat_statics.side_resultants(model, u, 0, 0) == \
         mat_statics.side_resultants(model, u, 0, 0, 1.0) != \
         mat_statics.side_resultants(model, u, 0, 0, 0.5)
+
+
+def test_rigid_mat_forces_draw_no_null_space_probes_by_default():
+    """RigidMat.forces: ``probes`` 0.  A 2 x 2 mat rigid all round is a locked loop (its
+    multipliers are not all fixed by statics), where probes would be drawn if asked for."""
+    from pontoon.formulations.rigid_mat import RigidMat
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.states import LOCKED
+    mat = Mat.grid(2, 2, Module(0.6, 0.28, 0.2, 0.03), MatConnection("rigid"),
+                   MatConnection("rigid"), loads=MatLoads(4, force=[9.81, 0.0, 0.0, 0.0]))
+    model = RigidMat(mat)
+    mode, comp = np.full(2 * len(mat.edges.a), LOCKED), np.zeros(2 * len(mat.edges.a))
+    s = model.solve(mode, comp)
+    u = np.concatenate([s.heave, s.pitch, s.roll])
+    assert model.forces(u, mode, comp)[2].shape[0] == 0
+    assert model.forces(u, mode, comp, 1.0, 2)[2].shape[0] == 2
