@@ -260,3 +260,39 @@ def test_rigid_mat_forces_draw_no_null_space_probes_by_default():
     u = np.concatenate([s.heave, s.pitch, s.roll])
     assert model.forces(u, mode, comp)[2].shape[0] == 0
     assert model.forces(u, mode, comp, 1.0, 2)[2].shape[0] == 2
+
+
+def test_files_and_folders_get_the_usual_mode_by_default():
+    """pontoon.io.atomic.usual_mode: a file's 0666 less the umask unless ``folder``."""
+    import os
+
+    from pontoon.io.atomic import usual_mode
+    mask = os.umask(0o022)
+    try:
+        assert usual_mode() == 0o644 == usual_mode(folder=False)
+        assert usual_mode(folder=True) == 0o755
+    finally:
+        os.umask(mask)
+
+
+def test_fortran_cond_symmetrises_by_default():
+    """symbolic.constraints.fortran_cond: ``symmetrize=True`` is COND of HINGE, ELASTIC and RIGID
+    (its docstring); without the copies (RIGID1/2) the result differs on a generic matrix."""
+    import sympy as sp
+
+    from symbolic.constraints import fortran_cond
+    K = sp.Matrix(6, 6, lambda r, c: sp.Integer(1 + r + c) if r != c else sp.Integer(20 + r))
+    p = sp.Matrix(6, 1, lambda r, c: sp.Integer(r + 1))
+    args = (K, p, 1, sp.Rational(1, 3), sp.Rational(-1, 2), 1, sp.Rational(1, 5))
+    default = fortran_cond(*args)
+    assert default == fortran_cond(*args, symmetrize=True) != fortran_cond(*args, symmetrize=False)
+
+
+def test_unconditional_terms_by_default():
+    """pontoon.formulations.system.Terms.of / .vector: without ``conditions`` every entry
+    applies whatever the joint states (slot -1, mask ALWAYS)."""
+    from pontoon.formulations.system import ALWAYS, Terms
+    t = Terms.of([0, 1], [1, 0], [2.0, 3.0], (2, 2))
+    assert (t.slot == -1).all() and (t.mask == ALWAYS).all()
+    v = Terms.vector([0, 1], [2.0, 3.0], 2)
+    assert (v.slot == -1).all() and (v.mask == ALWAYS).all() and v.shape == (2, 1)
