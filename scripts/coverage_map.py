@@ -109,13 +109,15 @@ def build(tree: Path, out: Path, tests: list[str] | None = None) -> dict:
 
 
 def merge(old: dict, new: dict) -> dict:
-    """``old`` with ``new``'s tests added (the same sources: a file whose sha256 differs is
-    refused), e.g. the tests written after the map was made."""
+    """``old`` with ``new``'s tests added, e.g. the tests written after the map was made; a file
+    whose sha256 differs from the map's is left as the map has it (listed in ``added``)."""
     names = {c: i for i, c in enumerate(old["contexts"])}
+    skipped = []
     for rel, entry in new["files"].items():
         mine = old["files"].setdefault(rel, {"sha256": entry["sha256"], "lines": {}})
         if mine["sha256"] != entry["sha256"]:
-            raise SystemExit(f"{rel}: the map's sources differ from this tree's (another commit)")
+            skipped.append(rel)     # changed since the map: its lines there no longer apply
+            continue
         for line, ids in entry["lines"].items():
             got = set(mine["lines"].get(line, []))
             got.update(names.setdefault(new["contexts"][i], len(names)) for i in ids)
@@ -124,7 +126,8 @@ def merge(old: dict, new: dict) -> dict:
     old["selection"] = old["selection"] + [t for t in new["selection"] if t not in old["selection"]]
     old["added"] = old.get("added", []) + [{"commit": new["commit"], "tests": new["selection"],
                                             "wall_seconds": new["wall_seconds"],
-                                            "pytest_exit": new["pytest_exit"]}]
+                                            "pytest_exit": new["pytest_exit"],
+                                            "files_changed_since_the_map": skipped}]
     return old
 
 
