@@ -180,3 +180,38 @@ def test_a_sweep_over_a_pont_dat_solves_its_beams(tmp_path):
     spec = load_spec(tmp_path / "spec.toml")
     assert spec.formulation == "beams" and spec.source["kind"] == "pont_dat"
     assert spec.base.n == 9 == read_pont_dat(section_4_1_10_1_dat()).n
+
+
+# --- the TOML case file: refusals of pontoon/io/inputs.py no test reached (the coverage map)
+BASE = """[module]
+length = 0.6
+breadth = 0.28
+height = 0.2
+draft = 0.03
+[structure]
+modules = 3
+"""
+CASE_REFUSALS = [
+    ("module not a table", "module = 3\n[structure]\nmodules = 3\n", "module = 3: must be a table"),
+    ("module without its length", BASE.replace("length = 0.6\n", ""),
+     "module.length = (missing): is required (a module table gives length, breadth, height, draft)"),
+    ("loads a number", BASE + "[loads]\ncentre_forces = 3\n",
+     "loads.centre_forces = 3: must be a list or a table index = value"),
+    ("a load key not in digits 0-9", BASE + "[loads]\ncentre_forces = { 1_0 = 2.0 }\n",
+     "loads.centre_forces = '1_0': keys must be 1-based module numbers written in the digits 0-9"),
+    ("connection not a table", "connection = 3\n" + BASE, "connection = 3: must be a table"),
+    ("joints not a list", "joints = 3\n" + BASE, "joints = 3: must be a list of tables ([[joints]])"),
+    ("a joint not a table", "joints = [3]\n" + BASE, "joints[1] = 3: must be a table"),
+    ("modules a fraction", BASE.replace("modules = 3", "modules = 2.5"),
+     "structure.modules = 2.5: must be a positive integer (the number of copies of [module])"),
+    ("modules a boolean", BASE.replace("modules = 3", "modules = true"),
+     "structure.modules = True: must be a positive integer (the number of copies of [module])"),
+]
+
+
+@pytest.mark.parametrize("text,line", [c[1:] for c in CASE_REFUSALS], ids=[c[0] for c in CASE_REFUSALS])
+def test_a_bad_case_file_is_one_line_naming_field_value_and_rule(tmp_path, capsys, text, line):
+    case = tmp_path / "case.toml"
+    case.write_text(text)
+    refused(capsys, ["solve", case, "--json", tmp_path / "r.json"], f"pontoon solve: error: {line}",
+            tmp_path)
