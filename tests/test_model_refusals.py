@@ -1,0 +1,83 @@
+"""The Python API's refusals in pontoon/model that no test reached (the coverage map of
+scripts/coverage_map.py: their raise lines executed by no test): each a ValidationError whose
+message names the field, the value and the rule (DESIGN.md, "Input that is wrong"), compared
+whole."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pontoon.errors import ValidationError
+from pontoon.model import Connection, Loads, Module
+from pontoon.model.structure import Structure
+
+M = Module(0.6, 0.28, 0.2, 0.03)
+
+
+def refused(message: str, build) -> None:
+    with pytest.raises(ValidationError) as info:
+        build()
+    assert str(info.value) == message
+
+
+def test_a_structure_refuses_what_is_not_a_structure():
+    hinged = Connection("hinged")
+    refused("structure.modules = []: must hold at least one module",
+            lambda: Structure([], [], Loads(1)))
+    refused("structure.modules[2] = 'M': must be a Module",
+            lambda: Structure([M, "M"], [hinged], Loads(2)))
+    refused("structure.symmetric_half = 1: must be true or false",
+            lambda: Structure([M, M], [hinged], Loads(2), symmetric_half=1))
+    refused("structure.symmetric_half = False: must be true to mirror",
+            lambda: Structure([M, M], [hinged], Loads(2)).mirrored())
+    # connection k sits at joint k + 1 (joints 1..n+1, docs/user-guide.md)
+    refused("structure.connections[2] = 3: must be a Connection (or a dict of its fields)",
+            lambda: Structure([M, M], [3], Loads(2)))
+
+
+def test_loads_given_as_a_numeric_array_are_checked_at_once():
+    """A numpy array of floats skips the per-value check of a list: its non-finite and its
+    out-of-range values are still refused, naming the first (1-based)."""
+    refused("loads.centre_forces[2] = inf: must be finite",
+            lambda: Loads(3, centre_forces=np.array([0.0, np.inf, 0.0])))
+    refused("loads.uniform[3] = 1e+31: must be 0 or between 1e-30 and 1e+30 in magnitude (pontoon "
+            "computes in double precision: see pontoon/model/limits.py)",
+            lambda: Loads(3, uniform=np.array([0.0, 1.0, 1e31])))
+    assert Loads(3, uniform=np.array([0.0, 1e-30, -1e30])).uniform[2] == -1e30
+
+
+def _mat():
+    from pontoon.model.mat import Mat, MatConnection
+    return Mat.grid(1, 2, M, MatConnection("elastic", stiffness=5.0))
+
+
+def _edges(**change):
+    import dataclasses
+    return dataclasses.replace(_mat().edges, **change)
+
+
+@pytest.mark.parametrize("change,message", [
+    (dict(row=[0.5, 0.0]), "mat.row = [0.5, 0.0]: must be a list of whole numbers"),
+    (dict(column=[0, 1, 2]), "mat.column = array([0, 1, 2]): must hold 2 values, one per module"),
+    (dict(row=[0, -1]), "mat.row/column = (-1, 0): grid positions must not be negative"),
+    (dict(column=[1, 1]), "mat.row/column = (0, 1): two modules at the same grid position"),
+    (dict(loads=3), "mat.loads = 3: must be a MatLoads"),
+    (dict(edges="stiffness"), None),
+    (dict(edges="direction"), "connections[1].direction = 2: must be 'row' (0) or 'column' (1)"),
+    (dict(edges="negative"), "connections[1].stiffness (bending) = -1.0: must be finite and not "
+                             "negative"),
+], ids=["row not whole", "column length", "negative position", "same position", "loads",
+        "stiffness shape", "direction", "negative stiffness"])
+def test_a_mat_refuses_a_grid_it_cannot_be(change, message):
+    """pontoon.model.mat_checks.validate on a 1 x 2 elastic mat with one field changed."""
+    import dataclasses
+    mat = _mat()
+    if change.get("edges") == "stiffness":
+        change = dict(edges=_edges(stiffness=np.zeros((1, 3))))
+        message = ("connections.stiffness = array([[0., 0., 0.]]): must hold (1, 2) values: "
+                   "bending, twist per connection")
+    elif change.get("edges") == "direction":
+        change = dict(edges=_edges(direction=np.array([2])))
+    elif change.get("edges") == "negative":
+        change = dict(edges=_edges(stiffness=np.array([[-1.0, 5.0]])))
+    refused(message, lambda: dataclasses.replace(mat, **change))
