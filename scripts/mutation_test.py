@@ -319,22 +319,22 @@ def statement_lines(src: bytes, offset: int) -> tuple[int, int]:
     return best.lineno, best.end_lineno
 
 
-def collected(tree: Path, selection: list[str], timeout: float) -> list[str]:
-    """The tests pytest collects for ``selection`` (its options applied), as node ids without
-    parameters, in pytest's order."""
-    env = dict(os.environ, PYTHONPATH=str(tree), PYTHONDONTWRITEBYTECODE="1",
-               HYPOTHESIS_PROFILE="mutation")
-    env.pop("CI", None)
-    proc = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p",
-                           "no:cacheprovider", "-p", "no:randomly", *selection], cwd=tree,
-                          env=env, capture_output=True, text=True, timeout=timeout)
+def within(stages: list[list[str]], covering: set[str]) -> list[str]:
+    """The covering tests that the entry's ``stages`` name (a test under a file or node id of a
+    stage), as one pytest selection with that stage's own options (``-k``, ``--deselect``)
+    appended, so that pytest keeps exactly the tests the stage would run; [] if none."""
     out: list[str] = []
-    for line in proc.stdout.splitlines():
-        if "::" in line and not line.startswith(("ERROR", "FAILED")):
-            head, _, rest = line.partition("::")
-            fid = head + "::" + rest.split("[", 1)[0]
-            if fid not in out:
-                out.append(fid)
+    for sel in stages:
+        names = [a for i, a in enumerate(sel)
+                 if not a.startswith("-") and not (i and sel[i - 1] in ("-k", "--deselect"))]
+        options = [a for i, a in enumerate(sel) if a.startswith("-")
+                   or (i and sel[i - 1] in ("-k", "--deselect"))]
+        mine = sorted(t for t in covering
+                      if any(t == n or t.startswith(n + "::") or t.split("::")[0] == n
+                             for n in names))
+        if mine and ("-k" in options) and ("-k" in out):
+            continue                   # two stages' -k cannot share a run: keep the first's
+        out += [t for t in mine if t not in out] + [o for o in options if mine]
     return out
 
 
@@ -461,7 +461,6 @@ def main(argv: list[str] | None = None) -> int:
         if (ROOT.parent / "shared").is_dir():
             (Path(tmp) / "shared").symlink_to(ROOT.parent / "shared")
         confirmed: dict[str, bool] = {}     # failing test -> passes unmutated
-        selected: dict[str, list[str]] = {}  # an entry's tests -> what pytest collects of them
 
         def passes_unmutated(test: str) -> bool:
             if test not in confirmed:
@@ -503,11 +502,7 @@ def main(argv: list[str] | None = None) -> int:
                             print(f"[{i}/{len(plan)}] survived     0 s  {m.path}:{m.line} "
                                   f"{m.kind}: {m.what} (not executed)", flush=True)
                             continue
-                        key = "entry: " + " ".join(tests)
-                        if key not in selected:
-                            selected[key] = [t for sel in stages
-                                             for t in collected(tree, sel, timeout)]
-                        covering = [t for t in selected[key] if t in covering]
+                        covering = within(stages, covering)
                         if covering:
                             stages = [covering] + ([] if args.quick else stages)
                         elif args.quick:
