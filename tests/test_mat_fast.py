@@ -218,3 +218,51 @@ def test_a_bordered_solve_equals_a_fresh_factorization_and_refuses_released_loop
     released = now.copy()
     released[2 * np.flatnonzero(block)[0]] = FREE
     assert not kept.borders(rows(released)[0])
+
+
+def _mixed_5x5() -> Mat:
+    """5 x 5 hinged-rigid mat (stops drawn in 1e-3..4e-3 rad) under forces of both signs and
+    pitch moments (numpy seed 1): locked loops form and unlock along its path, and the rates LP
+    of pontoon.formulations.mat_rates has faces of optimal rates to choose from."""
+    rng = np.random.default_rng(1)
+    f = rng.uniform(-1, 1, 25) * 3e4 + 1e4
+    m1 = rng.uniform(-1, 1, 25) * 2e3
+    c = MatConnection("hinged-rigid", lock_positive=float(rng.uniform(0.001, 0.004)),
+                      lock_negative=float(rng.uniform(0.001, 0.004)))
+    return Mat.grid(5, 5, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                    loads=MatLoads(25, force=f, pitch_moment=m1), water=Water(1000, 9.81),
+                    gap=0.05)
+
+
+class _Lockstep(RigidMat):
+    """The full model, which also asks a KeptRigidMat (refactorizing at every second changed
+    row) for the increment of the same (states, phi, mu) at every solve of the path, and keeps
+    the largest difference of the rotation and moment rates relative to their largest."""
+
+    def __init__(self, mat: Mat):
+        super().__init__(mat)
+        self.fast = KeptRigidMat(mat, 1)
+        self.worst = 0.0
+
+    def increment_for(self, states, phi, mu):
+        a = RigidMat.increment_for(self, states, phi, mu)
+        b = self.fast.increment_for(states, phi, mu)
+        for x, y in ((a.phi, b.phi), (a.mu, b.mu)):
+            scale = max(float(np.abs(x).max(initial=0.0)), 1e-300)
+            self.worst = max(self.worst, float(np.abs(x - y).max(initial=0.0)) / scale)
+        return a
+
+
+def test_the_rates_of_a_kept_factor_equal_a_fresh_factors_at_every_solve():
+    """Issue 11's 1e-5 load-factor differences at 100 x 100: given the same states and carried
+    moments, the rates LP chose other moment rates through the kept factor than through a
+    fresh one (1.6e-6 of the largest moment rate on this 5 x 5 mat), since it started from the
+    Schur solve's multipliers, whose component along null(S) is round-off amplified by
+    1/delta and differs between factors; the unlocks inside locked loops that follow inherit
+    the choice.  RigidMat._canonical starts it from the minimum-norm multipliers (measured
+    after: 4.8e-13)."""
+    model = _Lockstep(_mixed_5x5())
+    path = load_path(model, keep_steps=False)
+    assert sum(e.change.startswith("unlock") for e in path.events) >= 4
+    assert model.fast.stats["bordered"] > 0 and model.fast.stats["factorizations"] > 1
+    assert model.worst <= TOL, model.worst

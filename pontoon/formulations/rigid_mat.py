@@ -220,10 +220,29 @@ class RigidMat:
             sign[self.E:] = np.where(self.slots.hinged_rigid[active], np.sign(st), 0.0)
             carried = np.zeros(len(lam))
             carried[self.E:] = np.asarray(mu)[active] / self.scale
+            lam = self._canonical(G, lam, rows)
             lam, _ = admissible_rates(G, lam, sign, carried, rows)
         inc = self._increment(u, lam, active)
         self._settle(inc.phi, np.asarray(states), np.asarray(phi))
         return inc
+
+    @staticmethod
+    def _canonical(G: sp.csr_matrix, lam: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """``lam`` with its undetermined ``rows`` replaced by the minimum-norm multipliers of
+        the same equilibrium, G_U^T lam_U = G_U^T lam0_U (null(G^T) lies in U, as in
+        ``forces``): the particular solution that the rates LP starts from, and so its scale,
+        are then a function of the active set alone.  The Schur solve's own lam0 carries an
+        arbitrary component along null(S) (round-off amplified by 1/delta, about 1e-5 of lam
+        relative, different for every factorization, pontoon.formulations.schur); the LP's
+        choice among the admissible rates (a vertex of a face) followed it, and the fast mat
+        path, whose factor differs, chose other rates (2e-6 of the moment rates at 20 x 20,
+        load factors 1.1e-5 apart at 100 x 100; issue 11)."""
+        GU = G[rows]
+        cols = np.flatnonzero(np.diff(GU.tocsc().indptr))
+        GU = GU[:, cols].tocsr()
+        out = lam.copy()
+        out[rows], _ = min_norm_multipliers(GU, GU.T @ lam[rows])
+        return out
 
     def _settle(self, dphi: np.ndarray, states: np.ndarray, phi: np.ndarray) -> None:
         """Zero the outward rates at most SETTLE x the largest hinged-rigid rate of the free
