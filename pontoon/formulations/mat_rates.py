@@ -38,8 +38,19 @@ from scipy.optimize import linprog
 from pontoon.errors import SingularSystemError
 from pontoon.formulations.schur import independent_rows
 
-#: a step shorter than this (in load factor) is no step: the locked set cannot go on
-T_MIN = 1e-12
+#: a step shorter than this (in load factor) is no step: the locked set cannot go on.  The rates
+#: of LP 1 are its vertex over t_max, and HiGHS meets the constraints only to its primal
+#: feasibility tolerance (1e-7 in the scaled units, where the multipliers are ~1): below t_max =
+#: 1e-7 that error, divided by t_max, is as large as the rates themselves.  At 1e-12 the 60 x 60
+#: benchmark mat took t_max = 1.2e-8, rates 3e6 times the multipliers' scale (``_spread`` moves
+#: the other multipliers off 0 by up to their scale, over t_max), a slot that the LP had kept
+#: admissible reached 0 after 3.6e-12, was kept, stepped 0 and the path cycled (CyclingError at
+#: load factor 0.8583 after 407 events).  With 1e-7 it completes (442 events).  The events of the
+#: 5 x 5 to 30 x 30 benchmark mats are unchanged, bit for bit; the 40 x 40 mat has one event
+#: fewer (289): slot 3246, in a locked loop, is no longer released at the tie at load factor
+#: 0.6021042 on such amplified rates; the end displacements agree to 1.1e-14 and both end states
+#: pass the QP check (tests/test_mat_rates_short_steps.py).
+T_MIN = 1e-7
 #: a carried multiplier within ZERO (relative to the multipliers' scale) of 0 is at zero (the
 #: programme balances the multipliers to ~1e-9 of their scale, measured)
 ZERO = 1e-9
