@@ -215,3 +215,38 @@ def test_a_bad_case_file_is_one_line_naming_field_value_and_rule(tmp_path, capsy
     case.write_text(text)
     refused(capsys, ["solve", case, "--json", tmp_path / "r.json"], f"pontoon solve: error: {line}",
             tmp_path)
+
+
+@pytest.mark.parametrize("argv,line", [
+    (["--timeout", "0"], "pontoon conformance: error: --timeout = 0.0: must be positive"),
+    (["--timeout", "-5"], "pontoon conformance: error: --timeout = -5.0: must be positive"),
+    (["--timeout", "nan"], "pontoon conformance: error: --timeout = nan: must be positive"),
+    (["--jobs", "-1"], "pontoon conformance: error: --jobs = -1: must be at least 1"),
+])
+def test_pontoon_conformance_refuses_a_timeout_or_jobs_out_of_range(tmp_path, capsys, monkeypatch,
+                                                                    argv, line):
+    monkeypatch.chdir(tmp_path)
+    refused(capsys, ["conformance", "--exe", "x", "--json", tmp_path / "r.json", *argv], line,
+            tmp_path)
+
+
+def test_pontoon_reproduce_lists_its_sections(capsys):
+    """``pontoon reproduce --list``: one line per section of pontoon.reproduction.sections
+    (key, then title), the report's order."""
+    from pontoon.reproduction.sections import SECTIONS
+    assert main(["reproduce", "--list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [ln.split()[0] for ln in lines] == list(SECTIONS) and len(SECTIONS) > 5
+    assert all(ln.split(None, 1)[1] == title for ln, (title, _) in zip(lines, SECTIONS.values()))
+
+
+def test_pontoon_rules_with_check_say_the_joint_conditions_are_not_checked(tmp_path, capsys):
+    """``--check`` with ``--rules pontoon``: PONTOON locks on chord rotations, so its joints need
+    not sit at their stops; the check says so instead of failing them."""
+    from test_pontoon_cli import APPENDIX_H_DAT
+    (tmp_path / "PONT.DAT").write_text(APPENDIX_H_DAT)
+    rc = main(["solve", "--pont-dat", str(tmp_path / "PONT.DAT"), "--rules", "pontoon", "--check"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert "check joint conditions: not checked (PONTOON's rules lock on chord rotations, so its " \
+        "joints need not sit at their stops)" in out.splitlines()
