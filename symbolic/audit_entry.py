@@ -89,8 +89,4 @@ class Entry:
         return d
 
 
-def as_dicts(entries: list[Entry]) -> list[dict]:
-    return [e.to_json() for e in entries]
-
-
-__all__ = ["Entry", "CLASSES", "CLASS_MEANING", "STATUSES", "as_dicts", "asdict"]
+__all__ = ["Entry", "CLASSES", "CLASS_MEANING", "STATUSES", "asdict"]

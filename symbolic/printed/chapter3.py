@@ -87,8 +87,3 @@ MODIFIED = [
     _E("eq 3.39 (sec 3.3.4.2)", "matrix (2 pontoons, rigid)", MATRIX_3_39),
     _E("eq 3.39 (sec 3.3.4.2)", "right-hand side", RHS_3_39),
 ]
-
-
-def printed_forms() -> list[Printed]:
-    """Every chapter 3 printed form transcribed here."""
-    return HYDROSTATICS + CONSTRAINTS + MODIFIED

@@ -10,8 +10,6 @@ line of the thesis text file where the statement is printed (None where the OCR 
 """
 from __future__ import annotations
 
-from symbolic.printed import Printed
-
 #: (program, routine, statement, thesis text line)
 STATEMENTS: tuple[tuple[str, str, str, int | None], ...] = (
     ('HINGE', 'MAIN', 'EP=2*2*(D1-D2)/H', 2329),
@@ -315,9 +313,3 @@ def statement(program: str, startswith: str) -> str | None:
         if prog == program and st.replace(" ", "").startswith(startswith):
             return st
     return None
-
-
-def printed_forms() -> list[Printed]:
-    """Every statement as a :class:`Printed` located ``PROGRAM:ROUTINE``."""
-    return [Printed(f"{p}:{r}", st.split("=")[0] if "=" in st else st, st,
-                    note=f"thesis text line {t}") for p, r, st, t in STATEMENTS]

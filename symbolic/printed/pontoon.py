@@ -12,8 +12,6 @@ compare this table with the listing.
 """
 from __future__ import annotations
 
-from symbolic.printed import Printed
-
 #: (BASIC line, thesis text line, statement text as printed)
 LINES: tuple[tuple[int, int, str], ...] = (
     (56, 4403, 'LL = L: LP = L: IF M0 = 1 THEN LL = L / 2'),
@@ -325,14 +323,3 @@ def subroutine_of(line: int) -> int | None:
     if 171 <= line <= 210:
         return 3
     return best
-
-
-def printed_forms() -> list[Printed]:
-    """Every transcribed line as a :class:`Printed` with location ``PONTOON:<line>``."""
-    out = []
-    for n, idx, t in LINES:
-        sub = subroutine_of(n)
-        where = f"subroutine {sub}" if sub else "main program"
-        out.append(Printed(f"PONTOON:{n}", f"{where}, line {n}", t, note=f"thesis text line {idx}"))
-    return out
-
