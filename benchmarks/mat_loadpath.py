@@ -255,6 +255,45 @@ def series(sizes, full_limit: float, clock=time.process_time) -> None:
         run_full = run_full and t_full < full_limit
 
 
+def reach(size: int, every: int = 1, eps: float = 2.2e-16) -> str:
+    """How far an event's correction of the increment reaches (issue 11's windows): on the full
+    path of the ``size`` mat, for every ``every``-th event the displacement rates before and
+    after it (RigidMat.increment_for at the two states, the path's own increments) and the
+    smallest window, in rings of modules around the event's slots (Chebyshev distance on the
+    grid), outside which their difference is below ``eps`` times the larger rate of its kind
+    (heave, pitch, roll): the window that a local update exact to round-off would need.
+    Returns the mean and smallest window as a share of the mat's modules, and the decay of
+    the correction by ring for the median event."""
+    mat = case(size)
+    model = RigidMat(mat)
+    path = load_path(model, keep_steps=True)
+    e = mat.edges
+    shares, profiles = [], []
+    for k in range(1, len(path.steps) - 1, every):
+        before, after = path.steps[k - 1], path.steps[k]
+        slots = np.flatnonzero(before.states != after.states)
+        if slots.size == 0:
+            continue
+        u0 = model.increment_for(before.states, before.phi, before.mu).vector[:3 * mat.n]
+        u1 = model.increment_for(after.states, after.phi, after.mu).vector[:3 * mat.n]
+        scale = np.maximum(np.abs(u0).reshape(-1, 3).max(axis=0), np.abs(u1).reshape(-1, 3).max(axis=0))
+        d = (np.abs(u1 - u0).reshape(-1, 3) / np.maximum(scale, 1e-300)).max(axis=1)
+        ends = np.concatenate([e.a[slots // 2], e.b[slots // 2]])
+        ring = np.min(np.maximum(np.abs(mat.row[:, None] - mat.row[ends]),
+                                 np.abs(mat.column[:, None] - mat.column[ends])), axis=1)
+        beyond = np.array([d[ring > r].max(initial=0.0) for r in range(int(ring.max()) + 1)])
+        r_star = int(np.argmax(beyond <= eps))
+        shares.append(float((ring <= r_star).mean()))
+        profiles.append([d[ring == r].max(initial=0.0) for r in range(0, int(ring.max()) + 1)])
+    shares = np.array(shares)
+    mid = profiles[int(np.argsort(shares)[len(shares) // 2])]
+    decay = " ".join(f"{r}:{v:.0e}" for r, v in enumerate(mid) if r % 4 == 0)
+    return (f"{size:>4} x {size:<4} events {len(path.events):>5}  sampled {len(shares):>4}  "
+            f"window for round-off: mean {100 * shares.mean():5.1f} % of the modules, "
+            f"smallest {100 * shares.min():5.1f} %, whole mat in {100 * (shares >= 1).mean():5.1f} % "
+            f"of the events\n      median event's correction by ring (relative): {decay}")
+
+
 def baseline(model: RigidMat, final, repeat: int = 3) -> str:
     """One solve at the end state's slot modes by the path's solve (increment_for) and by the
     solve the path used before (RigidMat.solve: the minimum-norm multipliers of the whole mat
@@ -290,6 +329,8 @@ def main() -> None:
                         help="split each size's CPU seconds into the parts of the path")
     parser.add_argument("--series", action="store_true",
                         help="the fast path beside the full one (see above)")
+    parser.add_argument("--reach", action="store_true",
+                        help="how far each event's correction reaches (the window it needs)")
     parser.add_argument("--full-limit", type=float, default=60.0,
                         help="--series: run the full path while its previous size took under "
                              "this many CPU seconds (default 60)")
@@ -297,6 +338,10 @@ def main() -> None:
     print(__doc__.split("\n")[0])
     if args.series:
         series(args.sizes, args.full_limit)
+        return
+    if args.reach:
+        for size in args.sizes:
+            print(reach(size), flush=True)
         return
     for size in args.sizes:
         if args.breakdown:

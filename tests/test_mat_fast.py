@@ -111,6 +111,28 @@ def test_fast_mat_path_equals_full_path_on_a_mat_that_locks_rigid(max_border):
     assert_same_path(mat, full, fast)
 
 
+@settings(max_examples=4, deadline=None)
+@given(rows=st.integers(2, 4), columns=st.integers(2, 4), seed=st.integers(0, 2**16),
+       max_border=st.sampled_from([1, 48]))
+def test_fast_mat_path_equals_full_path_when_everything_locks(rows, columns, seed, max_border):
+    """Stops of 1e-6 to 1e-5 rad under forces and moments of both signs: the slots lock in
+    long clusters around closed loops (indeterminate moments, the rates LP on every solve) and
+    unlock inside them, until the mat is locked rigid or nearly (the worst case for a kept
+    factor: borders that add and release rows of loops)."""
+    rng = np.random.default_rng(seed)
+    n = rows * columns
+    f, m1, m2 = rng.uniform(-1, 1, n) * 4e4, rng.uniform(-1, 1, n) * 4e3, rng.uniform(-1, 1, n) * 4e3
+    c = MatConnection("hinged-rigid", lock_positive=float(rng.uniform(1e-6, 1e-5)),
+                      lock_negative=float(rng.uniform(1e-6, 1e-5)))
+    mat = Mat.grid(rows, columns, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                   loads=MatLoads(n, force=f, pitch_moment=m1, roll_moment=m2),
+                   water=Water(1000, 9.81), gap=0.05)
+    full, fast, _ = both_paths(mat, max_border)
+    locked = np.count_nonzero(full.final.states) / full.final.states.size
+    assert locked >= 0.5, locked
+    assert_same_path(mat, full, fast)
+
+
 @pytest.mark.parametrize("case", [3, 11])
 def test_fast_mat_path_equals_full_path_unlocking_inside_locked_loops(case):
     """tests/test_mat_loadpath.py's mats under loads of both signs: slots lock around closed
