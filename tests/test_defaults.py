@@ -184,3 +184,115 @@ def test_solve_keeps_every_step_by_default():
     structure, _ = load_case(TABLE1)
     kept, dropped = solve(structure), solve(structure, keep_steps=False)
     assert len(kept.events) > 1 and len(dropped.steps) == 1 < len(kept.steps)
+
+
+def _same(a, b) -> bool:
+    """Two solution dataclasses with equal arrays."""
+    from dataclasses import fields
+    return all(np.array_equal(getattr(a, f.name), getattr(b, f.name)) for f in fields(a))
+
+
+def test_a_formulation_solves_for_the_whole_load_by_default():
+    """RigidModules.solve / .fields: ``load_factor`` 1.0 (the loads as given), so a call without
+    it is the call with 1.0 and not the one with 0.5.  (BeamModules.solve alike is left out: its
+    first solve costs 9 s of set-up.)"""
+    from pontoon.formulations.rigid import RigidModules
+    from pontoon.model.states import FREE
+    from pontoon.model import Connection, Loads, Module
+    from pontoon.model.structure import Structure
+    structure = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), 4,
+                                  Connection("elastic", stiffness=30.0),
+                                  Loads(4, centre_forces=[0.0, 2.0, 0.0, 1.0]))
+    n = structure.n
+    free, zero = np.full(n + 1, FREE), np.zeros(n + 1)
+    rigid = RigidModules(structure)
+    whole = rigid.solve(free, zero, zero)
+    assert _same(whole, rigid.solve(free, zero, zero, load_factor=1.0))
+    assert not _same(whole, rigid.solve(free, zero, zero, load_factor=0.5))
+    s = rigid.solve(free, zero, zero)
+    assert _same(rigid.fields(s.w, s.mu), rigid.fields(s.w, s.mu, 1.0))
+    assert not _same(rigid.fields(s.w, s.mu), rigid.fields(s.w, s.mu, 0.5))
+
+
+def test_a_mat_model_solves_for_the_whole_load_by_default():
+    """RigidMat.solve / .forces and mat_statics.connector_forces / side_resultants:
+    ``load_factor`` 1.0; RigidMat.forces draws no null-space probes by default."""
+    from pontoon.formulations import mat_statics
+    from pontoon.formulations.rigid_mat import RigidMat
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.states import FREE
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    loads = MatLoads(4, force=[9.81, 0.0, 0.0, 0.0])
+    mat = Mat.grid(2, 2, m, MatConnection("elastic", stiffness=50.0),
+                   MatConnection("hinged"), loads=loads)
+    model = RigidMat(mat)
+    slots = 2 * len(mat.edges.a)
+    free, comp = np.full(slots, FREE), np.full(slots, 1 / 50.0)
+    whole = model.solve(free, comp)
+    assert _same(whole, model.solve(free, comp, 1.0))
+    assert not _same(whole, model.solve(free, comp, 0.5))
+    u = np.concatenate([whole.heave, whole.pitch, whole.roll])
+    f1, f2 = model.forces(u, free, comp), model.forces(u, free, comp, 1.0, 0)
+    assert all(np.array_equal(a, b) for a, b in zip(f1, f2)) and f1[2].shape[0] == 0
+    c1 = mat_statics.connector_forces(model, u, free, comp)
+    assert all(np.array_equal(a, b) for a, b in
+               zip(c1, mat_statics.connector_forces(model, u, free, comp, 1.0)))
+    assert mat_statics.side_resultants(model, u, 0, 0) == \
+        mat_statics.side_resultants(model, u, 0, 0, 1.0) != \
+        mat_statics.side_resultants(model, u, 0, 0, 0.5)
+
+
+def test_rigid_mat_forces_draw_no_null_space_probes_by_default():
+    """RigidMat.forces: ``probes`` 0.  A 2 x 2 mat rigid all round is a locked loop (its
+    multipliers are not all fixed by statics), where probes would be drawn if asked for."""
+    from pontoon.formulations.rigid_mat import RigidMat
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.states import LOCKED
+    mat = Mat.grid(2, 2, Module(0.6, 0.28, 0.2, 0.03), MatConnection("rigid"),
+                   MatConnection("rigid"), loads=MatLoads(4, force=[9.81, 0.0, 0.0, 0.0]))
+    model = RigidMat(mat)
+    mode, comp = np.full(2 * len(mat.edges.a), LOCKED), np.zeros(2 * len(mat.edges.a))
+    s = model.solve(mode, comp)
+    u = np.concatenate([s.heave, s.pitch, s.roll])
+    assert model.forces(u, mode, comp)[2].shape[0] == 0
+    assert model.forces(u, mode, comp, 1.0, 2)[2].shape[0] == 2
+
+
+def test_files_and_folders_get_the_usual_mode_by_default():
+    """pontoon.io.atomic.usual_mode: a file's 0666 less the umask unless ``folder``."""
+    import os
+
+    from pontoon.io.atomic import usual_mode
+    mask = os.umask(0o022)
+    try:
+        assert usual_mode() == 0o644 == usual_mode(folder=False)
+        assert usual_mode(folder=True) == 0o755
+    finally:
+        os.umask(mask)
+
+
+def test_fortran_cond_symmetrises_by_default():
+    """symbolic.constraints.fortran_cond: ``symmetrize=True`` is COND of HINGE, ELASTIC and RIGID
+    (its docstring); without the copies (RIGID1/2) the result differs on a generic matrix."""
+    import sympy as sp
+
+    from symbolic.constraints import fortran_cond
+    K = sp.Matrix(6, 6, lambda r, c: sp.Integer(1 + r + c) if r != c else sp.Integer(20 + r))
+    p = sp.Matrix(6, 1, lambda r, c: sp.Integer(r + 1))
+    args = (K, p, 1, sp.Rational(1, 3), sp.Rational(-1, 2), 1, sp.Rational(1, 5))
+    default = fortran_cond(*args)
+    assert default == fortran_cond(*args, symmetrize=True) != fortran_cond(*args, symmetrize=False)
+
+
+def test_unconditional_terms_by_default():
+    """pontoon.formulations.system.Terms.of / .vector: without ``conditions`` every entry
+    applies whatever the joint states (slot -1, mask ALWAYS)."""
+    from pontoon.formulations.system import ALWAYS, Terms
+    t = Terms.of([0, 1], [1, 0], [2.0, 3.0], (2, 2))
+    assert (t.slot == -1).all() and (t.mask == ALWAYS).all()
+    v = Terms.vector([0, 1], [2.0, 3.0], 2)
+    assert (v.slot == -1).all() and (v.mask == ALWAYS).all() and v.shape == (2, 1)
