@@ -10,7 +10,10 @@ more than the work).
 
 Per event the cost is that of the exact change (pontoon.path.twisted.change: O(p^2) per block
 of it, as far as it is above round-off), the factor update behind it, and O(window log n) for
-the candidate tree: it does not grow with the structure.  The rules are loadpath's
+the rates and the candidate tree (pontoon.path.fast_state.commit): it does not grow with the
+structure.  Measured at 900 modules (benchmarks/README.md): about two thirds of an event is the
+commit (the rates of the ~80 phi and mu rows the change reaches, the ~80 candidates), the rest
+the change and the factors, in about equal parts.  The rules are loadpath's
 (``slot_step``, ``is_tied``, ``contradicts``, ``cycles``), compiled here from the same
 functions.
 

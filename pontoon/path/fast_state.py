@@ -18,7 +18,7 @@ from numba import njit
 from pontoon.path.fast_layout import (AFFECTED, BUF_MU, BUF_OUT, BUF_PHI, CAND, HASH, HELD, LAM,
     MARG, MB, ML, MLIST, MODE, MR, NMARG, NMLIST, PB, PL, PR, SM, SMREF, SP, SPREF, STAMP_MU,
     STAMP_PHI, STAMP_SLOT, STATES, TC, TICK, TM, TP, X, XB, XL)
-from pontoon.path.kernels import row_rate, rows_touched, tree_set
+from pontoon.path.kernels import rows_touched, tree_set
 from pontoon.path.loadpath import REL_RATE, slot_step
 
 _slot_step = njit(cache=True)(slot_step)
@@ -26,39 +26,24 @@ _slot_step = njit(cache=True)(slot_step)
 
 # -- candidates ---------------------------------------------------------------------------------
 @njit(cache=True, inline='always')
-def candidate(j, hr, stops, SI, SF, tc, mlist, F, I):
-    """Recompute slot j's next event load factor (``slot_step`` from the current one) and its
-    marginal flag: the rate that its step depends on (phi's for a free slot, mu's for a
-    locked one) within 100x of the zero-rate threshold of the reference.  O(log n)."""
-    if not hr[j]:
-        return
-    lam = F[LAM]
-    pr, mr = SF[PR, j], SF[MR, j]
-    phi = SF[PB, j] + (lam - SF[PL, j]) * pr
-    mu = SF[MB, j] + (lam - SF[ML, j]) * mr
-    state = SI[STATES, j]
-    step = _slot_step(True, state, SI[HELD, j] != 0, phi, mu, pr, mr, stops[0, j], stops[1, j],
-                      F[SP], F[SM])
-    c = lam + step
-    if c != SF[CAND, j]:
-        SF[CAND, j] = c
-        tree_set(tc, j, c, True)
+def marginal(state, pr, mr, spref, smref):
+    """Whether the rate a slot's step depends on (phi's, ``pr``, for a free slot, mu's, ``mr``,
+    for a locked one) is within 100x of the zero-rate threshold of the reference."""
     if state == 0:
-        m = 0.01 * F[SPREF] <= abs(pr) <= 100 * F[SPREF]
-    else:
-        m = 0.01 * F[SMREF] <= abs(mr) <= 100 * F[SMREF]
-    if m and SI[MARG, j] == 0 and I[NMARG] < I[NMLIST]:
-        mlist[I[NMARG]] = j
-        I[NMARG] += 1
-    SI[MARG, j] = 1 if m else 0
+        return 0.01 * spref <= abs(pr) <= 100 * spref
+    return 0.01 * smref <= abs(mr) <= 100 * smref
 
 
 @njit(cache=True)
 def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
-    """Candidates of the first k ``aff`` slots; if the zero-rate thresholds (REL_RATE times the
-    largest hinged-rigid rates: the max trees) moved, also of the marginal slots, or of all
-    slots (the thresholds taken as the new reference) when they moved beyond 10x of it.
-    O(k log n), O(n log n) for all."""
+    """Candidates of the first k ``aff`` slots: each slot's next event load factor
+    (``slot_step`` from the current one, in the min tree) and its marginal flag (``marginal``);
+    if the zero-rate thresholds (REL_RATE times the largest hinged-rigid rates: the max trees)
+    moved, also of the marginal slots, or of all slots (the thresholds taken as the new
+    reference) when they moved beyond 10x of it.  O(k log n), O(n log n) for all.
+
+    Written as one loop with the arrays indexed in it: a helper taking the arrays, even inlined
+    by numba, cost ~100 ns a slot in reference counting, 8-10 us an event (benchmarks/README.md)."""
     sp, sm = trees[TP, 1] * REL_RATE + 1e-300, trees[TM, 1] * REL_RATE + 1e-300
     moved = sp != F[SP] or sm != F[SM]
     F[SP], F[SM] = sp, sm
@@ -71,54 +56,70 @@ def new_candidates(aff, k, allslots, hr, stops, SI, SF, trees, mlist, F, I):
         src, k = allslots, len(allslots)
     elif moved:
         nm = I[NMARG]
-    for t in range(k + nm):              # one loop: candidate is inlined once
+    lam, spref, smref = F[LAM], F[SPREF], F[SMREF]
+    for t in range(k + nm):
         if t < k:
             j = src[t]
         else:
             j = mlist[t - k]
             if SI[MARG, j] == 0:
                 continue
-        candidate(j, hr, stops, SI, SF, tc, mlist, F, I)
+        if not hr[j]:
+            continue
+        pr, mr = SF[PR, j], SF[MR, j]
+        phi = SF[PB, j] + (lam - SF[PL, j]) * pr
+        mu = SF[MB, j] + (lam - SF[ML, j]) * mr
+        state = SI[STATES, j]
+        c = lam + _slot_step(True, state, SI[HELD, j] != 0, phi, mu, pr, mr, stops[0, j],
+                             stops[1, j], sp, sm)
+        if c != SF[CAND, j]:
+            SF[CAND, j] = c
+            tree_set(tc, j, c, True)
+        m = marginal(state, pr, mr, spref, smref)
+        if m and SI[MARG, j] == 0 and I[NMARG] < I[NMLIST]:
+            mlist[I[NMARG]] = j
+            I[NMARG] += 1
+        SI[MARG, j] = 1 if m else 0
 
 
 # -- rates after a change of x ---------------------------------------------------------------
 @njit(cache=True)
-def update_slots(ptr, col, val, cond, cptr, crow, sptr, srow, SF, rb, stamp, buf, tick, a, b,
-                 changed, nc, x, mode, lam, hr, tree, sstamp, aff, k):
-    """Rates of the slot rows (phi: ``rb`` = PB, or mu: MB) that depend on x[a:b] or on the
-    ``changed`` slots restart at ``lam``; the slots whose rate changed are appended (once,
-    ``sstamp``) to ``aff`` from position k and their |rate| set in the max ``tree``.  Returns
-    the new count.  O(entries of those rows)."""
+def update_rows(ptr, col, val, cond, cptr, crow, sptr, srow, L, rb, stamp, buf, tick, a, b,
+                changed, nc, x, mode, lam, slots, hr, tree, sstamp, aff, k):
+    """Rates of the rows of a map (lazy values in ``L[rb:rb + 3]``) that depend on x[a:b] or on
+    the ``changed`` slots restart at ``lam``.  ``slots``: the rows are slots (phi: ``rb`` = PB,
+    or mu: MB, in SF); the slots whose rate changed are appended (once, ``sstamp``) to ``aff``
+    from position k and their |rate| set in the max ``tree``; otherwise the output rows that
+    depend on the modes (the others are not kept).  Returns the new count.  O(entries of those
+    rows).  Each rate is kernels.row_rate's sum, written out in the loop (see new_candidates:
+    an inlined helper taking the arrays costs reference counting per row)."""
     m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
     for t in range(m):
         i = buf[t]
-        r = row_rate(ptr, col, val, cond, i, x, mode)
-        old = SF[rb + 2, i]
+        r = 0.0
+        for e in range(ptr[i], ptr[i + 1]):
+            on = True                          # kernels.present
+            for q in range(0, cond.shape[1], 2):
+                sl = cond[e, q]
+                if sl >= 0 and (cond[e, q + 1] & (1 << mode[sl])) == 0:
+                    on = False
+                    break
+            if on:
+                c = col[e]
+                r += val[e] * x[c] if c >= 0 else val[e]
+        old = L[rb + 2, i]
         if r != old:
-            SF[rb, i] += (lam - SF[rb + 1, i]) * old
-            SF[rb + 1, i] = lam
-            SF[rb + 2, i] = r
-            if hr[i]:
-                tree_set(tree, i, abs(r), False)
-            if sstamp[i] != tick:
-                sstamp[i] = tick
-                aff[k] = i
-                k += 1
+            L[rb, i] += (lam - L[rb + 1, i]) * old
+            L[rb + 1, i] = lam
+            L[rb + 2, i] = r
+            if slots:
+                if hr[i]:
+                    tree_set(tree, i, abs(r), False)
+                if sstamp[i] != tick:
+                    sstamp[i] = tick
+                    aff[k] = i
+                    k += 1
     return k
-
-
-@njit(cache=True)
-def update_out(ptr, col, val, cond, cptr, crow, sptr, srow, OL, stamp, buf, tick, a, b, changed,
-               nc, x, mode, lam):
-    """The same for the output rows that depend on the modes (the others are not kept)."""
-    m = rows_touched(cptr, crow, sptr, srow, a, b, changed, nc, stamp, tick, buf)
-    for t in range(m):
-        i = buf[t]
-        r = row_rate(ptr, col, val, cond, i, x, mode)
-        if r != OL[2, i]:
-            OL[0, i] += (lam - OL[1, i]) * OL[2, i]
-            OL[1, i] = lam
-            OL[2, i] = r
 
 
 @njit(cache=True)
@@ -138,12 +139,12 @@ def commit(a, b, d, changed, nc, XU, SF, SI, OL, ost, BUF, trees, F, I, hr, stop
     I[TICK] += 1
     tick = I[TICK]
     x, mode, aff, ss = XU[X], SI[MODE], BUF[AFFECTED], SI[STAMP_SLOT]
-    k = update_slots(pp, pc, pv, pk, pcp, pcr, psp, psr, SF, PB, SI[STAMP_PHI], BUF[BUF_PHI],
-                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TP], ss, aff, 0)
-    k = update_slots(mp, mc, mv, mk, mcp, mcr, msp, msr, SF, MB, SI[STAMP_MU], BUF[BUF_MU],
-                     tick, a, b, changed, nc, x, mode, lam, hr, trees[TM], ss, aff, k)
-    update_out(op, oc, ov, ok, ocp, ocr, osp, osr, OL, ost, BUF[BUF_OUT], tick, a, b, changed, nc,
-               x, mode, lam)
+    k = update_rows(pp, pc, pv, pk, pcp, pcr, psp, psr, SF, PB, SI[STAMP_PHI], BUF[BUF_PHI],
+                    tick, a, b, changed, nc, x, mode, lam, True, hr, trees[TP], ss, aff, 0)
+    k = update_rows(mp, mc, mv, mk, mcp, mcr, msp, msr, SF, MB, SI[STAMP_MU], BUF[BUF_MU],
+                    tick, a, b, changed, nc, x, mode, lam, True, hr, trees[TM], ss, aff, k)
+    update_rows(op, oc, ov, ok, ocp, ocr, osp, osr, OL, 0, ost, BUF[BUF_OUT], tick, a, b, changed,
+                nc, x, mode, lam, False, hr, trees[TP], ss, aff, k)
     for t in range(nc):
         s = changed[t]
         if ss[s] != tick:
