@@ -1,4 +1,5 @@
-"""Generate ``symbolic/element_code.py``: the element matrices as plain numpy code.
+"""Generate ``symbolic/element_code.py``: the element matrices (and the shape functions) as plain
+numpy code.
 
 The solver can import the generated module (``symbolic.element_code``) without sympy and
 without the derivation's start-up cost; it holds the same expressions as :mod:`symbolic.elements.api` (derived, and printed with
@@ -23,6 +24,20 @@ def _fn(name: str, stiffness: sp.Matrix, load: sp.Matrix, source: str) -> list[s
     k = ", ".join(pr(e) if e != 0 else "0.0" for e in stiffness)
     f = ", ".join(pr(e) if e != 0 else "0.0" for e in load)
     return [f"def {name}(L, EI, K):", f"    # {source}", f"    return [{k}], [{f}]", "", ""]
+
+
+def _shape_fns(n: int, ends: Ends) -> list[str]:
+    """``_shape{n}(mu)`` and ``_slope{n}(mu)``: the shape functions of ``ends`` on L = 1 (mu is
+    then xi) and their derivatives, as the solver evaluates them for point loads and slopes."""
+    from symbolic.elements.derive import shape_functions
+    from symbolic.symbols import L, mu
+    pr = sp.printing.pycode
+    N = shape_functions(ends).subs(L, 1)
+    out = []
+    for name, exprs in ((f"_shape{n}", list(N)), (f"_slope{n}", list(N.diff(mu)))):
+        out += [f"def {name}(mu):", f"    # {ends.name}, L = 1",
+                f"    return [{', '.join(pr(e) for e in exprs)}]", "", ""]
+    return out
 
 
 def _keys():
@@ -58,7 +73,12 @@ def generate() -> str:
         name = f"_inc{n}"
         out += _fn(name, fe.stiffness, fe.load, f"{fe.source}; literals {lit}")
         table_inc.append(f"    ({'None' if b is None else int(b)}, {int(a)}, {c!r}, {lit!r}): {name},")
-    out += ["ELEMENT = {", *table_el, "}", "INCREMENT = {", *table_inc, "}", "", "",
+    table_shape = []
+    for n, e in enumerate(Ends):
+        out += _shape_fns(n, e)
+        table_shape.append(f"    {int(e)}: (_shape{n}, _slope{n}),")
+    out += ["ELEMENT = {", *table_el, "}", "INCREMENT = {", *table_inc, "}",
+            "SHAPE = {", *table_shape, "}", "", "",
             "def _evaluate(fn, L, EI, K):",
             "    L, EI, K = np.broadcast_arrays(np.asarray(L, float), np.asarray(EI, float),",
             "                                   np.asarray(K, float))",
@@ -81,7 +101,11 @@ def generate() -> str:
             "    if key not in INCREMENT:",
             "        raise ValueError(f'no increment {key}: PONTOON changes one joint at a time')",
             "    fn = INCREMENT[key]",
-            "    return lambda L, EI, K: _evaluate(fn, L, EI, K)", ""]
+            "    return lambda L, EI, K: _evaluate(fn, L, EI, K)", "", "",
+            "def shape_functions(ends):",
+            '    """(shape, slope): the shape functions of ``ends`` on L = 1 and their derivatives,',
+            '    each f(xi) -> list of 4 (symbolic.elements.derive.shape_functions, L = 1)."""',
+            "    return SHAPE[int(ends)]", ""]
     return "\n".join(out)
 
 

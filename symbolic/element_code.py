@@ -251,6 +251,46 @@ def _inc35(L, EI, K):
     return [12*EI/L**3 + (13/35)*K*L, 6*EI/L**2 + (11/210)*K*L**2, -12*EI/L**3 + (9/70)*K*L, 6*EI/L**2 - 13/420*K*L**2, 6*EI/L**2 + (11/210)*K*L**2, 4*EI/L + (1/105)*K*L**3, -6*EI/L**2 + (13/420)*K*L**2, 2*EI/L - 1/140*K*L**3, -12*EI/L**3 + (9/70)*K*L, -6*EI/L**2 + (13/420)*K*L**2, 12*EI/L**3 + (13/35)*K*L, -6*EI/L**2 - 11/210*K*L**2, 6*EI/L**2 - 13/420*K*L**2, 2*EI/L - 1/140*K*L**3, -6*EI/L**2 - 11/210*K*L**2, 4*EI/L + (1/105)*K*L**3], [(1/2)*L, (1/12)*L**2, (1/2)*L, -1/12*L**2]
 
 
+def _shape0(mu):
+    # PINNED_PINNED, L = 1
+    return [1 - mu, 0, mu, 0]
+
+
+def _slope0(mu):
+    # PINNED_PINNED, L = 1
+    return [-1, 0, 1, 0]
+
+
+def _shape1(mu):
+    # BUILTIN_BUILTIN, L = 1
+    return [(1 - mu)**2*(2*mu + 1), mu*(1 - mu)**2, mu**2*(3 - 2*mu), -mu**2*(1 - mu)]
+
+
+def _slope1(mu):
+    # BUILTIN_BUILTIN, L = 1
+    return [2*(1 - mu)**2 + (2*mu - 2)*(2*mu + 1), mu*(2*mu - 2) + (1 - mu)**2, -2*mu**2 + 2*mu*(3 - 2*mu), mu**2 - 2*mu*(1 - mu)]
+
+
+def _shape2(mu):
+    # PINNED_BUILTIN, L = 1
+    return [(1/2)*(1 - mu)**2*(mu + 2), 0, (1/2)*mu*(3 - mu**2), -1/2*mu*(1 - mu)*(mu + 1)]
+
+
+def _slope2(mu):
+    # PINNED_BUILTIN, L = 1
+    return [(1/2)*(1 - mu)**2 + (1/2)*(mu + 2)*(2*mu - 2), 0, 3/2 - 3/2*mu**2, -1/2*mu*(1 - mu) + (1/2)*mu*(mu + 1) - 1/2*(1 - mu)*(mu + 1)]
+
+
+def _shape3(mu):
+    # BUILTIN_PINNED, L = 1
+    return [(1/2)*(1 - mu)*(-mu**2 + 2*mu + 2), (1/2)*mu*(1 - mu)*(2 - mu), (1/2)*mu**2*(3 - mu), 0]
+
+
+def _slope3(mu):
+    # BUILTIN_PINNED, L = 1
+    return [(1/2)*mu**2 - mu + (1/2)*(1 - mu)*(2 - 2*mu) - 1, -1/2*mu*(1 - mu) - 1/2*mu*(2 - mu) + (1/2)*(1 - mu)*(2 - mu), -1/2*mu**2 + mu*(3 - mu), 0]
+
+
 ELEMENT = {
     (0, 'derived', 'exact'): _el0,
     (0, 'printed', 'exact'): _el1,
@@ -303,6 +343,12 @@ INCREMENT = {
     (None, 1, 'printed', 'exact'): _inc34,
     (None, 1, 'printed', 'single'): _inc35,
 }
+SHAPE = {
+    0: (_shape0, _slope0),
+    1: (_shape1, _slope1),
+    2: (_shape2, _slope2),
+    3: (_shape3, _slope3),
+}
 
 
 def _evaluate(fn, L, EI, K):
@@ -332,3 +378,9 @@ def assembly_increment(before, after, coefficients='derived', literals='exact'):
         raise ValueError(f'no increment {key}: PONTOON changes one joint at a time')
     fn = INCREMENT[key]
     return lambda L, EI, K: _evaluate(fn, L, EI, K)
+
+
+def shape_functions(ends):
+    """(shape, slope): the shape functions of ``ends`` on L = 1 and their derivatives,
+    each f(xi) -> list of 4 (symbolic.elements.derive.shape_functions, L = 1)."""
+    return SHAPE[int(ends)]

@@ -14,7 +14,8 @@ xi = mu/L with DOFs scaled as (y_i, L y_i', y_j, L y_j'), so that
 
 and the shape functions themselves (``shape(ends, xi)``, ``slope(ends, xi)``) for point loads
 and end slopes.  ``DERIVED`` takes them from the exact sympy derivation of ``symbolic/``
-(symbolic.elements.api.element_matrices and symbolic.elements.derive.shape_functions);
+(symbolic.elements.api.element_matrices and symbolic.elements.derive.shape_functions) as
+symbolic.element_code serves them, generated from it as plain numpy code (no sympy at run time);
 ``Coefficients`` itself integrates the shape polynomials with numpy, an independent check of
 symbolic and the fallback when it cannot be imported.  PONTOON's printed global-matrix
 differences are ``pontoon.formulations.printed``.
@@ -91,7 +92,12 @@ class Coefficients:
 
 
 class SymbolicCoefficients(Coefficients):
-    """The same interface, evaluated from symbolic's exact derivation (sympy, lambdified)."""
+    """The same interface, evaluated from symbolic's exact derivation as ``symbolic.element_code``
+    serves it: the derivation's expressions generated as plain numpy code by ``python -m
+    symbolic.codegen`` (tests/test_symbolic_elements.py fails when the checked-in file is not
+    what the derivation generates), so that a beam solve neither imports sympy nor derives the
+    matrices (about 5 CPU s in a new process).  tests/test_element_source.py: the same numbers,
+    bit for bit, as sympy's derivation lambdified."""
 
     name = "derived (symbolic)"
 
@@ -102,21 +108,15 @@ class SymbolicCoefficients(Coefficients):
 
     @lru_cache(maxsize=None)
     def matrices(self, ends: Ends) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        from symbolic.elements.api import element_matrices
-        fn = element_matrices(self._theirs(ends), "derived")
+        from symbolic.element_code import element_matrices
+        fn = element_matrices(int(self._theirs(ends)), "derived")
         A, p = fn(1.0, 1.0, 0.0)
         B, _ = fn(1.0, 0.0, 1.0)
         return np.array(A), np.array(B), np.array(p)
 
-    @lru_cache(maxsize=None)
     def _shape_fns(self, ends: Ends):
-        import sympy as sp
-        from symbolic.elements.derive import shape_functions
-        from symbolic.symbols import L
-        N = shape_functions(self._theirs(ends)).subs(L, 1)
-        mu = sorted(N.free_symbols, key=str)
-        x = mu[0] if mu else sp.Symbol("mu")
-        return sp.lambdify(x, list(N), "numpy"), sp.lambdify(x, list(N.diff(x)), "numpy")
+        from symbolic.element_code import shape_functions
+        return shape_functions(int(self._theirs(ends)))
 
     def shape(self, ends: Ends, xi: float) -> np.ndarray:
         return np.array(self._shape_fns(Ends(ends))[0](xi), dtype=float)
@@ -126,10 +126,9 @@ class SymbolicCoefficients(Coefficients):
 
 
 NUMERIC = Coefficients()
-# The sympy derivation of symbolic/ when it is there, else the numeric one.  Found without being
-# imported: sympy costs about 2 s of start-up, which only a beam solve needs (SymbolicCoefficients
-# imports it on first use), not a rigid-module solve, a legacy port or the command line's help.
-if importlib.util.find_spec("sympy") is not None and importlib.util.find_spec("symbolic") is not None:
+# The derivation of symbolic/ (its generated code, which needs no sympy) when it is there, else the
+# numeric one.  Found without being imported: nothing of symbolic is loaded before a beam solve.
+if importlib.util.find_spec("symbolic") is not None:
     DERIVED: Coefficients = SymbolicCoefficients()
 else:  # pragma: no cover - symbolic and sympy are part of this project
     DERIVED = NUMERIC
