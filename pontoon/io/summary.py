@@ -33,6 +33,24 @@ def _event(e) -> str:
     return f"  load factor {e.load_factor:.6f}  joint {e.joint + 1:d}  {e.change}"
 
 
+#: decimals (of a metre) to which a report states a residual length: 1e-12 m, above the solver's
+#: round-off on the thesis's metre-scale structures (its values are good to ~1e-13 of their
+#: scale; the digits below differ between the fast and the full path)
+RESIDUAL_PLACES = 12
+
+
+def residual_m(x: float) -> float:
+    """A residual length (m: a mirror asymmetry, a difference of two solutions) as a report
+    states it, rounded to RESIDUAL_PLACES decimals: a round-off residual is 0 on either path."""
+    return round(float(x), RESIDUAL_PLACES)
+
+
+def residual_text(x: float) -> str:
+    """``within 1e-12 m`` for a residual that rounds to 0 (round-off), else ``within 3.2e-05 m``."""
+    r = residual_m(x)
+    return f"within 1e-{RESIDUAL_PLACES} m" if r == 0 else f"within {r:.1e} m"
+
+
 #: values within this fraction of the largest are tied (printed to 6 digits: a round-off
 #: difference between mirror-image joints must not decide which one is named)
 TIE = 1e-9

@@ -206,6 +206,7 @@ def _chapter3(s: Section) -> None:
 
 def _moving_load(s: Section) -> None:
     from pontoon import Connection, Loads, Module, Structure, Water, solve
+    from pontoon.io.summary import residual_m, residual_text
 
     finals = []
     for unit in range(15):
@@ -215,9 +216,9 @@ def _moving_load(s: Section) -> None:
                                Connection.hinged_rigid(0.01), Loads(15, uniform=u), Water(1000.0, 1.0))
         finals.append(solve(st, "beams", "derived").final.displacement)
     mirror = max(float(np.max(np.abs(finals[u] - finals[14 - u][::-1]))) for u in range(15))
-    s.summary["moving_load_mirror_residual_m"] = float(f"{mirror:.3g}")
+    s.summary["moving_load_mirror_residual_m"] = residual_m(mirror)
     s.text.append(f"The load moved over the 15 units with derived coefficients: unit u and unit "
-                  f"16-u give mirror-image shapes to {mirror:.1e} m (the original: 0.03 m).")
+                  f"16-u give mirror-image shapes to {residual_text(mirror)} (the original: 0.03 m).")
 
 
 def build() -> Section:

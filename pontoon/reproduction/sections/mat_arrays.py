@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from golden import chapter_5_mat as g5
+from pontoon.io.summary import residual_m, residual_text
 from pontoon.reproduction import mat_cases as mc
 from pontoon.reproduction.report import Section, Table
 
@@ -195,7 +196,7 @@ def _mat_vs_chain(s: Section, solve) -> None:
         diff = float(np.max(np.abs(zm - chain.heave[None, :])))
         worst = max(worst, diff)
         rows.append([unit, len(chain.events), len(mat.events), round(float(chain.heave.max()), 6),
-                     round(float(zm.max()), 6), diff])
+                     round(float(zm.max()), 6), residual_m(diff)])
         if unit == 8:
             detail = (chain.heave, zm)
     s.tables.append(Table("mat_4x15_vs_chain", ["loaded unit", "chain events", "mat events",
@@ -210,10 +211,10 @@ def _mat_vs_chain(s: Section, solve) -> None:
         "unit of the 15-unit chain and of every row of the 4 x 15 mat, load on unit 8 (clean "
         "solver, rigid modules)", x, detail[0], detail[1]))
     s.summary["mat_4x15_runs"] = len(rows)
-    s.summary["mat_4x15_max_abs_diff_m"] = worst
+    s.summary["mat_4x15_max_abs_diff_m"] = residual_m(worst)
     s.text.append(
         f"The 4 x 15 mat with rigid cross connections is the 15-unit chain: over the load on each "
-        f"of the 15 units the heaves agree to {worst:.1e} m. The mat has four connectors (each "
+        f"of the 15 units the heaves agree to {residual_text(worst)}. The mat has four connectors (each "
         "with a bending and a twist rotation) where the chain has one joint, so its events count "
         "each lock four times (ties).")
 

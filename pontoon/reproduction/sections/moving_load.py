@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from golden import appendix_h as gh
-from pontoon.io.summary import largest
+from pontoon.io.summary import largest, residual_m, residual_text
 from pontoon.reproduction.report import Figure, Section, Table
 from pontoon.reproduction.sections.common import optional, shape_figure
 
@@ -117,7 +117,7 @@ def build() -> Section:
         finals, rows = port
     if rows is not None:
         for r, w in zip(rows, clean):
-            r += [float(w.max()), largest(w, absolute=False)[0] + 1]
+            r += [round(float(w.max()), 6), largest(w, absolute=False)[0] + 1]
         s.tables.append(Table("moving_load", [
             "loaded unit", "load cycles (port)", "max deflection m (port)", "at joint (port)",
             "joints locked at the end (port)", "max deflection m (clean sweep)",
@@ -142,7 +142,7 @@ def build() -> Section:
             x, finals, "Departure from mirror symmetry: unit k minus the mirror image of unit 16-k"),
             "The legacy PONTOON port's deflected shape with the load on unit k minus the mirror "
             "image of its shape with the load on unit 16-k, in mm (zero for a mirror-symmetric "
-            f"program; the clean solver's sweep gives at most {clean_mirror:.1e} m)"))
+            f"program; the clean solver's sweep is mirror-symmetric to {residual_text(clean_mirror)})"))
         interior = [r[2] for r in rows[1:-1]]
         ends = (rows[0][2], rows[-1][2])
         end_ratio = [min(ends) / max(interior), max(ends) / min(interior)]
@@ -167,13 +167,13 @@ def build() -> Section:
         x, clean, [f"load on unit {u}" for u in positions],
         "Deflected shapes by the sweep (clean solver, beams, derived coefficients)"),
         "The same 15 positions run as a sweep by the clean solver (pontoon sweep; beams, derived "
-        f"coefficients): mirror-symmetric to {clean_mirror:.1e} m"))
+        f"coefficients): mirror-symmetric to {residual_text(clean_mirror)}"))
     env = envelope(table, spec.base, spec.total)
     s.figures.append(Figure("moving_load_envelope", figures.envelope_figure(env, force="(kgf m)"),
                             "Envelope of the 15 load positions (clean solver's sweep): the largest "
                             "displacement and uplift, and the largest |joint moment|, at each joint"))
     locked_end = int((per_joint(table, "state") != 0).sum())
-    s.summary.update(sweep_cases=int(table.num_rows), sweep_mirror_residual_m=float(f"{clean_mirror:.3g}"),
+    s.summary.update(sweep_cases=int(table.num_rows), sweep_mirror_residual_m=residual_m(clean_mirror),
                      sweep_max_deflection_m=round(float(env.displacement_max.max()), 6),
                      sweep_locked_joints_at_end=locked_end)
     return s
