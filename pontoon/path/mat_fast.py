@@ -12,9 +12,12 @@ and event rules (``arrive``, ``resolve``, ``record_events``, Cycling), the same 
 rates (``increment_for``: the linear programme of pontoon.formulations.mat_rates over the same
 undetermined rows), the same increments (the unique displacement rates, the multipliers solving
 the same system to round-off).  The events and the end state are therefore the full path's up
-to the round-off of the increments: tests/test_mat_fast.py checks it on small mats and the
-benchmark's ``same`` column on 5 x 5 to 40 x 40 (a tie decided by round-off could go either
-way, as it could for the full path itself under a rescaling); the QP certifies the end state
+to the round-off of the increments (the rates LP starts from the minimum-norm multipliers,
+RigidMat._canonical, so that its choice does not follow the factor): tests/test_mat_fast.py
+checks it on small mats and the benchmark's ``same`` column on 5 x 5 to 40 x 40 (a tie
+decided by round-off could go either way, as it could for the full path itself under a
+rescaling; on the 60 x 60 mat the LP's short steps amplify round-off to 6e-7 in the load
+factors, 1.2e-7 for the full path against itself); the QP certifies the end state
 (pontoon.checks.end_state).
 
 Not the default (``mat_load_path``: 'auto' is the full path for mats).  Cost per solve: one
@@ -24,8 +27,10 @@ for the undetermined rows (3 x 3 columns), each plus products with the border
 newly changed row for its border column; a factorization every ``max_border`` changed rows and
 at every release of a slot inside a locked loop.  The cost per event still grows with the mat
 (a solve with the factor touches every row: about n log n for a 2-D grid; so do the assembly
-of the active rows and the rates LP's scipy overhead); benchmarks/README.md has the
-measurement.
+of the active rows and the rates LP's scipy overhead), about as n^0.45 from 400 to 3 600
+modules; no local window replaces the global solve, since an event's correction of the
+increment is above round-off on every module of the mat (measured on 5 x 5 to 40 x 40:
+benchmarks/mat_loadpath.py --reach); benchmarks/README.md has the measurements.
 """
 from __future__ import annotations
 
@@ -111,9 +116,12 @@ def mat_load_path(mat: Mat, path: str = "auto", keep_steps: bool = True,
                   max_events: int | None = None, progress: Progress | None = None):
     """(model, Path) of ``mat``'s load path: ``path='fast'`` through a kept factorization
     (``mat_fast_load_path``), 'full' or 'auto' with a factorization per solve
-    (pontoon.path.loadpath.load_path).  'auto' is the full path for mats: the fast one gives
-    the same events but was not faster on every size measured (0.5 to 0.9 times the full
-    path's speed on 5 x 5 to 20 x 20 benchmark mats, 1.1 on 40 x 40; benchmarks/README.md)."""
+    (pontoon.path.loadpath.load_path).  'auto' is the full path for mats: the fast one is
+    not faster on every size measured (0.70 to 0.96 times the full path's speed on the 5 x 5
+    to 20 x 20 benchmark mats, 1.34 and 1.27 on 40 x 40 and 60 x 60) and not exact by the
+    issue's 1e-10 on the 60 x 60 mat (the same events, load factors up to 6e-7 apart, where
+    the full path against itself with its regularization doubled differs by 1.2e-7: the
+    rates LP's short steps amplify round-off; benchmarks/README.md)."""
     if path == "fast":
         model = KeptRigidMat(mat)
         return model, mat_fast_load_path(model, keep_steps, max_events, progress)
