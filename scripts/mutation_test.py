@@ -568,7 +568,7 @@ def summarize(records: list[dict]) -> int:
               f"({100 * killed / max(len(rs), 1):.0f} % before removing equivalent ones)")
         for r in rs:
             if r["status"] in alive:
-                note = "" if r.get("executed", True) else " (not executed)"
+                note = " (not executed)" if r.get("executed") is False else ""
                 print(f"  {r['status']}{note}  {r['path']}:{r['line']}  {r['kind']}: {r['what']}   | "
                       f"{r['mutated_line']}")
     return 0
