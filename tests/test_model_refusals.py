@@ -81,3 +81,18 @@ def test_a_mat_refuses_a_grid_it_cannot_be(change, message):
     elif change.get("edges") == "negative":
         change = dict(edges=_edges(stiffness=np.array([[-1.0, 5.0]])))
     refused(message, lambda: dataclasses.replace(mat, **change))
+
+
+def test_the_largest_structure_is_the_documented_million_modules():
+    """README.md ("Limits": 1 000 000 modules, a PONT.DAT 1 000 001 joints): a larger count
+    refused up front with the memory it would need; a PONT.DAT counts joints, one more."""
+    from pontoon.model.limits import check_modules
+    assert check_modules("structure.modules", 10**6) == 10**6
+    assert check_modules("N", 10**6 + 1, "joints") == 10**6 + 1
+    with pytest.raises(ValidationError) as info:
+        check_modules("structure.modules", 10**6 + 1)
+    assert str(info.value).startswith("structure.modules = 1000001: is more than the largest "
+                                      "structure pontoon accepts, 1,000,000 modules")
+    with pytest.raises(ValidationError) as info:
+        check_modules("N", 10**6 + 2, "joints")
+    assert "1,000,001 joints" in str(info.value)
