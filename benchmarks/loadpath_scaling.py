@@ -16,7 +16,8 @@ microseconds per event, the ratio full / fast, the fast path's start-up (``fast 
 model and tables, the first full solve, and the Result: what does not depend on the events)
 and its event loop per event (``loop us/ev``: the rest, divided by the events), its mean
 window (unknowns) and full refreshes, and whether both paths gave the same events (joint,
-change, load factor to 1e-10) when both ran.  ``--mats``: square R x R mats of hinged-rigid
+change, load factor to 1e-10) when both ran, and the fast path's worst of the ``--repeat`` runs
+(``fast max s``: with ``fast s``, the best, the spread on a shared machine).  ``--mats``: square R x R mats of hinged-rigid
 connectors (benchmarks/mat_loadpath.py's case and its ``--series``): the mats' fast path
 (pontoon.path.mat_fast: one factorization kept across events, updated by a border) beside
 their full path, for scale beside the chains.  The best of ``--repeat`` runs is reported (the machine is shared).  A
@@ -67,14 +68,15 @@ CLOCK = {"wall": time.perf_counter, "cpu": time.process_time}
 
 def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_counter):
     """Best time of ``repeat`` runs of what ``solve(st, form, keep_steps=False, path=path)``
-    does (build the model, follow the path, make the Result), the path, and (fast path) the
-    best start-up: model, tables and first full solve (timed apart on the same model) and the
-    Result."""
+    does (build the model, follow the path, make the Result), the path, (fast path) the best
+    start-up: model, tables and first full solve (timed apart on the same model) and the Result,
+    and the worst time of the runs (the spread on a shared machine)."""
     def follow(model, keep_steps):      # the fast path's kernels compiled: the large case
         if path == "fast":
             return fast_load_path(model, keep_steps=keep_steps, compiled=True)
         return load_path(model, keep_steps=keep_steps)
     best, start, res = np.inf, np.inf, None
+    worst = 0.0
     for _ in range(repeat):
         t0 = clock()
         model = build(st, form)
@@ -82,12 +84,12 @@ def timed(st: Structure, form: str, path: str, repeat: int, clock=time.perf_coun
         t1 = clock()
         to_result(model, res, form, "derived")
         t2 = clock()
-        best = min(best, t2 - t0)
+        best, worst = min(best, t2 - t0), max(worst, t2 - t0)
         if path == "fast":
             t3 = clock()
             Engine(build(st, form)).refresh()
             start = min(start, clock() - t3 + t2 - t1)
-    return best, res, start
+    return best, res, start, worst
 
 
 def mat_series(sizes, clock, full_limit: float = 60.0) -> None:
@@ -143,17 +145,17 @@ def main(argv=None) -> None:
     print(machine() + f"; {args.clock} seconds")
     print(f"{'formulation':14s} {'modules':>8s} {'events':>7s} {'full s':>9s} {'fast s':>9s} "
           f"{'full us/ev':>11s} {'fast us/ev':>11s} {'ratio':>7s} {'fast start s':>12s} "
-          f"{'loop us/ev':>10s} {'window':>7s} {'refr':>5s} {'same':>5s}")
+          f"{'loop us/ev':>10s} {'window':>7s} {'refr':>5s} {'same':>5s} {'fast max s':>9s}")
     for form in forms:
         full_ok = True
         for n in (s for s in SIZES if s <= args.max):
             st = chain(n)
-            tf, fast, start = timed(st, form, "fast", args.repeat, CLOCK[args.clock])
+            tf, fast, start, tf_worst = timed(st, form, "fast", args.repeat, CLOCK[args.clock])
             ev = max(len(fast.events), 1)
             row = f"{form:14s} {n:8d} {len(fast.events):7d} "
             if full_ok:
-                tp, full, _ = timed(st, form, "full", 1 if n > 1000 else args.repeat,
-                                    CLOCK[args.clock])
+                tp, full, _, _ = timed(st, form, "full", 1 if n > 1000 else args.repeat,
+                                       CLOCK[args.clock])
                 full_ok = tp < args.full_limit
                 row += (f"{tp:9.3f} {tf:9.3f} {1e6 * tp / ev:11.1f} {1e6 * tf / ev:11.1f} "
                         f"{tp / tf:7.1f} ")
@@ -163,7 +165,8 @@ def main(argv=None) -> None:
                 same = "-"
             stats = fast.stats
             row += (f"{start:12.4f} {1e6 * max(tf - start, 0.0) / ev:10.1f} "
-                    f"{stats.get('mean_window', 0):7.0f} {stats.get('refreshes', 0):5d} {same:>5s}")
+                    f"{stats.get('mean_window', 0):7.0f} {stats.get('refreshes', 0):5d} {same:>5s}"
+                    f" {tf_worst:9.3f}")
             print(row, flush=True)
     if args.mats:
         mat_series(args.mats, CLOCK[args.clock])

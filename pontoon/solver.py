@@ -60,7 +60,9 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     the fast path runs its kernels compiled (numba) where that pays (from 200 joints, or once
     they are loaded, or once interpreting has cost this process as much as loading them) and
     interpreted otherwise: the same source and the same result bit for bit, without loading
-    numba (pontoon.path.interpreted.compiled_pays)."""
+    numba (pontoon.path.interpreted.compiled_pays); beams whose kernels would run interpreted
+    take the full path (measured slower interpreted on every case).  The paths' human-readable
+    outputs are the same bytes (pontoon.io.report, docs/user-guide.md)."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
     if isinstance(structure, Mat):
@@ -77,7 +79,8 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
         return result
     if rules != "physical":
         raise ValidationError("rules", rules, "must be 'physical' or 'pontoon'")
-    follow = _fast_or(load_path, model) if _wants_fast(path, structure) else load_path
+    follow = _fast_or(load_path, model, path == "auto") if _wants_fast(path, structure) \
+        else load_path
     steps = follow(model, keep_steps=keep_steps, max_events=max_events, progress=progress)
     return to_result(model, steps, formulation, coefficients)
 
@@ -90,10 +93,19 @@ def _wants_fast(path: str, structure: Structure) -> bool:
     return AUTO == "fast" and any(c.kind == Kind.HINGED_RIGID for c in structure.connections)
 
 
-def _fast_or(full, model):
-    """The fast path where ``model`` supports it, else ``full``."""
+def _fast_or(full, model, auto: bool = False):
+    """The fast path where ``model`` supports it, else ``full``; ``auto``: also ``full`` for
+    beams whose kernels would run interpreted (pontoon.path.interpreted.compiled_pays): their
+    windows' band LU in Python was 1.5-6x slower than the full path's LAPACK solves on every
+    golden beams case, and in ``pontoon reproduce`` (benchmarks/README.md)."""
     from pontoon.path.fast import fast_load_path, supports
-    return fast_load_path if supports(model) else full
+    if not supports(model):
+        return full
+    if auto and isinstance(model, BeamModules):
+        from pontoon.path.interpreted import compiled_pays
+        if not compiled_pays(model):
+            return full
+    return fast_load_path
 
 
 def to_result(model, path: Path, formulation: str, coefficients: str,

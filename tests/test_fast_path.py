@@ -344,3 +344,25 @@ def test_outputs_are_the_same_bytes_on_both_paths(case):
     rel = field_differences(json.loads(to_json(fast)), json.loads(to_json(full)),
                             float(np.min(structure.lengths)))
     assert max(rel.values()) <= 1e-12, {k: v for k, v in rel.items() if v > 1e-12}
+
+
+def test_auto_takes_the_full_path_for_beams_that_would_run_interpreted(monkeypatch):
+    """path='auto': rigid modules take the fast path interpreted on a small chain; beams whose
+    kernels would run interpreted take the full path (slower interpreted on every reference case:
+    benchmarks/README.md), and the fast path once the compiled kernels pay."""
+    import pontoon.path.fast as fast
+    from pontoon.path import interpreted
+    taken = []
+    follow = fast._follow
+    monkeypatch.setattr(fast, "_follow", lambda *a: taken.append(a[-1]) or follow(*a))
+    for where in (interpreted, fast):
+        monkeypatch.setattr(where, "compiled_pays", lambda model: False)
+    s = chain(12, np.where(np.arange(12) % 4 == 1, 150.0, 0.0))
+    solve(s, "rigid-modules")
+    assert taken == [False]
+    solve(s, "beams")
+    assert taken == [False]
+    for where in (interpreted, fast):
+        monkeypatch.setattr(where, "compiled_pays", lambda model: True)
+    solve(s, "beams")
+    assert taken == [False, True]
