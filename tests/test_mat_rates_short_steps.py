@@ -55,3 +55,51 @@ def test_the_threshold_is_the_lps_feasibility_tolerance_not_round_off():
         assert np.abs(nu).max() > 1e6
     finally:
         mat_rates.T_MIN = old
+
+
+# -- a locked slot at zero moment whose rate pulls by less than the tolerance ------------------
+def _small_locked_mat():
+    from pontoon.formulations.rigid_mat import RigidMat
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model.structure import Module, Water
+    hr = MatConnection("hinged-rigid", lock_positive=0.002)
+    mat = Mat.grid(2, 2, Module(2.0, 1.0, 0.5, 0.2), hr, hr,
+                   loads=MatLoads(4, force=np.full(4, 10.0)), water=Water(1000.0, 1.0), gap=0.05)
+    return RigidMat(mat)
+
+
+def test_a_locked_slot_at_zero_moment_is_not_pulling_on_a_rate_below_the_tolerance():
+    """RigidMat._settle_locked: ``resolve`` keeps such a slot locked (the rate does not
+    contradict its stop, loadpath.TOL_FACTOR * REL_RATE = 1e-9 of the largest rate), so
+    ``slot_step`` must not see it pull: on the 100 x 100 benchmark mat a kept slot's step was 0
+    again and the path cycled (load factor 0.2408 after 233 events)."""
+    model = _small_locked_mat()
+    size = model.slots.size
+    states = np.zeros(size, dtype=int)
+    states[:4] = [1, -1, 1, -1]
+    mu = np.zeros(size)
+    mu[2] = 5.0                                   # slot 2 carries a moment: not at zero
+    dmu = np.zeros(size)
+    dmu[4] = 1e6                                  # the largest rate (a free slot's)
+    dmu[:4] = [-1e-4, 1e-4, -1e-4, -1e-2]         # 0 and 1 pull by 1e-10 of it; 3 pushes
+    expect = dmu.copy()
+    expect[[0, 1]] = 0.0
+    model._settle_locked(dmu, states, mu)
+    np.testing.assert_array_equal(dmu, expect)
+    dmu[0] = -1e-2                                # 1e-8 of the largest: a real pull, kept
+    model._settle_locked(dmu, states, mu)
+    assert dmu[0] == -1e-2
+
+
+def test_increment_for_settles_the_locked_slots(monkeypatch):
+    """The planted error: increment_for without its call to _settle_locked."""
+    from pontoon.formulations.rigid_mat import RigidMat
+    model = _small_locked_mat()
+    seen = []
+    real = RigidMat._settle_locked
+    monkeypatch.setattr(RigidMat, "_settle_locked",
+                        lambda self, dmu, states, mu: seen.append(dmu) or real(self, dmu, states, mu))
+    states = np.zeros(model.slots.size, dtype=int)
+    inc = model.increment_for(states, np.zeros(model.slots.size), np.zeros(model.slots.size))
+    assert len(seen) == 1 and seen[0] is inc.mu

@@ -210,7 +210,12 @@ class RigidMat:
         loadpath.TOL_FACTOR * REL_RATE) is not turning: its rate is set to 0.  ``resolve``
         accepts such a slot as free, but ``slot_step`` (zero below 1e-12) would find its stop
         reached again at once; the 100 x 100 benchmark mat then took a zero-length step that
-        changed nothing and stopped as cycling."""
+        changed nothing and stopped as cycling.
+
+        The same for a locked slot at zero moment (``mu``, the carried moments, is exactly 0
+        where ``arrive`` found it returned) whose moment rate pulls by no more than that
+        tolerance: ``resolve`` keeps it locked (the rate does not contradict the stop), so it is
+        not pulling, and its rate is set to 0 (``_settle_locked``)."""
         mode, comp = self.slots.modes(states)
         u, lam, G, active, schur = self.rates(mode, comp)
         if schur.nullity:
@@ -224,7 +229,19 @@ class RigidMat:
             lam, _ = admissible_rates(G, lam, sign, carried, rows)
         inc = self._increment(u, lam, active)
         self._settle(inc.phi, np.asarray(states), np.asarray(phi))
+        self._settle_locked(inc.mu, np.asarray(states), np.asarray(mu))
         return inc
+
+    def _settle_locked(self, dmu: np.ndarray, states: np.ndarray, mu: np.ndarray) -> None:
+        """Zero the pulling moment rates at most SETTLE x the largest hinged-rigid moment rate
+        of the locked slots at zero moment (see ``increment_for``).  Without it the 100 x 100
+        benchmark mat kept a slot at its - stop whose rate pulled by +0.0160 (tolerance
+        0.0263), whose step was then 0 again, and the path cycled at load factor 0.2408 after
+        233 events."""
+        hr = self.slots.hinged_rigid
+        tol = SETTLE * float(np.abs(dmu[hr]).max(initial=0.0))
+        pulls = hr & (states != 0) & (mu == 0.0) & (states * dmu < 0) & (np.abs(dmu) <= tol)
+        dmu[pulls] = 0.0
 
     @staticmethod
     def _canonical(G: sp.csr_matrix, lam: np.ndarray, rows: np.ndarray) -> np.ndarray:
