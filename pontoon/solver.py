@@ -95,15 +95,19 @@ def _wants_fast(path: str, structure: Structure) -> bool:
 
 def _fast_or(full, model, auto: bool = False):
     """The fast path where ``model`` supports it, else ``full``; ``auto``: also ``full`` for
-    beams whose kernels would run interpreted (pontoon.path.interpreted.compiled_pays): their
-    windows' band LU in Python was 1.5-6x slower than the full path's LAPACK solves on every
-    golden beams case, and in ``pontoon reproduce`` (benchmarks/README.md)."""
+    beams below COMPILED_FROM slots, where the fast path's kernels would run interpreted
+    (pontoon.path.interpreted): their windows' band LU in Python was 1.5-6x slower than the full
+    path's LAPACK solves on every golden beams case, and in ``pontoon reproduce``
+    (benchmarks/README.md).  The choice depends on the structure alone, never on what the
+    process ran before (compiled_pays' loaded kernels and rent): for beams the two paths agree
+    only to round-off, so a choice by history made the same case's JSON differ in its last
+    digits between a fresh process and a test run (the conformance suite's regeneration)."""
     from pontoon.path.fast import fast_load_path, supports
     if not supports(model):
         return full
     if auto and isinstance(model, BeamModules):
-        from pontoon.path.interpreted import compiled_pays
-        if not compiled_pays(model):
+        from pontoon.path.interpreted import COMPILED_FROM
+        if model.slots.size < COMPILED_FROM:
             return full
     return fast_load_path
 

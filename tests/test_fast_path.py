@@ -349,7 +349,8 @@ def test_outputs_are_the_same_bytes_on_both_paths(case):
 def test_auto_takes_the_full_path_for_beams_that_would_run_interpreted(monkeypatch):
     """path='auto': rigid modules take the fast path interpreted on a small chain; beams whose
     kernels would run interpreted take the full path (slower interpreted on every reference case:
-    benchmarks/README.md), and the fast path once the compiled kernels pay."""
+    benchmarks/README.md), and the fast path from COMPILED_FROM slots, whatever the process ran
+    before (a choice by history changed the conformance suite's last digits)."""
     import pontoon.path.fast as fast
     from pontoon.path import interpreted
     taken = []
@@ -364,5 +365,12 @@ def test_auto_takes_the_full_path_for_beams_that_would_run_interpreted(monkeypat
     assert taken == [False]
     for where in (interpreted, fast):
         monkeypatch.setattr(where, "compiled_pays", lambda model: True)
-    solve(s, "beams")
-    assert taken == [False, True]
+    solve(s, "beams")                 # the choice is the structure's, not the process's history
+    assert taken == [False]
+    from pontoon.formulations.beams import BeamModules
+    from pontoon.path.fast import fast_load_path
+    from pontoon.solver import _fast_or
+    n = interpreted.COMPILED_FROM + 1
+    big = BeamModules(chain(n, np.where(np.arange(n) % 9 == 4, 150.0, 0.0)))
+    assert _fast_or(None, big, auto=True) is fast_load_path
+    assert _fast_or(None, BeamModules(s), auto=True) is None
