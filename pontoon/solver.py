@@ -60,8 +60,8 @@ def solve(structure: Structure, formulation: str = "rigid-modules", coefficients
     the fast path runs its kernels compiled (numba) where that pays (from 200 joints, or once
     they are loaded, or once interpreting has cost this process as much as loading them) and
     interpreted otherwise: the same source and the same result bit for bit, without loading
-    numba (pontoon.path.interpreted.compiled_pays); beams whose kernels would run interpreted
-    take the full path (measured slower interpreted on every case).  The paths' human-readable
+    numba (pontoon.path.interpreted.compiled_pays); beams below COMPILED_FROM joints take the
+    full path (measured slower interpreted on every case; ``_fast_or``).  The paths' human-readable
     outputs are the same bytes (pontoon.io.report, docs/user-guide.md)."""
     if path not in PATHS:
         raise ValidationError("path", path, f"must be one of {PATHS}")
