@@ -17,7 +17,7 @@ case = "{TABLE1}"
 [load]
 kind = "centre_force"
 positions = [1, 5]
-magnitudes = [147.15]
+magnitudes = [10.0]
 """
 MAT = """[mat]
 rows = 2
@@ -101,58 +101,51 @@ def test_a_mat_with_a_report_is_refused_by_name(tmp_path, capsys):
 # lines of pontoon/sweep/spec.py that no test executed); each line as docs/sweep.md states
 # the rule, the whole line compared
 HINGED = ROOT / "golden" / "reference" / "cases" / "table1_hinged.toml"
-GRID = f"""[base]
-case = "{TABLE1}"
-[load]
-kind = "centre_force"
-positions = [1, 5]
-magnitudes = [10.0]
-"""
 LOCKS = "[locks]\ntolerance = 0.001\n"
 RANDOM = "[sweep]\nmode = \"random\"\ncases = 3\n"
 SPEC_REFUSALS = [
-    ("keep_base_loads not a flag", GRID + "keep_base_loads = 1\n",
+    ("keep_base_loads not a flag", SPEC + "keep_base_loads = 1\n",
      "load.keep_base_loads = 1: must be true or false"),
-    ("positions from after to", GRID.replace("[1, 5]", "{from = 5, to = 2}"),
+    ("positions from after to", SPEC.replace("[1, 5]", "{from = 5, to = 2}"),
      "load.positions = {'from': 5, 'to': 2}: 'from' must not exceed 'to'"),
-    ("positions an empty list", GRID.replace("[1, 5]", "[]"),
+    ("positions an empty list", SPEC.replace("[1, 5]", "[]"),
      'load.positions = []: must be a non-empty list of module numbers, "all" or a table '
      "{from = ..., to = ...}"),
-    ("positions a number", GRID.replace("[1, 5]", "3"),
+    ("positions a number", SPEC.replace("[1, 5]", "3"),
      'load.positions = 3: must be a non-empty list of module numbers, "all" or a table '
      "{from = ..., to = ...}"),
-    ("a position not whole", GRID.replace("[1, 5]", "[1, 2.5]"),
+    ("a position not whole", SPEC.replace("[1, 5]", "[1, 2.5]"),
      "load.positions[2] = 2.5: must be a whole module number"),
-    ("positions missing", GRID.replace("positions = [1, 5]\n", ""),
+    ("positions missing", SPEC.replace("positions = [1, 5]\n", ""),
      'load.positions = None: is required: the modules or joints the load visits (a list, "all" '
      "or {from = ..., to = ...})"),
-    ("magnitude_range not a pair", GRID.replace("magnitudes = [10.0]", "magnitude_range = [1.0]")
+    ("magnitude_range not a pair", SPEC.replace("magnitudes = [10.0]", "magnitude_range = [1.0]")
      + RANDOM, "load.magnitude_range = [1.0]: must be [low, high]"),
-    ("magnitude_range reversed", GRID.replace("magnitudes = [10.0]", "magnitude_range = [5.0, 1.0]")
+    ("magnitude_range reversed", SPEC.replace("magnitudes = [10.0]", "magnitude_range = [5.0, 1.0]")
      + RANDOM, "load.magnitude_range = [5.0, 1.0]: low must not exceed high"),
-    ("magnitudes and magnitude_range", GRID + "magnitude_range = [1.0, 5.0]\n" + RANDOM,
+    ("magnitudes and magnitude_range", SPEC + "magnitude_range = [1.0, 5.0]\n" + RANDOM,
      "load.magnitudes = [10.0]: give magnitudes or magnitude_range, not both"),
-    ("magnitudes missing", GRID.replace("magnitudes = [10.0]\n", ""),
+    ("magnitudes missing", SPEC.replace("magnitudes = [10.0]\n", ""),
      "load.magnitudes = None: is required (a list of forces per length or forces, positive down)"),
-    ("locks without a hinged-rigid joint", GRID.replace(str(TABLE1), str(HINGED)) + LOCKS,
+    ("locks without a hinged-rigid joint", SPEC.replace(str(TABLE1), str(HINGED)) + LOCKS,
      "locks = {'tolerance': 0.001}: the base case has no hinged-rigid joint whose lock angles "
      "could vary"),
-    ("truncate with a uniform draw", GRID + LOCKS + 'distribution = "uniform"\ntruncate = 2.0\n',
+    ("truncate with a uniform draw", SPEC + LOCKS + 'distribution = "uniform"\ntruncate = 2.0\n',
      'locks.truncate = 2.0: applies only to distribution = "normal"'),
-    ("lock samples in a random sweep", GRID + LOCKS + "samples = 2\n" + RANDOM,
+    ("lock samples in a random sweep", SPEC + LOCKS + "samples = 2\n" + RANDOM,
      'locks.samples = 2: applies only to sweep.mode = "grid" (a random sweep draws new angles '
      "for every case)"),
-    ("base not a table", GRID.replace("[base]\n", "base = 3\n[bases]\n"),
+    ("base not a table", SPEC.replace("[base]\n", "base = 3\n[bases]\n"),
      "base = 3: a [base] table with case = FILE (or pont_dat = FILE) is required"),
-    ("beams without EI", GRID.replace(str(TABLE1), "NOEI").replace("[load]", 'formulation = "beams"\n[load]'),
+    ("beams without EI", SPEC.replace(str(TABLE1), "NOEI").replace("[load]", 'formulation = "beams"\n[load]'),
      "base.formulation = 'beams': needs module.EI in the base case"),
-    ("sweep not a table", "sweep = 3\n" + GRID, "sweep = 3: must be a table"),
-    ("load missing", GRID[:GRID.index("[load]")], "load = None: a [load] table is required"),
-    ("locks not a table", "locks = 3\n" + GRID, "locks = 3: must be a table"),
-    ("case and pont_dat", GRID.replace("[load]", 'pont_dat = "PONT.DAT"\n[load]'),
+    ("sweep not a table", "sweep = 3\n" + SPEC, "sweep = 3: must be a table"),
+    ("load missing", SPEC[:SPEC.index("[load]")], "load = None: a [load] table is required"),
+    ("locks not a table", "locks = 3\n" + SPEC, "locks = 3: must be a table"),
+    ("case and pont_dat", SPEC.replace("[load]", 'pont_dat = "PONT.DAT"\n[load]'),
      f"base = {{'case': '{TABLE1}', 'pont_dat': 'PONT.DAT'}}: must name exactly one of case (a "
      "TOML case file) and pont_dat (a PONTOON PONT.DAT)"),
-    ("case an empty name", GRID.replace(f'"{TABLE1}"', '""'), "base.case = '': must be a file name"),
+    ("case an empty name", SPEC.replace(f'"{TABLE1}"', '""'), "base.case = '': must be a file name"),
 ]
 
 

@@ -14,10 +14,10 @@ ROOT = Path(__file__).resolve().parents[1]
 TABLE1 = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
 
 
-def _documented_defaults(section: str) -> dict[str, str]:
-    """The 'default' column of the table under ``### `[section]` `` of docs/sweep.md: key -> the
-    first `code` span of its default cell ('' when the cell has none)."""
-    text = (ROOT / "docs" / "sweep.md").read_text()
+def _default_cells(doc: str, section: str) -> dict[str, str]:
+    """The 'default' column (the third) of the table under the heading starting
+    ``### `[section]` `` of ``docs/<doc>``: key -> the cell as written."""
+    text = (ROOT / "docs" / doc).read_text()
     start = text.index(f"### `[{section}]`")
     out = {}
     for line in text[start:].splitlines()[1:]:
@@ -25,8 +25,17 @@ def _documented_defaults(section: str) -> dict[str, str]:
             break
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if len(cells) >= 4 and cells[0].startswith("`"):
-            code = re.findall(r"`([^`]*)`", cells[2])
-            out[cells[0].strip("`")] = code[0] if code else ""
+            out[cells[0].strip("`")] = cells[2]
+    return out
+
+
+def _documented_defaults(section: str) -> dict[str, str]:
+    """docs/sweep.md's defaults: key -> the first `code` span of its default cell ('' when the
+    cell has none)."""
+    out = {}
+    for key, cell in _default_cells("sweep.md", section).items():
+        code = re.findall(r"`([^`]*)`", cell)
+        out[key] = code[0] if code else ""
     return out
 
 
@@ -88,18 +97,8 @@ def test_a_mat_sweep_s_load_kind_defaults_to_a_centre_force():
 
 
 def _guide_defaults(section: str) -> dict[str, str]:
-    """The 'default' column of docs/user-guide.md's table under the heading starting
-    ``### `[section]` ``: key -> the cell as written."""
-    text = (ROOT / "docs" / "user-guide.md").read_text()
-    start = text.index(f"### `[{section}]`")
-    out = {}
-    for line in text[start:].splitlines()[1:]:
-        if line.startswith("### "):
-            break
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) >= 4 and cells[0].startswith("`"):
-            out[cells[0].strip("`")] = cells[2]
-    return out
+    """docs/user-guide.md's defaults: key -> the cell as written."""
+    return _default_cells("user-guide.md", section)
 
 
 def test_a_case_file_with_only_the_required_keys_takes_the_user_guide_s_defaults(tmp_path):
