@@ -409,6 +409,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=15)
     ap.add_argument("--out", type=Path, default=Path("mutation-results.jsonl"),
                     help="JSON lines, one per mutant (appended; done mutants are skipped)")
+    ap.add_argument("--files", action="append", default=None, metavar="GLOB",
+                    help="draw only from sources matching this glob (repeatable; e.g. "
+                         "'pontoon/path/*.py'): a hunting run over one area; a score is made "
+                         "only of runs over the whole packages")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
     ap.add_argument("--timeout", type=float, default=None,
                     help="seconds per stage of a mutant's tests; a run over it kills the mutant "
@@ -433,7 +437,8 @@ def main(argv: list[str] | None = None) -> int:
     cmap = CoverageMap(args.coverage) if args.coverage else None
     samples: list[list[tuple[str, Mutant]]] = []
     for package in args.package:
-        every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)]
+        every = [m for rel in sources(package, config) for m in sites(ROOT / rel, rel)
+                 if not args.files or any(fnmatch.fnmatch(rel, g) for g in args.files)]
         every.sort(key=lambda m: (m.path, m.start, m.kind, m.what))
         if args.replay:
             sample = replayed(args.replay, package, every)[:args.sample]
