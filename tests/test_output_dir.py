@@ -3,6 +3,7 @@ not write (pontoon/io/output_dir.py).  Before the fix, ``--out .`` in a scratch 
 user's keep.txt and sub/, exited 0 and reset the folder's mode to 0700."""
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import stat
@@ -137,3 +138,95 @@ def test_a_file_given_as_out_is_refused(tmp_path, capsys):
     assert main(["reproduce", "--out", str(target)]) == 2
     assert "exists and is not a folder" in capsys.readouterr().err
     assert target.read_text() == "mine"
+
+
+# --- the refusals of check() and replace_contents() that no test reached (the coverage map):
+# each names the field, the folder and the rule, and leaves the disk as it was
+def _refused(out, rule: str, field: str = "--out", files=None) -> None:
+    with pytest.raises(ValidationError) as exc:
+        if files is None:
+            check(out, field)
+        else:
+            replace_contents(out, files, field)
+    assert (exc.value.field, exc.value.value, exc.value.rule) == (field, str(out), rule)
+
+
+def test_a_dangling_symbolic_link_as_out_is_refused_and_kept(tmp_path):
+    out = tmp_path / "link"
+    out.symlink_to(tmp_path / "nowhere")
+    _refused(out, "is a dangling symbolic link", field="--plot-dir")
+    assert out.is_symlink() and not (tmp_path / "nowhere").exists()
+
+
+def test_a_new_out_under_a_file_is_refused_naming_the_file(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    out = tmp_path / "notes.txt" / "a" / "rep"
+    _refused(out, f"cannot be created: {tmp_path / 'notes.txt'} is not a folder")
+    assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+def test_a_new_out_whose_nearest_existing_parent_is_not_writable_is_refused(tmp_path, monkeypatch):
+    """The nearest folder that exists is the one asked (the tests run as root, for whom every
+    folder is writable: ``os.access`` answers no for that folder alone)."""
+    import pontoon.io.output_dir as od
+    asked = []
+
+    def access(path, mode):
+        asked.append(Path(path))
+        return Path(path) != tmp_path
+    monkeypatch.setattr(od.os, "access", access)
+    _refused(tmp_path / "a" / "b", f"cannot be created: {tmp_path} is not writable")
+    assert asked == [tmp_path] and not (tmp_path / "a").exists()
+
+
+def test_an_existing_out_that_is_not_writable_is_refused(tmp_path, monkeypatch):
+    import pontoon.io.output_dir as od
+    out = tmp_path / "rep"
+    out.mkdir()
+    monkeypatch.setattr(od.os, "access", lambda path, mode: Path(path) != out)
+    _refused(out, "is not a writable folder")
+    _refused(out, "is not a writable folder", files={"report.md": b"x"})
+    assert list(out.iterdir()) == []
+
+
+def test_a_listed_file_replaced_by_a_folder_or_a_link_is_refused_and_kept(tmp_path):
+    out = tmp_path / "rep"
+    replace_contents(out, {"report.md": b"one", "tables/t.csv": b"1\n"})
+    (out / "report.md").unlink()
+    (out / "report.md").mkdir()
+    (out / "report.md" / "mine.txt").write_text("mine")
+    _refused(out, "report.md is no longer the file pontoon wrote there; move it away or choose "
+             "another folder")
+    assert (out / "report.md" / "mine.txt").read_text() == "mine"
+    (out / "report.md" / "mine.txt").unlink()
+    (out / "report.md").rmdir()
+    (out / "report.md").symlink_to(tmp_path / "elsewhere")
+    _refused(out, "report.md is no longer the file pontoon wrote there; move it away or choose "
+             "another folder")
+
+
+def test_the_marker_is_not_an_output_file():
+    with pytest.raises(ValueError, match=r"\.pontoon-output\.json is pontoon's marker"):
+        replace_contents("/nonexistent-never-created", {MARKER: b"{}"})
+    assert not Path("/nonexistent-never-created").exists()
+
+
+def test_a_new_file_under_a_users_file_is_refused_by_the_parent_s_name(tmp_path):
+    out = tmp_path / "rep"
+    replace_contents(out, {"report.md": b"one"})
+    (out / "tables").write_text("mine")
+    _refused(out, "tables exists and is not a folder", files={"tables/t.csv": b"1\n"})
+    assert (out / "tables").read_text() == "mine" and (out / "report.md").read_bytes() == b"one"
+
+
+def test_an_earlier_output_s_emptied_subfolders_are_removed_and_the_users_kept(tmp_path):
+    """A file of the earlier output that the new one lacks is removed, and so is each folder it
+    leaves empty (pontoon made it); a folder that still holds a user's file stays."""
+    out = tmp_path / "rep"
+    replace_contents(out, {"report.md": b"one", "figures/a/f.png": b"p", "tables/t.csv": b"1"})
+    (out / "tables" / "mine.txt").write_text("mine")
+    replace_contents(out, {"report.md": b"two"})
+    assert not (out / "figures").exists()
+    assert sorted(p.name for p in (out / "tables").iterdir()) == ["mine.txt"]
+    assert json.loads((out / MARKER).read_text())["files"] == {
+        "report.md": [hashlib.sha256(b"two").hexdigest()]}
