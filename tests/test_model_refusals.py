@@ -96,3 +96,56 @@ def test_the_largest_structure_is_the_documented_million_modules():
     with pytest.raises(ValidationError) as info:
         check_modules("N", 10**6 + 2, "joints")
     assert "1,000,001 joints" in str(info.value)
+
+
+# --- a mat's refusals the tests above do not reach (the coverage map): Mat.grid's arguments,
+# MatConnection.of, the per-module arrays, MatLoads
+def test_mat_grid_refuses_what_is_not_a_module_or_a_connection():
+    from pontoon.model.mat import Mat
+    refused("mat.module = 'M': must be a Module", lambda: Mat.grid(1, 2, "M"))
+    refused("mat.rows = True: must be a whole number >= 1", lambda: Mat.grid(True, 2, M))
+    refused("mat.columns = 0: must be a whole number >= 1", lambda: Mat.grid(1, 0, M))
+    refused("mat.row_connection = 3: must be a connection (or a dict of its fields)",
+            lambda: Mat.grid(1, 2, M, 3))
+    refused("mat.column_connection = 'hinged': must be a connection (or a dict of its fields)",
+            lambda: Mat.grid(2, 1, M, None, "hinged"))
+    refused("mat.overrides[1, 3] = {'kind': 'rigid'}: must join two neighbouring modules "
+            "(1-based numbers)", lambda: Mat.grid(1, 3, M, overrides={(0, 2): {"kind": "rigid"}}))
+
+
+def test_a_chain_connection_becomes_the_mat_connection_of_the_same_kind_stiffness_and_stops():
+    from pontoon.model.mat import MatConnection
+    c = MatConnection.of(Connection("hinged-rigid", lock_positive=0.02, lock_negative=0.03))
+    assert c == MatConnection("hinged-rigid", lock_positive=0.02, lock_negative=0.03)
+    e = MatConnection.of(Connection("elastic", stiffness=7.0))
+    assert e == MatConnection("elastic", stiffness=7.0)
+
+
+def test_a_mat_refuses_a_draft_over_its_height_naming_the_module():
+    """Module 3 (1-based) of a 2 x 2 mat drawn deeper than it is high; a draft equal to the
+    height is accepted (the module floats awash)."""
+    import dataclasses
+    from pontoon.model.mat import Mat
+    mat = Mat.grid(2, 2, M)
+    refused("module.draft[3] = 0.25: must not exceed module.height = 0.2",
+            lambda: dataclasses.replace(mat, draft=[0.03, 0.03, 0.25, 0.03]))
+    refused("module.length = [0.6, 0.6]: must hold 4 values, one per module",
+            lambda: dataclasses.replace(mat, length=[0.6, 0.6]))
+    refused("mat.water = 1000.0: must be a Water", lambda: dataclasses.replace(mat, water=1000.0))
+    assert list(dataclasses.replace(mat, draft=[0.03, 0.03, 0.2, 0.03]).draft) == [0.03, 0.03,
+                                                                                    0.2, 0.03]
+
+
+def test_mat_loads_refuse_a_count_or_a_value_they_cannot_hold():
+    from pontoon.model.mat_loads import MatLoads
+    refused("loads.n = 0: must be a whole number of modules >= 1", lambda: MatLoads(0))
+    refused("loads.n = True: must be a whole number of modules >= 1", lambda: MatLoads(True))
+    refused("loads.force[2] = nan: must be finite",
+            lambda: MatLoads(3, force=np.array([1.0, np.nan, 0.0])))
+    refused("loads.point_force[1] = -inf: must be finite",
+            lambda: MatLoads(3, point_module=[1], point_x=[0.0], point_y=[0.0],
+                             point_force=np.array([-np.inf])))
+    refused("loads.point_module[2] = 3: must be a module number 0..2 (0-based)",
+            lambda: MatLoads(3, point_module=[0, 3], point_x=[0.0, 0.0], point_y=[0.0, 0.0],
+                             point_force=[1.0, 1.0]))
+    assert MatLoads(1).n == 1 and list(MatLoads(2, force=np.array([1, 2])).force) == [1.0, 2.0]
