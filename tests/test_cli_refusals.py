@@ -243,3 +243,59 @@ def test_pontoon_rules_with_check_say_the_joint_conditions_are_not_checked(tmp_p
     assert rc == 0
     assert "check joint conditions: not checked (PONTOON's rules lock on chord rotations, so its " \
         "joints need not sit at their stops)" in out.splitlines()
+
+
+# --- the mat case file: refusals of pontoon/io/mat_case.py no test reached (the coverage map);
+# MAT is a 2 x 2 hinged mat (modules 1..4) with a force on module 1
+POINT = "\n[[loads.point]]\nat = [1, 2]\nx = 0.1\ny = 0.0\nforce = 1.0\n"
+MAT_REFUSALS = [
+    ("a module load by number and by position", MAT.replace("module = 1\n", "module = 1\nat = [1, 1]\n"),
+     "loads.module[1] = {'module': 1, 'at': [1, 1], 'force': 9.81}: give either module = k or "
+     "at = [row, column]"),
+    ("a module load by neither", MAT.replace("module = 1\n", ""),
+     "loads.module[1] = {'force': 9.81}: give either module = k or at = [row, column]"),
+    ("a load past the last module", MAT.replace("module = 1\n", "module = 5\n"),
+     "loads.module[1].module = 5: must be a module number 1..4"),
+    ("a load at a row past the last", MAT.replace("module = 1\n", "at = [3, 1]\n"),
+     "loads.module[1].at = [3, 1]: must be [row, column] with 1 <= row <= 2, 1 <= column <= 2"),
+    ("a point load without its x", MAT + POINT.replace("x = 0.1\n", ""),
+     "loads.point[1].x = None: is required"),
+    ("connections not a list", "connections = 3\n" + MAT,
+     "connections = 3: must be a list of tables ([[connections]])"),
+    ("connections past the last module", MAT + '[[connections]]\nmodules = [4, 5]\nkind = "rigid"\n',
+     "connections[1].modules = [4, 5]: must be two module numbers 1..4"),
+    ("connections of one module", MAT + '[[connections]]\nmodules = [2]\nkind = "rigid"\n',
+     "connections[1].modules = [2]: must be two module numbers 1..4"),
+    ("a connection overridden twice", MAT + '[[connections]]\nmodules = [1, 2]\nkind = "rigid"\n'
+     '[[connections]]\nmodules = [2, 1]\nkind = "hinged"\n',
+     "connections[2].modules = [2, 1]: is overridden twice"),
+    ("rows missing", MAT.replace("rows = 2\n", ""), "mat.rows = None: is required"),
+    ("rows a flag", MAT.replace("rows = 2\n", "rows = true\n"),
+     "mat.rows = True: must be a whole number >= 1"),
+    ("no module table", MAT[:MAT.index("[module]")] + MAT[MAT.index("[connection.row]"):],
+     "case.module = None: a [module] table is required for a mat"),
+]
+
+
+@pytest.mark.parametrize("text,line", [c[1:] for c in MAT_REFUSALS], ids=[c[0] for c in MAT_REFUSALS])
+def test_a_bad_mat_case_file_is_one_line_naming_field_value_and_rule(tmp_path, capsys, text, line):
+    case = tmp_path / "mat.toml"
+    case.write_text(text)
+    refused(capsys, ["solve", case, "--json", tmp_path / "r.json"], f"pontoon solve: error: {line}",
+            tmp_path)
+
+
+def test_a_mat_case_at_the_rules_boundaries_is_read():
+    """The last module by number and by position, a connection override given in either order:
+    accepted (the rules' boundaries of the refusals above)."""
+    import tomllib
+
+    from pontoon.io.mat_case import mat_from_case
+    text = (MAT.replace("module = 1\n", "module = 4\n") + POINT.replace("[1, 2]", "[2, 2]")
+            + '[[connections]]\nmodules = [4, 3]\nkind = "rigid"\n')
+    mat, _ = mat_from_case(tomllib.loads(text))
+    assert list(mat.loads.force) == [0.0, 0.0, 0.0, 9.81]
+    assert list(mat.loads.point_module) == [3]
+    e = mat.edges
+    rigid = [(int(a), int(b)) for a, b, k in zip(e.a, e.b, e.kind) if k != e.kind[0]]
+    assert rigid == [(2, 3)]
