@@ -205,10 +205,10 @@ def test_a_listed_file_replaced_by_a_folder_or_a_link_is_refused_and_kept(tmp_pa
              "another folder")
 
 
-def test_the_marker_is_not_an_output_file():
+def test_the_marker_is_not_an_output_file(tmp_path):
     with pytest.raises(ValueError, match=r"\.pontoon-output\.json is pontoon's marker"):
-        replace_contents("/nonexistent-never-created", {MARKER: b"{}"})
-    assert not Path("/nonexistent-never-created").exists()
+        replace_contents(tmp_path / "rep", {MARKER: b"{}"})
+    assert not (tmp_path / "rep").exists()
 
 
 def test_a_new_file_under_a_users_file_is_refused_by_the_parent_s_name(tmp_path):
