@@ -162,6 +162,23 @@ def test_a_sweep_with_failed_cases_says_how_many_and_exits_3(tmp_path, capsys, m
     rc, err, _ = _sweep(tmp_path, capsys, monkeypatch)
     assert rc == 3
     assert err == ["pontoon sweep: 2 case(s) failed; their rows give the reason (column 'error')"]
+    # each row: the reason, no events, every number NaN and no joint named (docs/sweep.md: lists
+    # per joint 1..n+1, Table 1's 9 modules: 10 joints)
+    import math
+
+    from pontoon.sweep.store import read
+    rows = read(tmp_path / "out").to_pylist()
+    assert sorted(r["case"] for r in rows) == [0, 1]
+    for r in rows:
+        assert r["error"] == "SingularSystemError: planted"
+        assert (r["events"], r["unlocks"], r["solves"]) == (0, 0, 0)
+        assert (r["max_displacement_joint"], r["max_moment_joint"]) == (0, 0)
+        for name in ("displacement", "displacement_max", "displacement_min", "moment",
+                     "moment_abs_max"):
+            assert len(r[name]) == 10 and all(math.isnan(v) for v in r[name])
+        assert r["state"] == [0] * 10 and r["ever_locked"] == [False] * 10
+        assert all(math.isnan(r[k]) for k in ("max_displacement", "max_abs_moment",
+                                               "min_freeboard"))
 
 
 # --- pontoon reproduce ------------------------------------------------------------------------
