@@ -27,3 +27,15 @@ def test_the_cubic_gives_the_hermite_shape_functions():
                L * (-x**2 + x**3)]
     got = good.shape_functions()
     assert all(sp.simplify(got[k] - hermite[k]) == 0 for k in range(4))
+
+
+def test_a_shape_function_that_misses_its_dof_value_is_refused_by_name():
+    """check(): each shape function is 1 at its own dof and 0 at the others; a wrong one is
+    named (kind, function, dof, value)."""
+    good = ElementDefinition(Ends.BUILTIN_BUILTIN, "eq 4.14", (mu**3, mu**2, mu, mu**0), (0, 1, 2, 3))
+    N = good.shape_functions()
+    good.check(N)
+    wrong = N.copy()
+    wrong[2] = 2 * N[2]                        # value 2 at its own dof (the deflection of j)
+    with pytest.raises(AssertionError, match=r"^BUILTIN_BUILTIN: shape function 2 has dof 2 = 2$"):
+        good.check(wrong)

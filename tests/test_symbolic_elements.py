@@ -159,6 +159,15 @@ def test_numeric_api_rejects_an_unknown_switch():
         element_matrices(Ends.PINNED_PINNED, "rounded")
     with pytest.raises(ValueError, match="no subroutine"):
         assembly_increment(Ends.PINNED_PINNED, Ends.BUILTIN_BUILTIN, "printed")
+    with pytest.raises(ValueError, match=r"^literals must be 'exact' or 'single', got 'double'$"):
+        element_matrices(Ends.PINNED_PINNED, "printed", "double")
+
+
+def test_a_printed_decimal_read_any_other_way_than_exact_or_single_is_refused():
+    from symbolic.basic_expr import literal_value
+    assert literal_value(".0976") == sp.Rational(976, 10000)
+    with pytest.raises(ValueError, match=r"^literals must be 'exact' or 'single', got 'double'$"):
+        literal_value(".0976", "double")
 
 
 def test_derived_increments_are_path_independent():
