@@ -14,6 +14,3 @@ L = sp.Symbol("L", positive=True)
 EI = sp.Symbol("EI", positive=True)
 K = sp.Symbol("K", positive=True)
 p = sp.Symbol("p", real=True)
-
-#: Names the PONTOON listing uses for the same quantities (appendix G), for parsing its text.
-BASIC_NAMES = {"EI(I)": EI, "KK(I)": K, "P(I)": p, "L": L}
