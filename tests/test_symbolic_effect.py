@@ -75,3 +75,91 @@ def test_printed_factorisation_is_an_exact_solve_with_zero_axis_slope_once_coeff
     p = E.run(E.APPENDIX_H_DAT)
     q = E.run(E.APPENDIX_H_DAT, E.Correction(exact_solve=True))
     assert abs(p.r[3] - q.r[3]) > 1e-3                    # 0.46070 against 0.46409
+
+
+# -- what a run reports, read back against Appendix H and hand-made results ------------------------
+
+def _x87_report() -> str:
+    """The port's report with QuickBASIC's x87 arithmetic: Appendix H, all 300 fields."""
+    from legacy import pontoon as lp
+    prog = lp.Pontoon(E.APPENDIX_H_DAT, masks="appendix-h", arithmetic="x87")
+    try:
+        prog.program()
+    except lp._End:
+        pass
+    return prog.out.getvalue()
+
+
+def _result(report="", r=(), y=(), tl=(), ml=(), tr=(), mr=()):
+    a = np.asarray
+    return E.RunResult(report, list(r), [], a(y, float), a(y, float), a(tl, float), a(ml, float),
+                       a(tr, float), a(mr, float))
+
+
+def test_a_run_s_load_factors_and_joint_states_are_appendix_h_s(printed):
+    fields = gh.load()
+    r = [float(f.text) for f in fields if f.kind == "R"]
+    # the IEEE-double model against the x87 print: R(4) differs in its 10th digit (1.2e-10)
+    assert printed.r == pytest.approx(r, rel=1e-9) and printed.error is None
+    for cycle, states in enumerate(printed.states, start=1):
+        cond = [f.text.split()[-1] for f in sorted(
+            (f for f in fields if f.kind == "COND." and f.cycle == cycle), key=lambda f: f.joint)]
+        assert list(states) == cond, cycle
+    assert len(printed.states) == 5 and len(printed.y) == 9 and len(printed.tl) == 8
+
+
+def test_a_run_the_port_stops_records_its_error_beside_the_cycles_it_printed(printed):
+    short = E.run(E.APPENDIX_H_DAT, max_cycles=2)
+    assert short.error.startswith("NonTermination: PONTOON did not finish: stopped after 2 load")
+    assert short.r == pytest.approx(printed.r[:2], rel=1e-15)
+    c = E.compare(printed, short)
+    assert c["errors"] == {"printed": None, "corrected": short.error}
+    assert c["cycles"] == [5, 2] and c["same_event_sequence"] is False
+    same = E.compare(printed, printed)
+    assert "errors" not in same and same["same_event_sequence"] is True
+    assert same["max_rel_change"] == {k: 0.0 for k in ("y", "rt", "tl", "ml", "tr", "mr")}
+
+
+def test_the_golden_fields_a_report_reproduces_are_counted_and_a_missing_cycle_is_changed():
+    rep = _x87_report()
+    assert E.golden_fields_changed(_result(rep)) == {"matched": 300, "total": 300}
+    assert E.printed_numbers_changed(_result(rep)) == {"changed": {}, "largest": {}}
+    four = rep.split("CYCLE LOADS;\r\nR( 5 )")[0]
+    assert four != rep
+    assert E.golden_fields_changed(_result(four)) == {"matched": 240, "total": 300}
+    # cycle 5 lost: its R, 9 deflections and rotations, 16 shears and moments (COND. is no number)
+    assert E.printed_numbers_changed(_result(four)) == {
+        "changed": {"R": 1, "DEFL.Y": 9, "ROTN.Z": 9, "SHEAR.Y": 16, "MOMENT.Z": 16}, "largest": {}}
+
+
+def test_the_largest_change_per_kind_names_its_field_and_thesis_line():
+    rep = _x87_report()
+    axis = "    9 -3272.5105478846.4062"              # cycle 5, member 8 at joint 9
+    assert rep.count(axis) == 1
+    moved = rep.replace(axis, "    9 -3272.6105478846.4062").replace(
+        "    7 -2424.8934 -1945.9689", "    7 -2424.8935 -1945.9689")   # cycle 4, member 7, joint 8
+    gold = next(f for f in gh.load() if (f.cycle, f.kind, f.joint, f.member) == (5, "SHEAR.Y", 9, 8))
+    got = E.printed_numbers_changed(_result(moved))
+    assert got["changed"] == {"SHEAR.Y": 2}
+    big = got["largest"]["SHEAR.Y"]
+    assert {k: big[k] for k in ("cycle", "joint", "member", "printed", "corrected", "thesis_line")} \
+        == {"cycle": 5, "joint": 9, "member": 8, "printed": "-3272.5105", "corrected": "-3272.6105",
+            "thesis_line": gold.line}
+    assert big["abs_change"] == pytest.approx(0.1, abs=1e-9)
+
+
+def test_a_load_factor_is_reproduced_when_it_rounds_half_up_to_the_printed_four_decimals():
+    got = E.thesis_load_factors_reproduced(_result(r=[0.07749, 0.12985, 0.32955, 0.69149, 1.0]))
+    # 0.07749 -> 0.0775 yes; 0.12985 -> 0.1299 (not 0.1298); 0.32955 -> 0.3296 (half up) yes;
+    # 0.69149 -> 0.6915 yes; 1.0 -> 1.0000 = the printed 1
+    assert got == {"matched": 4, "of": 6, "which": ["0.0775", "0.3296", "0.6915", "1"]}
+
+
+def test_joint_equilibrium_takes_the_joint_loads_and_the_last_joint_s_shear():
+    res = _result(y=[0, 0, 0, 0], tl=[1, 2, 4], tr=[5, 3, 7], ml=[0, 1, 2], mr=[1, 1, 1])
+    # joints 2, 3: shear TR(i-1) - TL(i) - AF(i), moment MR(i-1) - ML(i)
+    assert E.equilibrium_residuals(res) == {"max_shear_jump": 3.0, "max_moment_jump": 1.0,
+                                            "shear_at_last_joint": 7.0}
+    assert E.equilibrium_residuals(res, {2: 3.0})["max_shear_jump"] == 1.0
+    one = E.equilibrium_residuals(_result(y=[0.0]))
+    assert one == {"max_shear_jump": 0.0, "max_moment_jump": 0.0, "shear_at_last_joint": 0.0}
