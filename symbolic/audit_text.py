@@ -65,8 +65,6 @@ def _shape_item(item: str) -> sp.Expr | None:
         y = sp.expand(sum(N[i] * s for i, s in enumerate((yi, dyi, yj, dyj))))
         power = {"A": 3, "B": 2 if kind == "BB" else 1}[rest.split()[1]]
         return sp.expand(y).coeff(mu, power)
-    if rest == "dof vector":
-        return None
     return None
 
 
@@ -295,8 +293,6 @@ def chapter3_entries() -> tuple[Entry, ...]:
         which = A if pr.item.startswith("matrix") else b
         printed = sp.Matrix(sp.sympify(pr.text, locals={**locs, **{f"F{k}": sp.Symbol(f"F{k}") for k in (1, 2, 3)},
                                                           **{f"M{k}": sp.Symbol(f"M{k}") for k in (1, 2, 3)}}))
-        if printed.shape != which.shape:
-            printed = printed.reshape(*which.shape)
         diffs = _matrix_diff(printed, which)
         eid = f"eq{eq}:{'matrix' if pr.item.startswith('matrix') else 'rhs'}"
         if not diffs:
