@@ -35,3 +35,30 @@ def test_a_decimal_beyond_half_a_unit_is_a_wrong_coefficient():
 
 def test_an_exact_statement_agrees():
     assert _judge(SimpleNamespace(rhs="X / 3"), X / 3, X / 3)[:3] == ("agrees", None, "exact")
+
+
+def test_a_fortran_formula_no_derivation_matches_is_undecidable(monkeypatch):
+    """symbolic.audit_fortran on statements made up for the purpose: every printed Fortran
+    formula matches its derivation, so the audit's own run never takes the 'no derivation
+    matches' and 'unexpected value' branches.  The COND comparison is replaced by an identity
+    (it is what tests/test_symbolic_audit.py checks) to keep this cheap."""
+    from symbolic import audit_fortran as AF
+    wrong = {("HINGE", "AA="): "AA=2*RO*G*L*B", ("RIGID", "BB="): "BB=RO*G*L*B*T",
+             ("HINGE", "GAMA1="): "GAMA1=2", ("RIGID1", "ALPHA1="): "ALPHA1=3"}
+    printed = AF._statement
+    monkeypatch.setattr(AF, "_statement", lambda prog, s: wrong.get((prog, s)) or printed(prog, s))
+    same = SimpleNamespace(pontoon_matrix=lambda n, a, b: sp.eye(2 * n),
+                           loads=lambda n: sp.ones(2 * n, 1),
+                           thesis_insert=lambda K, p, *a: (K, p), fortran_cond=lambda K, p, *a: (K, p))
+    monkeypatch.setattr(AF, "C", same)
+    got = {e.id: e for e in AF.fortran_entries.__wrapped__()}
+    for eid in ("HINGE:MAIN:AA", "RIGID:MAIN:BB"):
+        e = got[eid]
+        assert (e.status, e.cls, e.evidence, e.kind) == ("differs", "undecidable",
+                                                         "no derivation matches", "formula")
+    for eid in ("HINGE:MAIN:GAMA1", "RIGID1:MAIN:ALPHA1"):
+        e = got[eid]
+        assert (e.status, e.cls, e.evidence) == ("differs", "undecidable", "unexpected value")
+    # the rest as in the audit's own run: the same formulas in the other programs agree
+    assert (got["ELASTIC:MAIN:AA"].status, got["RIGID2:MAIN:ALPHA1"].status) == ("agrees", "agrees")
+    assert got["HINGE:MAIN:GAMA"].status == "agrees" and got["RIGID:MAIN:AA"].status == "agrees"
