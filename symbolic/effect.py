@@ -210,12 +210,7 @@ def compare(base: RunResult, new: RunResult) -> dict:
 
 def golden_fields_changed(new: RunResult) -> dict:
     """How many of Appendix H's 300 printed fields the corrected run still reproduces."""
-    try:
-        from golden import appendix_h as gh
-    except ImportError:      # an editable install made before golden/ became a package
-        import sys
-        sys.path.insert(0, str(ROOT))
-        from golden import appendix_h as gh
+    from golden import appendix_h as gh
 
     c = gh.compare(gh.load(), gh.parse_report(new.report))
     return {"matched": c.matched, "total": c.total}
@@ -225,12 +220,8 @@ def printed_numbers_changed(new: RunResult) -> dict:
     """Which of Appendix H's printed numbers the corrected run changes, and by how much: the
     count per kind and, per kind, the field with the largest change (golden text against the
     corrected run's text, both as printed)."""
-    try:
-        from golden import appendix_h as gh
-    except ImportError:
-        import sys
-        sys.path.insert(0, str(ROOT))
-        from golden import appendix_h as gh
+    from golden import appendix_h as gh
+
     gold = {(f.cycle, f.kind, f.joint, f.member): f for f in gh.load() if f.kind in gh.NUMERIC_KINDS}
     mine = {(f.cycle, f.kind, f.joint, f.member): f for f in gh.parse_report(new.report)
             if f.kind in gh.NUMERIC_KINDS}
