@@ -1,0 +1,83 @@
+"""The fast path's windows, counted from outside (pontoon.path.fast, kernels.local_update): on the
+interpreted kernels (pontoon.path.interpreted: the same source as the compiled ones, bit for
+bit) the solves of each window are counted by wrapping ``window_system``, and
+``Path.stats['windows_solved']`` must be that count (its documented meaning: the windows
+solved by the local updates, each margin tried counting once), ``local_updates`` the number of
+local updates, and at least one of them must have stayed local (a window smaller than the
+structure: the branch that returns status 0), while the path equals the full-solve path
+(tests/test_fast_path.assert_same_path).  The compiled kernels are not traced by coverage, so
+without such a test these lines ran only under numba in the mapped tests."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pontoon.path import interpreted
+from pontoon.path.fast import fast_load_path
+from pontoon.path.loadpath import load_path
+from pontoon.solver import build
+from tests.test_fast_path import assert_same_path, chain
+
+
+@pytest.fixture
+def counted(monkeypatch):
+    """Counts of the interpreted kernels' local updates: 'updates', the windows each solved
+    ('windows': calls of window_system inside local_update) and the statuses returned."""
+    kernels = interpreted.module("pontoon.path.kernels")
+    fast_kernel = interpreted.module("pontoon.path.fast_kernel")
+    seen = {"updates": 0, "windows": 0, "statuses": [], "sizes": []}
+    inside = [False]
+    window_system, local_update = kernels.window_system, fast_kernel.local_update
+
+    def counting_window_system(a, b, *rest):
+        if inside[0]:
+            seen["windows"] += 1
+        return window_system(a, b, *rest)
+
+    def counting_local_update(*args):
+        inside[0] = True
+        try:
+            out = local_update(*args)
+        finally:
+            inside[0] = False
+        seen["updates"] += 1
+        seen["statuses"].append(int(out[3]))
+        seen["sizes"].append((int(out[1]) - int(out[0]), len(args[5])))
+        return out
+    monkeypatch.setattr(kernels, "window_system", counting_window_system)
+    monkeypatch.setattr(fast_kernel, "local_update", counting_local_update)
+    return seen
+
+
+def test_windows_solved_counts_every_window_the_local_updates_solved(counted):
+    n = 60
+    cf = np.zeros(n)
+    cf[3::9] = 15 * 9.81
+    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
+    s = chain(n, cf)
+    fast = fast_load_path(build(s, "beams"), keep_steps=False, compiled=False)
+    full = load_path(build(s, "beams"), keep_steps=False)
+    assert_same_path(full, fast, s)
+    assert not fast.stats["compiled"]
+    assert counted["updates"] >= 20 and counted["statuses"].count(0) >= 1
+    assert fast.stats["windows_solved"] == counted["windows"]
+    assert fast.stats["windows_solved"] > counted["updates"]        # some margins were grown
+    assert fast.stats["local_updates"] == counted["updates"]
+    widths = [width for width, _ in counted["sizes"]]
+    assert fast.stats["mean_window"] == pytest.approx(np.mean(widths), rel=1e-12)
+    assert min(widths) < counted["sizes"][0][1]                     # local: not the whole
+
+
+def test_windows_solved_counts_the_windows_of_tied_events_too(counted):
+    """Mirror-symmetric loads on a whole chain tie the events in mirror pairs, which the fast
+    path takes outside its compiled loop (loadpath.resolve, each trial a window of
+    fast_kernel.window): their windows count as well."""
+    n = 12
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150
+    s = chain(n, 0.5 * (cf + cf[::-1]))
+    fast = fast_load_path(build(s, "beams"), keep_steps=False, compiled=False)
+    full = load_path(build(s, "beams"), keep_steps=False)
+    assert_same_path(full, fast, s)
+    lf = [round(e.load_factor, 9) for e in fast.events]
+    assert len(lf) - len(set(lf)) >= 3                              # tied pairs
+    assert fast.stats["windows_solved"] == counted["windows"] > 0
