@@ -108,6 +108,12 @@ def test_modified_matrix_3_33_for_three_pontoons_as_printed():
     assert (A - printed).applyfunc(sp.expand) == sp.zeros(6, 6)
 
 
+def test_a_modified_matrix_of_no_printed_equation_is_refused_by_name():
+    with pytest.raises(ValueError, match=r"^eq must be one of 3.27, 3.28, 3.33, 3.39, 3.39-3, "
+                                         r"got '3.29'$"):
+        C.modified_matrix("3.29")
+
+
 def test_hydrostatic_pitch_stiffness_from_first_principles_is_eq_3_4():
     gm = H.d / 2 + H.L**2 / (12 * H.d) - H.D / 2          # eq 3.5 as printed
     assert sp.simplify(H.pitch_stiffness() - H.rho * H.g * H.L * H.b * H.d * gm) == 0
