@@ -288,3 +288,37 @@ def test_the_rates_of_a_kept_factor_equal_a_fresh_factors_at_every_solve():
     assert sum(e.change.startswith("unlock") for e in path.events) >= 4
     assert model.fast.stats["bordered"] > 0 and model.fast.stats["factorizations"] > 1
     assert model.worst <= TOL, model.worst
+
+
+@pytest.mark.parametrize("released", [0, 1], ids=["the-base-itself", "one-slot-released"])
+def test_a_border_of_independent_rows_has_no_undetermined_rows_and_solves_as_a_factorization(released):
+    """A base of three single locked slots (no loop: independent rows, nullity 0) and a current
+    set that is the base itself (no border at all) or the base less one slot (removed rows
+    only, which stay independent: the probe is skipped): ``undetermined()`` asked first is
+    empty, ``nullity`` 0, as a fresh factorization says, and the solve is the fresh one's."""
+    from pontoon.formulations.schur import SchurSolve
+    from pontoon.formulations.schur_update import KeptSchur
+    from pontoon.model.states import FREE, LOCKED
+    model, block = _grid_6x6()
+    E, kinv = model.E, 1.0 / model.kdiag
+    single = np.flatnonzero(~block)[[0, 5, 11]]
+    base = np.full(2 * E, FREE)
+    base[2 * single] = LOCKED
+    now = base.copy()
+    now[2 * single[:released]] = FREE
+
+    def rows(mode):
+        G, d, active = model.constraints(mode, model.slots.compliance)
+        return np.concatenate([np.arange(E), E + active]), G, d
+    ids0, G0, d0 = rows(base)
+    kept = KeptSchur(ids0, G0, kinv, d0, 3 * E)
+    assert kept.base.nullity == 0
+    ids, G, d = rows(now)
+    assert len(ids) == len(ids0) - released and kept.borders(ids)
+    bordered = kept.bordered(ids, G, d)
+    fresh = SchurSolve.factor(G, kinv, d)
+    assert bordered.undetermined().size == 0 == fresh.undetermined().size
+    assert bordered.nullity == 0 == fresh.nullity
+    b = G @ (kinv * model.f)
+    lam, lam0 = bordered.solve(b), fresh.solve(b)
+    assert np.abs(lam - lam0).max() <= 1e-12 * np.abs(lam0).max()
