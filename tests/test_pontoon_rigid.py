@@ -132,3 +132,37 @@ def test_soft_beams_hold_joints_deterministically():
         [(e.load_factor, e.joint, e.change) for e in b.events]
     assert any("held" in e.change for e in a.events)
     assert a.final.load_factor == 1.0
+
+
+@pytest.mark.parametrize("load_factor", [1.0, 0.4])
+def test_a_symmetric_half_s_solve_is_the_independent_qp_with_the_axis_moment_by_statics(load_factor):
+    """RigidModules.solve (and its fields) on a symmetric half: the axis (joint n, LOCKED at
+    phi = 0) passes no shear (vr of the last module 0, by symmetry), the last module's left
+    shear is its hinge force, and mu_n, which fields computes by statics (axis_moment), equals
+    the independently assembled QP's (pontoon.checks.qp_chain: its own unknowns and its own
+    axis moment), all at the loads times ``load_factor`` (the QP scales with them: no stop)."""
+    from pontoon.checks import qp_chain
+    n = 5
+    cons = [Connection.rigid(), Connection.elastic(500.0), Connection.hinged(), Connection.elastic(80.0)]
+    loads = dict(centre_forces=[120.0, -30.0, 40.0, 10.0, 60.0], joint_forces=[5.0, 0, -8.0, 3.0, 0, 0],
+                 uniform=[20.0, 0, 10.0, 0, 5.0], centre_moments=[0, 2.0, 0, -1.0, 0],
+                 joint_moments=[0, 1.5, 0, -2.0, 0, 0])
+    st = Structure([Module(0.6, 0.28, 0.2, 0.03)] * n, cons, Loads(n, **loads), Water(1000.0, G),
+                   gap=0.01, symmetric_half=True)
+    mode = np.array([FREE, LOCKED, SPRING, FREE, SPRING, LOCKED])
+    compliance = np.array([0, 0, 1 / 500.0, 0, 1 / 80.0, 0])
+    sol = RigidModules(st).solve(mode, compliance, np.zeros(n + 1), load_factor)
+    qp = qp_chain.end_state(st)
+    scale = np.abs(qp.moment).max()
+    np.testing.assert_allclose(sol.mu, load_factor * qp.moment, rtol=0, atol=1e-9 * scale)
+    assert abs(sol.mu[n]) > 1e-3 * scale                        # the axis carries a moment
+    np.testing.assert_allclose(sol.z, load_factor * qp.heave, rtol=0, atol=1e-9 * np.abs(qp.heave).max())
+    forces = np.abs(qp.hinge_force).max()
+    assert sol.shear[-1, 1] == 0.0
+    np.testing.assert_allclose(sol.shear[1:, 0], load_factor * qp.hinge_force[1:n], rtol=0,
+                               atol=1e-9 * forces)
+    # fields leaves the caller's moments alone (it sets mu_n on a copy)
+    given = sol.mu.copy()
+    given[n] = 0.0
+    again = RigidModules(st).fields(sol.w, given, load_factor)
+    assert given[n] == 0.0 and again.mu[n] == sol.mu[n]
