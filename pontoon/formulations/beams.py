@@ -365,8 +365,6 @@ class BeamModules:
         scale = None
         if self.printed:
             ends = self.element_ends(mode)
-            if self.sym:
-                ends[-1] = Ends.PINNED_PINNED if mode[self.n - 1] == FREE else Ends.FIXED_FIXED
             k = self.code_tables()[0][ends, np.arange(self.n)]
             scale = float(np.max(np.abs(k[:, [0, 2], [0, 2]])))
         return self.terms(compliance, scale).evaluate(mode)

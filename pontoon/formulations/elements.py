@@ -38,10 +38,6 @@ class Ends(IntEnum):
     FIXED_PINNED = 2
     FIXED_FIXED = 3
 
-    @classmethod
-    def of(cls, left_fixed: bool, right_fixed: bool) -> "Ends":
-        return cls(2 * bool(left_fixed) + bool(right_fixed))
-
     @property
     def left_fixed(self) -> bool:
         return self in (Ends.FIXED_PINNED, Ends.FIXED_FIXED)

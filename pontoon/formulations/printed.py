@@ -107,11 +107,6 @@ class PrintedHistory:
         self.df = np.zeros((n, 4))
         self._by_code: np.ndarray | None = None
 
-    def changes(self, ends: np.ndarray):
-        """(dk, df, ends) of every element after moving from the committed ends to ``ends``:
-        left end first, then right end (the joints in index order, as PONTOON meets them)."""
-        return self._moved(np.arange(len(self.L)), np.asarray(ends))
-
     def _moved(self, idx: np.ndarray, ends: np.ndarray):
         """(dk, df, ends) of the elements ``idx`` (indices, repeats allowed) moved from their
         committed ends to ``ends`` (one per index); each element independent of the others."""

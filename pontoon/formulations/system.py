@@ -36,7 +36,7 @@ What the load paths use
   (general layout) solve per increment;
 * the fast path (pontoon.path.fast) evaluates the terms itself, only on the unknowns near a slot
   that changes mode: which matrix rows and columns, right-hand-side entries and map entries a
-  slot's mode touches is the set of terms conditioned on it (:meth:`Terms.depending_on`).  For
+  slot's mode touches is the set of terms conditioned on it (pontoon.path.fast_tables).  For
   that to be exact the terms must be *local*: a slot's terms touch only unknowns near it (the
   unknowns of the modules it joins), and the system must be symmetric (the engine takes the
   changed columns from the changed rows).
@@ -111,14 +111,6 @@ class Terms:
         return cls.of(index, 0, values, (size, 1), conditions)
 
     @classmethod
-    def fixed(cls, matrix) -> "Terms":
-        """The entries of a sparse ``matrix`` (or a dense vector: one column), unconditional."""
-        if not sp.issparse(matrix):
-            matrix = sp.csr_matrix(np.asarray(matrix, float).reshape(-1, 1))
-        c = matrix.tocoo()
-        return cls.of(c.row, c.col, c.data, c.shape)
-
-    @classmethod
     def concat(cls, parts: list["Terms"], shape: tuple[int, int] | None = None) -> "Terms":
         """All entries of ``parts`` (their condition widths padded with 'no condition')."""
         k = max(p.slot.shape[1] for p in parts)
@@ -151,10 +143,6 @@ class Terms:
         """A one-column Terms as a dense vector for ``mode``."""
         on = self.active(mode)
         return np.bincount(self.rows[on], self.values[on], minlength=self.shape[0])
-
-    def depending_on(self, slot: int) -> np.ndarray:
-        """Indices of the entries conditioned on ``slot`` (those a change of its mode touches)."""
-        return np.flatnonzero((self.slot == slot).any(axis=1))
 
 
 @dataclass
