@@ -166,3 +166,27 @@ def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path, capsys):
     assert rc == 2 and err.count("\n") == 1 and "--scheduler = 'tcp://127.0.0.1:9': cannot be " \
         "reached as a Dask scheduler" in err, err
     assert not list((out / "parts").glob("part-*"))
+
+
+@pytest.mark.parametrize("given,kind,want", [
+    ("{from = 2, to = 4}", "centre_force", (2, 3, 4)),
+    ("{from = 7}", "centre_force", (7, 8, 9)),          # 'to' defaults to the last module, 9
+    ("{to = 2}", "centre_force", (1, 2)),               # 'from' defaults to the first, 1
+    ("{from = 3, to = 3}", "centre_force", (3,)),       # 'from' may equal 'to'
+    ("{from = 9}", "joint_force", (9, 10)),             # joints 1..n+1 = 1..10
+    ('"all"', "joint_force", tuple(range(1, 11))),
+], ids=["from-to", "from", "to", "one", "joints from", "all joints"])
+def test_positions_from_to_are_the_modules_or_joints_docs_sweep_md_names(tmp_path, given, kind,
+                                                                         want):
+    """docs/sweep.md: ``positions`` is a list, "all" or ``{from = 2, to = 14}``, modules 1..n
+    (Table 1's base case: 9 modules) or joints 1..n+1 for ``joint_force``."""
+    text = GOOD.replace("[1, 5, 9]", given).replace('"centre_force"', f'"{kind}"')
+    spec = load_spec(write(tmp_path, text))
+    assert spec.load.positions == want
+    assert [cases.case(spec, i).position for i in range(0, spec.total, 4)] == list(want)
+
+
+def test_positions_from_to_with_another_key_is_refused_by_name(tmp_path, capsys):
+    text = GOOD.replace("[1, 5, 9]", "{from = 2, till = 4}")
+    assert refused(tmp_path, capsys, text).strip() == (
+        "pontoon sweep: error: load.positions.till = 4: is not a known key; known: ['from', 'to']")
