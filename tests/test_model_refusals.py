@@ -149,3 +149,17 @@ def test_mat_loads_refuse_a_count_or_a_value_they_cannot_hold():
             lambda: MatLoads(3, point_module=[0, 3], point_x=[0.0, 0.0], point_y=[0.0, 0.0],
                              point_force=[1.0, 1.0]))
     assert MatLoads(1).n == 1 and list(MatLoads(2, force=np.array([1, 2])).force) == [1.0, 2.0]
+
+
+def test_the_model_s_value_objects_are_frozen():
+    """A uniform structure holds one Module n times, and a mat one MatConnection per kind: they
+    are values, so an assignment to one is refused (not silently shared by every module)."""
+    import dataclasses
+
+    from pontoon.model import Water
+    from pontoon.model.mat import MatConnection
+    for obj, field in ((M, "length"), (Connection("hinged"), "stiffness"), (Water(), "g"),
+                       (M.hydrostatics(Water()), "foundation"), (MatConnection(), "stiffness")):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(obj, field, 1.0)
+    assert M.length == 0.6

@@ -190,3 +190,16 @@ def test_positions_from_to_with_another_key_is_refused_by_name(tmp_path, capsys)
     text = GOOD.replace("[1, 5, 9]", "{from = 2, till = 4}")
     assert refused(tmp_path, capsys, text).strip() == (
         "pontoon sweep: error: load.positions.till = 4: is not a known key; known: ['from', 'to']")
+
+
+def test_a_loaded_spec_and_its_cases_cannot_be_changed_after_they_are_fingerprinted(tmp_path):
+    """Spec.fingerprint() decides whether a sweep folder may be resumed (docs/sweep.md), so the
+    spec, its [load] and [locks] parts and each Case are frozen: an assignment is refused."""
+    import dataclasses
+    spec = load_spec(write(tmp_path, GOOD))
+    before = spec.fingerprint()
+    for obj, field, value in ((spec, "seed", 99), (spec.load, "positions", (2,)),
+                              (spec.locks, "tolerance", 0.5), (cases.case(spec, 0), "magnitude", 1.0)):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(obj, field, value)
+    assert spec.fingerprint() == before
