@@ -81,3 +81,27 @@ def test_windows_solved_counts_the_windows_of_tied_events_too(counted):
     lf = [round(e.load_factor, 9) for e in fast.events]
     assert len(lf) - len(set(lf)) >= 3                              # tied pairs
     assert fast.stats["windows_solved"] == counted["windows"] > 0
+
+
+def test_the_cycling_guard_s_set_grows_to_stay_half_full_and_keeps_its_keys():
+    """Engine.room (the visited states of the cycling guard, an open-addressing set of 4096
+    slots, fast_state.seen_add): asked for room for more events than half its size leaves, it
+    moves to the next power of two of at least twice what is needed, with every key it held
+    (seen_rehash); asked for what fits, it stays as it is.  4000 events would be needed to reach
+    this on a path, so the set is filled here directly, on the interpreted kernels."""
+    from pontoon.path import fast
+    from pontoon.path.fast_layout import NSEEN, S_I
+    s = chain(8, [40.0, 0, 0, 90.0, 0, 0, 30.0, 0])
+    eng = fast.Engine(build(s, "rigid-modules"), None, None, False)
+    assert len(eng.seen) == 4096
+    keys = [int(k) for k in np.random.default_rng(5).integers(2, 2**62, 1500)]
+    with np.errstate(over="ignore"):    # the hash's product wraps, as compiled (interpreted.py)
+        assert not any(eng.rules.seen_add(eng.seen, k) for k in keys)
+        eng.S[S_I][NSEEN] = len(keys)
+        before = eng.seen
+        eng.room(547)                   # need 2 (1500 + 547 + 1) = 4096 = its size: fits
+        assert eng.seen is before
+        eng.room(1499)                  # need 2 (1500 + 1499 + 1) = 6000 > 4096: the next
+        assert len(eng.seen) == 16384   # power of two of at least 2 x 6000 = 12000
+        assert all(eng.rules.seen_add(eng.seen, k) for k in keys)  # every key still there
+    assert np.count_nonzero(eng.seen) == len(keys)
