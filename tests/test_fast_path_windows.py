@@ -105,3 +105,19 @@ def test_the_cycling_guard_s_set_grows_to_stay_half_full_and_keeps_its_keys():
         assert len(eng.seen) == 16384   # power of two of at least 2 x 6000 = 12000
         assert all(eng.rules.seen_add(eng.seen, k) for k in keys)  # every key still there
     assert np.count_nonzero(eng.seen) == len(keys)
+
+
+def test_the_rigid_chain_s_twisted_changes_equal_the_full_path_interpreted():
+    """Rigid modules take a twisted factorization's change (pontoon.path.twisted: blocks of
+    one joint's unknowns) instead of a pivoted window; on a chain longer than its reach, on the
+    interpreted kernels, every event is such a change, and the path is the full path's."""
+    n = 120
+    cf = np.zeros(n)
+    cf[5::9] = 15 * 9.81
+    cf *= np.random.default_rng(2).uniform(0.5, 1.5, n)
+    s = chain(n, cf)
+    fast = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
+    full = load_path(build(s, "rigid-modules"), keep_steps=False)
+    assert_same_path(full, fast, s)
+    assert fast.stats["twisted"] == fast.stats["local_updates"] >= n // 2
+    assert fast.stats["mean_window"] < 0.75 * 2 * (n + 1)          # local: not all 2 (n + 1) unknowns
