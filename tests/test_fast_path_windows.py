@@ -121,3 +121,18 @@ def test_the_rigid_chain_s_twisted_changes_equal_the_full_path_interpreted():
     assert_same_path(full, fast, s)
     assert fast.stats["twisted"] == fast.stats["local_updates"] >= n // 2
     assert fast.stats["mean_window"] < 0.75 * 2 * (n + 1)          # local: not all 2 (n + 1) unknowns
+
+
+@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+def test_a_symmetric_half_interpreted_equals_the_full_path(formulation):
+    """A symmetric half's last unknown is the axis moment, not a free end's zero: a banded solve
+    that touched its last row twice (or skipped it) shows there; the interpreted kernels on a
+    half equal the full path."""
+    n = 30
+    cf = np.abs(np.sin(0.7 * np.arange(n))) * 120 + 10
+    s = chain(n, cf, half=True)
+    fast = fast_load_path(build(s, formulation), keep_steps=False, compiled=False)
+    full = load_path(build(s, formulation), keep_steps=False)
+    assert len(full.events) >= 10
+    assert abs(full.final.mu[n]) > 0
+    assert_same_path(full, fast, s)
