@@ -289,3 +289,30 @@ def test_the_errata_tables_group_by_class_and_put_the_measured_effects_first():
     # id, location, printed (its '|' escaped), derived, class, kind, evidence, effect (none)
     assert "| D | PONTOON:377 | x \\| y | d | ocr | k | as printed. |  |" in rest
     assert lines[-1] == ""
+
+
+# -- the public defaults: effects measured unless told not to (the audit's docstring) --------------
+
+def test_the_audit_measures_the_effects_by_default(monkeypatch):
+    seen = []
+    monkeypatch.setattr(effect, "available", lambda: False)      # nothing is run
+    monkeypatch.setattr(audit, "side_by_side", lambda: [])
+    monkeypatch.setattr(audit, "build", lambda measure_effects: seen.append(measure_effects) or ())
+    audit.errata(), audit.to_json(), audit.to_markdown(), audit.table()
+    assert seen == [True] * 5                 # table() builds twice: the rows and the counts
+
+
+def test_build_attaches_effects_by_default_and_the_table_lists_only_the_errata(monkeypatch):
+    flags = []
+    one = (_entry(), _entry(cls=None, status="agrees"))
+    for name in ("pontoon_entries", "fortran_entries", "chapter4_entries", "chapter3_entries"):
+        monkeypatch.setattr(audit, name, lambda: ())
+    monkeypatch.setattr(audit, "pontoon_entries", lambda: one)
+    monkeypatch.setattr(audit, "_attach", lambda e, measure: flags.append(measure) or e)
+    audit.build.cache_clear()
+    try:
+        assert [e.status for e in audit.build()] == ["differs", "agrees"]
+        assert flags == [True, True]
+        assert len(audit.table(False).splitlines()) == 4       # head, rule, one erratum, headline
+    finally:
+        audit.build.cache_clear()
