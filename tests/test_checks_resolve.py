@@ -98,3 +98,33 @@ def test_single_flip_recovery_finds_the_unique_consistent_states():
     assert len(set(calls)) < len(calls)          # a choice was tried twice: the repeat happened
     assert list(new[CRIT]) == [1, 1, 0]
     assert payload == ("payload", tuple(int(s) for s in new))   # the accepted trial's
+
+
+def test_contradicts_reads_each_state_s_rate_rule_and_never_contradicts_a_held_lock():
+    """loadpath.contradicts by its docstring, case by case: a lock at the positive stop (state 1)
+    is contradicted by a moment rate below -tol, at the negative stop (-1) by one above +tol; a
+    free joint (0) at stop ``side`` by turning outward (side * dphi > tol); a held lock never,
+    whatever its rates; a held joint that is free is judged as any free one."""
+    c = loadpath.contradicts
+    tol = 1e-9
+    assert c(1, 1, False, 0.0, -2e-9, tol, tol) and not c(1, 1, False, 0.0, -1e-9, tol, tol)
+    assert c(-1, -1, False, 0.0, 2e-9, tol, tol) and not c(-1, -1, False, 0.0, 1e-9, tol, tol)
+    assert c(0, 1, False, 2e-9, 0.0, tol, tol) and not c(0, 1, False, -2e-9, 0.0, tol, tol)
+    assert c(0, -1, False, -2e-9, 0.0, tol, tol) and not c(0, -1, False, 1e-9, 0.0, tol, tol)
+    assert not c(1, 1, True, 5.0, -5.0, tol, tol) and not c(-1, -1, True, -5.0, 5.0, tol, tol)
+    assert c(0, 1, True, 2e-9, 0.0, tol, tol)
+
+
+def test_pontoon_rules_stop_after_their_cycle_budget_by_name():
+    """pontoon_rules.pontoon_path(max_cycles=k) on Appendix H, whose printout has N_CYCLES = 5
+    cycles (golden/appendix_h.py, from the thesis): a budget of 5 runs it to its end, one of 4
+    stops with the rules' own CyclingError naming the budget."""
+    import pytest
+    from golden.appendix_h import N_CYCLES
+    from pontoon.errors import CyclingError
+    from pontoon.path.pontoon_rules import pontoon_path
+    from pontoon.solver import build
+    from tests.test_checks_gaps import appendix_h
+    assert len(pontoon_path(build(appendix_h(), "beams", "printed"), max_cycles=N_CYCLES).steps) == N_CYCLES
+    with pytest.raises(CyclingError, match=rf"^PONTOON's rules: more than {N_CYCLES - 1} cycles$"):
+        pontoon_path(build(appendix_h(), "beams", "printed"), max_cycles=N_CYCLES - 1)

@@ -136,3 +136,53 @@ def test_a_symmetric_half_interpreted_equals_the_full_path(formulation):
     assert len(full.events) >= 10
     assert abs(full.final.mu[n]) > 0
     assert_same_path(full, fast, s)
+
+
+def _distinct(n: int = 40):
+    cf = np.zeros(n)
+    cf[3::9] = 15 * 9.81
+    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
+    return chain(n, cf)
+
+
+def test_a_refresh_every_k_events_is_counted_and_changes_nothing():
+    """refresh_every=4: a full solve after every 4th event (fast.py: I[SINCE] >= refresh_every),
+    each one counted in stats['refreshes'] with the first; the events and end state are the
+    full path's all the same."""
+    s = _distinct()
+    fast = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False,
+                          refresh_every=4)
+    full = load_path(build(s, "rigid-modules"), keep_steps=False)
+    assert_same_path(full, fast, s)
+    assert len(fast.events) >= 20
+    assert fast.stats["refreshes"] == 1 + len(fast.events) // 4
+
+
+def test_the_event_budget_stops_the_fast_path_with_the_full_path_s_error():
+    """max_events=3: the fourth event exceeds the budget; the fast path raises the full path's
+    CyclingError, word for word (the same load factor, the same count)."""
+    from pontoon.errors import CyclingError
+    s = _distinct()
+    with pytest.raises(CyclingError) as full:
+        load_path(build(s, "rigid-modules"), keep_steps=False, max_events=3)
+    with pytest.raises(CyclingError) as fast:
+        fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False, max_events=3)
+    assert str(fast.value) == str(full.value)
+    assert str(full.value).startswith("the load path cycles at load factor ")
+    assert str(full.value).endswith(" after 4 events (states revisit or no progress)")
+
+
+def test_the_interpreted_njit_is_the_identity_and_only_kernel_modules_are_interpreted():
+    """interpreted._njit stands for numba.njit in every form the kernels use (``@njit``,
+    ``@njit(cache=True, ...)``, ``njit(f)``) and returns the function itself; a module that is
+    not one of the fast path's kernels is refused by name."""
+    def f(x):
+        return x + 1
+    assert interpreted._njit(f) is f
+    assert interpreted._njit(cache=True)(f) is f
+    assert interpreted._njit(cache=True, inline="always")(f) is f
+    with pytest.raises(ValueError) as err:
+        interpreted.module("pontoon.path.fast")
+    assert str(err.value) == ("pontoon.path.fast is not one of the fast path's kernel modules "
+                              "('pontoon.path.kernels', 'pontoon.path.twisted', "
+                              "'pontoon.path.fast_state', 'pontoon.path.fast_kernel')")
