@@ -163,3 +163,18 @@ def test_joint_equilibrium_takes_the_joint_loads_and_the_last_joint_s_shear():
     assert E.equilibrium_residuals(res, {2: 3.0})["max_shear_jump"] == 1.0
     one = E.equilibrium_residuals(_result(y=[0.0]))
     assert one == {"max_shear_jump": 0.0, "max_moment_jump": 0.0, "shear_at_last_joint": 0.0}
+
+
+@pytest.mark.parametrize("joints", [3, 4])
+def test_the_shortest_continuous_beams_settle_p_over_k_once_corrected(joints):
+    """Two and three members (beam_dat's module and load, fewer joints): every member is an end
+    member or next to one, and with every coefficient exact and subroutines 11/12 for the end
+    members the free beam under p settles by p/K = 12000/12000 = 1 everywhere, bending nowhere
+    (every member-end shear and moment 0, to 1e-9 of p L^2 = 1.728e6); as printed not."""
+    dat = E.beam_dat().replace(" 9 ", f" {joints} ", 1)
+    after = E.run(dat, audit.correction_for("all"))
+    assert after.error is None and len(after.y) == joints
+    assert np.max(np.abs(after.y - 1.0)) < 1e-9
+    ends = np.concatenate([after.tl, after.ml, after.tr, after.mr])
+    assert len(ends) == 4 * (joints - 1) and np.max(np.abs(ends)) < 1e-9 * 12000 * 12**2
+    assert np.max(np.abs(E.run(dat).y - 1.0)) > 0.05
