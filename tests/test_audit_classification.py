@@ -33,6 +33,28 @@ def test_a_decimal_beyond_half_a_unit_is_a_wrong_coefficient():
     assert (status, cls, kind) == ("differs", "code", "wrong coefficient")
 
 
+def test_a_decimal_exactly_half_a_unit_off_is_still_a_rounding():
+    """'within half a unit of its last printed digit' includes the half: .13 for 1/8 = .125."""
+    st = SimpleNamespace(rhs="K(1, 1) + .13 * X")
+    status, cls, kind, evidence = _judge(st, sp.Rational("0.13") * X, X / 8)
+    assert (status, cls, kind) == ("differs", "rounding", "rounded decimal")
+    assert evidence.startswith(".13 stands for 1/8 = 0.1250000: error 5.00e-03 (4.0e-02 relative)")
+
+
+def test_a_wrong_sign_is_named_in_the_evidence():
+    st = SimpleNamespace(rhs="K(1, 1) - .0333 * X")
+    status, cls, kind, evidence = _judge(st, -sp.Rational("0.0333") * X, X / 30)
+    assert (status, cls, kind) == ("differs", "code", "wrong coefficient")
+    assert evidence == ("term X: printed -333/10000 (.0333), derived 1/30 = 0.033333: wrong sign "
+                        "and off by -0.06663")
+    same_sign = _judge(SimpleNamespace(rhs=".0334 * X"), sp.Rational("0.0334") * X, X / 30)[3]
+    assert "wrong sign" not in same_sign
+    # a term the derivation lacks altogether is off, not of the wrong sign
+    absent = _judge(SimpleNamespace(rhs="X / 3 + .05 * L"), X / 3 + sp.Rational("0.05") * L, X / 3)
+    assert absent[:3] == ("differs", "code", "wrong coefficient")
+    assert absent[3] == "term L: printed 1/20 (.05), derived 0 = 0.000000: off by +0.05000"
+
+
 def test_an_exact_statement_agrees():
     assert _judge(SimpleNamespace(rhs="X / 3"), X / 3, X / 3)[:3] == ("agrees", None, "exact")
 
