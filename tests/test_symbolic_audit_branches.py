@@ -316,3 +316,23 @@ def test_build_attaches_effects_by_default_and_the_table_lists_only_the_errata(m
         assert len(audit.table(False).splitlines()) == 4       # head, rule, one erratum, headline
     finally:
         audit.build.cache_clear()
+
+
+def test_the_json_holds_the_counts_the_errata_every_item_and_the_whole_effect(monkeypatch):
+    import json
+    items = (_entry(cls="code"), _entry(cls=None, status="agrees"), _entry(cls="text"))
+    monkeypatch.setattr(audit, "build", lambda measure_effects=True: items)
+    monkeypatch.setattr(audit, "side_by_side", lambda: [{"line": 329}])
+    monkeypatch.setattr(audit, "measured_effect", lambda k: {"correction": f"fix {k}"})
+    monkeypatch.setattr(effect, "available", lambda: True)
+    doc = json.loads(audit.to_json(True))
+    assert doc["counts"] == {"checked": 3, "agrees": 1, "text": 1, "code": 1, "rounding": 0,
+                             "ocr": 0, "undecidable": 0}
+    assert [e["class"] for e in doc["errata"]] == ["code", "text"]
+    assert [e["status"] for e in doc["checked"]] == ["differs", "agrees", "differs"]
+    assert doc["whole_effect"] == {"correction": "fix all"}
+    assert doc["side_by_side"] == [{"line": 329}]
+    assert set(doc["classes"]) == {"code", "rounding", "text", "ocr", "undecidable"}
+    assert json.loads(audit.to_json(False))["whole_effect"] == "not yet measured"
+    monkeypatch.setattr(effect, "available", lambda: False)
+    assert json.loads(audit.to_json(True))["whole_effect"] == "not yet measured"
