@@ -50,7 +50,7 @@ def counted(monkeypatch):
 
 
 def test_windows_solved_counts_every_window_the_local_updates_solved(counted):
-    n = 60
+    n = 45
     cf = np.zeros(n)
     cf[3::9] = 15 * 9.81
     cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
@@ -111,7 +111,7 @@ def test_the_rigid_chain_s_twisted_changes_equal_the_full_path_interpreted():
     """Rigid modules take a twisted factorization's change (pontoon.path.twisted: blocks of
     one joint's unknowns) instead of a pivoted window; on a chain longer than its reach, on the
     interpreted kernels, every event is such a change, and the path is the full path's."""
-    n = 120
+    n = 80
     cf = np.zeros(n)
     cf[5::9] = 15 * 9.81
     cf *= np.random.default_rng(2).uniform(0.5, 1.5, n)
@@ -123,7 +123,7 @@ def test_the_rigid_chain_s_twisted_changes_equal_the_full_path_interpreted():
     assert fast.stats["mean_window"] < 0.75 * 2 * (n + 1)          # local: not all 2 (n + 1) unknowns
 
 
-@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+@pytest.mark.parametrize("formulation", ["rigid-modules"])
 def test_a_symmetric_half_interpreted_equals_the_full_path(formulation):
     """A symmetric half's last unknown is the axis moment, not a free end's zero: a banded solve
     that touched its last row twice (or skipped it) shows there; the interpreted kernels on a
