@@ -318,7 +318,7 @@ def test_build_attaches_effects_by_default_and_the_table_lists_only_the_errata(m
         audit.build.cache_clear()
 
 
-def test_the_json_holds_the_counts_the_errata_every_item_and_the_whole_effect(monkeypatch):
+def test_the_audit_document_holds_the_counts_the_errata_every_item_and_the_whole_effect(monkeypatch):
     import json
     items = (_entry(cls="code"), _entry(cls=None, status="agrees"), _entry(cls="text"))
     monkeypatch.setattr(audit, "build", lambda measure_effects=True: items)

@@ -61,5 +61,5 @@ def test_a_thesis_location_gives_its_text_and_equation():
     assert plain["text"] == "section 3.3.1 symbol list" and "equation" not in plain
 
 
-def test_a_measured_effect_is_kept_in_the_json():
+def test_a_measured_effect_is_kept_in_the_dictionary_form():
     assert _e(cls="rounding", effect={"appendix_h": 1}).to_json()["effect"] == {"appendix_h": 1}
