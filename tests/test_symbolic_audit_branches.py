@@ -289,3 +289,50 @@ def test_the_errata_tables_group_by_class_and_put_the_measured_effects_first():
     # id, location, printed (its '|' escaped), derived, class, kind, evidence, effect (none)
     assert "| D | PONTOON:377 | x \\| y | d | ocr | k | as printed. |  |" in rest
     assert lines[-1] == ""
+
+
+# -- the public defaults: effects measured unless told not to (the audit's docstring) --------------
+
+def test_the_audit_measures_the_effects_by_default(monkeypatch):
+    seen = []
+    monkeypatch.setattr(effect, "available", lambda: False)      # nothing is run
+    monkeypatch.setattr(audit, "side_by_side", lambda: [])
+    monkeypatch.setattr(audit, "build", lambda measure_effects: seen.append(measure_effects) or ())
+    audit.errata(), audit.to_json(), audit.to_markdown(), audit.table()
+    assert seen == [True] * 5                 # table() builds twice: the rows and the counts
+
+
+def test_build_attaches_effects_by_default_and_the_table_lists_only_the_errata(monkeypatch):
+    flags = []
+    one = (_entry(), _entry(cls=None, status="agrees"))
+    for name in ("pontoon_entries", "fortran_entries", "chapter4_entries", "chapter3_entries"):
+        monkeypatch.setattr(audit, name, lambda: ())
+    monkeypatch.setattr(audit, "pontoon_entries", lambda: one)
+    monkeypatch.setattr(audit, "_attach", lambda e, measure: flags.append(measure) or e)
+    audit.build.cache_clear()
+    try:
+        assert [e.status for e in audit.build()] == ["differs", "agrees"]
+        assert flags == [True, True]
+        assert len(audit.table(False).splitlines()) == 4       # head, rule, one erratum, headline
+    finally:
+        audit.build.cache_clear()
+
+
+def test_the_audit_document_holds_the_counts_the_errata_every_item_and_the_whole_effect(monkeypatch):
+    import json
+    items = (_entry(cls="code"), _entry(cls=None, status="agrees"), _entry(cls="text"))
+    monkeypatch.setattr(audit, "build", lambda measure_effects=True: items)
+    monkeypatch.setattr(audit, "side_by_side", lambda: [{"line": 329}])
+    monkeypatch.setattr(audit, "measured_effect", lambda k: {"correction": f"fix {k}"})
+    monkeypatch.setattr(effect, "available", lambda: True)
+    doc = json.loads(audit.to_json(True))
+    assert doc["counts"] == {"checked": 3, "agrees": 1, "text": 1, "code": 1, "rounding": 0,
+                             "ocr": 0, "undecidable": 0}
+    assert [e["class"] for e in doc["errata"]] == ["code", "text"]
+    assert [e["status"] for e in doc["checked"]] == ["differs", "agrees", "differs"]
+    assert doc["whole_effect"] == {"correction": "fix all"}
+    assert doc["side_by_side"] == [{"line": 329}]
+    assert set(doc["classes"]) == {"code", "rounding", "text", "ocr", "undecidable"}
+    assert json.loads(audit.to_json(False))["whole_effect"] == "not yet measured"
+    monkeypatch.setattr(effect, "available", lambda: False)
+    assert json.loads(audit.to_json(True))["whole_effect"] == "not yet measured"
