@@ -180,6 +180,16 @@ def test_a_sweep_with_failed_cases_says_how_many_and_exits_3(tmp_path, capsys, m
         assert r["state"] == [0] * 10 and r["ever_locked"] == [False] * 10
         assert all(math.isnan(r[k]) for k in ("max_displacement", "max_abs_moment",
                                                "min_freeboard"))
+    # the envelope of no solved case: counts, and null (NaN) everywhere; the joints' x are the
+    # module lengths and gaps of the base case (0.6 m modules, gap 0.01 m)
+    env = json.loads((tmp_path / "out" / "envelope.json").read_text())
+    assert (env["cases"], env["failed"], env["total"]) == (0, 2, 2)
+    assert env["max_displacement"] is env["max_displacement_joint"] is env["max_abs_moment"] is None
+    assert env["joints"]["x"] == pytest.approx([j * 0.6 + max(j - 1, 0) * 0.01 for j in range(10)])
+    for name in ("displacement_max", "displacement_min", "moment_abs_max", "p_lock", "p_locked_end"):
+        assert env["joints"][name] == [None] * 10, name
+    assert [(b["position"], b["cases"], b["failed"], b["max_displacement"], b["mean_events"])
+            for b in env["by_load"]] == [(1, 1, 1, None, None), (5, 1, 1, None, None)]
 
 
 # --- pontoon reproduce ------------------------------------------------------------------------
@@ -202,13 +212,3 @@ def test_a_reproduction_that_cannot_be_written_is_one_line_and_exit_2(tmp_path, 
     rc, err, _ = _run(capsys, ["reproduce", "--out", out, "--only", "errata"])
     assert rc == 2 and err == ["pontoon reproduce: error: " + line.replace("OUT", str(out))]
     assert not out.exists()
-    # the envelope of no solved case: counts, and null (NaN) everywhere; the joints' x are the
-    # module lengths and gaps of the base case (0.6 m modules, gap 0.01 m)
-    env = json.loads((tmp_path / "out" / "envelope.json").read_text())
-    assert (env["cases"], env["failed"], env["total"]) == (0, 2, 2)
-    assert env["max_displacement"] is env["max_displacement_joint"] is env["max_abs_moment"] is None
-    assert env["joints"]["x"] == pytest.approx([j * 0.6 + max(j - 1, 0) * 0.01 for j in range(10)])
-    for name in ("displacement_max", "displacement_min", "moment_abs_max", "p_lock", "p_locked_end"):
-        assert env["joints"][name] == [None] * 10, name
-    assert [(b["position"], b["cases"], b["failed"], b["max_displacement"], b["mean_events"])
-            for b in env["by_load"]] == [(1, 1, 1, None, None), (5, 1, 1, None, None)]
