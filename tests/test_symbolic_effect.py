@@ -178,3 +178,12 @@ def test_the_shortest_continuous_beams_settle_p_over_k_once_corrected(joints):
     ends = np.concatenate([after.tl, after.ml, after.tr, after.mr])
     assert len(ends) == 4 * (joints - 1) and np.max(np.abs(ends)) < 1e-9 * 12000 * 12**2
     assert np.max(np.abs(E.run(dat).y - 1.0)) > 0.05
+
+
+def test_a_change_is_relative_to_the_largest_printed_value_and_none_when_not_comparable():
+    base = _result(y=[2.0, -4.0], tl=[0.0], ml=[], tr=[1.0, 1.0], mr=[0.0, 0.0])
+    new = _result(y=[2.0, -3.0], tl=[0.0], ml=[], tr=[1.0], mr=[0.0, 0.0])
+    got = E.compare(base, new)["max_rel_change"]
+    assert got["y"] == 0.25                   # |(-4) - (-3)| / max(2, 4)
+    assert got["tl"] == 0.0 and got["mr"] == 0.0     # all zero: no change, no division by zero
+    assert got["ml"] is None and got["tr"] is None   # nothing printed / different lengths
