@@ -352,14 +352,19 @@ def run_tests(tree: Path, tests: list[str], timeout: float,
     t0 = time.monotonic()
     failed = ""
     try:
-        proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-rf", "-p",
+        proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-rfE", "-p",
                                "no:cacheprovider", "-p", "no:randomly", *tests], cwd=tree, env=env,
                               capture_output=True, text=True, timeout=timeout)
         status = "survived" if proc.returncode == 0 else ("killed" if proc.returncode == 1
                                                          else f"error {proc.returncode}")
         for line in proc.stdout.splitlines():
-            if line.startswith("FAILED "):
-                failed = line[len("FAILED "):].split(" - ")[0].strip()
+            # a failing test, or one whose fixture raised (ERROR): the kill is re-checked on
+            # the unmutated tree under its node id either way
+            for word in ("FAILED ", "ERROR "):
+                if line.startswith(word):
+                    failed = line[len(word):].split(" - ")[0].strip()
+                    break
+            if failed:
                 break
     except subprocess.TimeoutExpired:
         status = "timeout"
