@@ -163,3 +163,14 @@ def test_the_model_s_value_objects_are_frozen():
         with pytest.raises(dataclasses.FrozenInstanceError):
             setattr(obj, field, 1.0)
     assert M.length == 0.6
+
+
+def test_a_hinged_rigid_connection_needs_both_lock_angles():
+    """section 3.3.4: a hinged-rigid joint locks at +lock_positive and -lock_negative; the Python
+    API refuses one left out (Connection.hinged_rigid is the shorthand that copies it)."""
+    refused("connection.lock_positive = None: is required for a hinged-rigid joint",
+            lambda: Connection("hinged-rigid", lock_negative=0.01))
+    refused("connection.lock_negative = None: is required for a hinged-rigid joint",
+            lambda: Connection("hinged-rigid", lock_positive=0.01))
+    c = Connection.hinged_rigid(0.01)
+    assert (c.lock_positive, c.lock_negative) == (0.01, 0.01)

@@ -203,3 +203,12 @@ def test_a_loaded_spec_and_its_cases_cannot_be_changed_after_they_are_fingerprin
         with pytest.raises(dataclasses.FrozenInstanceError):
             setattr(obj, field, value)
     assert spec.fingerprint() == before
+
+
+def test_a_sweep_folder_without_finished_batches_reads_as_no_rows(tmp_path):
+    """pontoon.sweep.store.read on a folder no batch was written to: an empty table of the rows'
+    columns (docs/sweep.md: case, position, ..., error), not an error."""
+    from pontoon.sweep.store import read
+    table = read(tmp_path)
+    assert table.num_rows == 0
+    assert {"case", "position", "magnitude", "error", "displacement"} <= set(table.column_names)
