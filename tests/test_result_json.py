@@ -160,3 +160,22 @@ def test_pontoon_rules_write_the_slopes_of_the_first_step():
     np.testing.assert_allclose(a.slope, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
     free = a.states == 0
     assert np.abs(a.slope[1:-1, 0] - a.slope[1:-1, 1])[free[1:-1]].max() > 1e-4
+
+
+def test_a_steps_choice_that_is_not_one_of_none_events_all_is_refused():
+    """The writers' ``steps`` (pontoon solve --steps: none, events, all) for a chain and a mat;
+    a mat's result writes no step for 'none' and every step otherwise."""
+    from pontoon.io import mat_json
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    _, result = _mixed()
+    with pytest.raises(ValueError, match=r"^steps = 'some': must be one of \('none', 'events', 'all'\)$"):
+        to_dict(result, steps="some")
+    mat = Mat.grid(1, 2, Module(0.6, 0.28, 0.2, 0.03), MatConnection("hinged"),
+                   loads=MatLoads(2, force=[9.81, 0.0]))
+    mres = solve(mat)
+    with pytest.raises(ValueError, match=r"^steps = 'some': must be one of \('none', 'events', 'all'\)$"):
+        mat_json.to_dict(mres, steps="some")
+    assert mat_json.to_dict(mres, steps="none")["steps"] == []
+    assert len(mat_json.to_dict(mres, steps="all")["steps"]) == len(mres.steps) >= 1

@@ -212,3 +212,17 @@ def test_a_sweep_folder_without_finished_batches_reads_as_no_rows(tmp_path):
     table = read(tmp_path)
     assert table.num_rows == 0
     assert {"case", "position", "magnitude", "error", "displacement"} <= set(table.column_names)
+
+
+def test_a_case_number_off_the_sweep_and_an_unknown_backend_are_refused(tmp_path):
+    """cases.case numbers cases 0..total-1 (GOOD: 3 positions x 1 magnitude x 4 samples = 12);
+    runner.client_for knows the backends of docs/sweep.md only."""
+    from pontoon.sweep.runner import client_for
+    spec = load_spec(write(tmp_path, GOOD))
+    assert cases.case(spec, 11).case == 11 and cases.case(spec, 0).case == 0
+    for bad in (12, -1):
+        with pytest.raises(IndexError, match=rf"^case {bad} is not in 0\.\.11$"):
+            cases.case(spec, bad)
+    with pytest.raises(ValueError, match=r"^backend 'threads': must be one of \('in-process', "
+                                         r"'processes', 'scheduler'\)$"):
+        client_for("threads")
