@@ -149,3 +149,28 @@ def test_mat_loads_refuse_a_count_or_a_value_they_cannot_hold():
             lambda: MatLoads(3, point_module=[0, 3], point_x=[0.0, 0.0], point_y=[0.0, 0.0],
                              point_force=[1.0, 1.0]))
     assert MatLoads(1).n == 1 and list(MatLoads(2, force=np.array([1, 2])).force) == [1.0, 2.0]
+
+
+def test_the_model_s_value_objects_are_frozen():
+    """A uniform structure holds one Module n times, and a mat one MatConnection per kind: they
+    are values, so an assignment to one is refused (not silently shared by every module)."""
+    import dataclasses
+
+    from pontoon.model import Water
+    from pontoon.model.mat import MatConnection
+    for obj, field in ((M, "length"), (Connection("hinged"), "stiffness"), (Water(), "g"),
+                       (M.hydrostatics(Water()), "foundation"), (MatConnection(), "stiffness")):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(obj, field, 1.0)
+    assert M.length == 0.6
+
+
+def test_a_hinged_rigid_connection_needs_both_lock_angles():
+    """section 3.3.4: a hinged-rigid joint locks at +lock_positive and -lock_negative; the Python
+    API refuses one left out (Connection.hinged_rigid is the shorthand that copies it)."""
+    refused("connection.lock_positive = None: is required for a hinged-rigid joint",
+            lambda: Connection("hinged-rigid", lock_negative=0.01))
+    refused("connection.lock_negative = None: is required for a hinged-rigid joint",
+            lambda: Connection("hinged-rigid", lock_positive=0.01))
+    c = Connection.hinged_rigid(0.01)
+    assert (c.lock_positive, c.lock_negative) == (0.01, 0.01)
