@@ -273,3 +273,12 @@ def test_help_gives_defaults_and_units_without_internal_words(capsys):
         assert word not in text + top
     for needed in ("default", "moment per radian", "force x length^2", "Exit status", "docs/"):
         assert needed in text
+
+
+def test_a_progress_mode_other_than_auto_always_never_is_refused():
+    """--progress auto|always|never (pontoon.io.progress.MODES): another mode is a programming
+    error, refused by name; the default is 'auto'."""
+    with pytest.raises(ValueError, match=r"^progress mode 'sometimes': must be one of \('auto', "
+                                         r"'always', 'never'\)$"):
+        Progress("sometimes")
+    assert Progress().mode == "auto"
