@@ -299,3 +299,20 @@ def test_a_mat_case_at_the_rules_boundaries_is_read():
     e = mat.edges
     rigid = [(int(a), int(b)) for a, b, k in zip(e.a, e.b, e.kind) if k != e.kind[0]]
     assert rigid == [(2, 3)]
+
+
+def test_an_argparse_error_no_pattern_names_quotes_the_whole_command_line(tmp_path, capsys,
+                                                                         monkeypatch):
+    """pontoon.cli.Parser.error: a message none of _ARGPARSE's forms matches (an ambiguous
+    abbreviation) is given with the command line as its value, exit 2, nothing written."""
+    argv = ["solve", "--p", "x"]
+    monkeypatch.setattr("sys.argv", ["pontoon", *argv])
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    assert info.value.code == 2
+    (line,) = capsys.readouterr().err.splitlines()      # the options matched may grow
+    assert line.startswith("pontoon solve: error: command line = 'solve --p x': ambiguous "
+                           "option: --p could match --")
+    assert line.endswith(" (see pontoon solve --help)") and "--plot" in line
+    assert list(tmp_path.iterdir()) == []
