@@ -28,7 +28,10 @@ from pontoon.formulations.rigid import RigidModules
 @dataclass
 class QPResult:
     """The QP minimiser ``w``, the joint moments ``mu`` (multipliers, sagging positive), the joint
-    rotations ``phi``, the solver used and the KKT residuals ``kkt`` (name -> relative value)."""
+    rotations ``phi``, the solver used and the KKT residuals ``kkt`` (name -> relative value).
+    On a symmetric half (``Structure.symmetric_half``) the last entry of ``mu`` is the multiplier
+    of the axis condition w_n = w_(n-1), not the axis joint's moment; pontoon compares only ``w``
+    (and the KKT residuals) with the load path (pontoon.conformance.crosscheck.qp_end_state)."""
 
     w: np.ndarray
     mu: np.ndarray
