@@ -71,3 +71,13 @@ def test_a_zero_moment_of_inertia_names_e_and_its_member():
         read_pont_dat(_dat(**{"I(3)": " 0"}))
     assert str(err.value).startswith(f"PONT.DAT lines 3, {LINE['I(3)']} (E, I(3)) = 0.0: E*I must "
                                      "be positive, between 1e-30 and 1e+30")
+
+
+@pytest.mark.parametrize("item,text", [("M0", " 2.5"), ("M2", " 0.5"), ("M3", " 1.5")])
+def test_a_code_that_is_not_whole_is_refused_not_truncated(item, text):
+    """M0 (the structure type), M2 and M3 (constant I, constant K) are whole numbers: 2.5 is
+    refused, not read as 2 (seed 8117's survivor pont_dat.py:71, the raise deleted)."""
+    with pytest.raises(ValidationError) as err:
+        read_pont_dat(_dat(**{item: text}))
+    assert str(err.value) == (f"PONT.DAT line {LINE[item]} ({item}) = {float(text)}: must be a "
+                              "whole number")
