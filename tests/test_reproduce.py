@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import re
+from pathlib import Path
 
 import pytest
 
@@ -69,3 +70,28 @@ def test_html_page_embeds_every_figure(report):
 def test_unknown_section_is_refused_with_the_choices(capsys):
     assert main(["reproduce", "--only", "nope"]) == 2
     assert "'nope' is not a section" in capsys.readouterr().err
+
+
+def test_chapter3_heave_table_holds_vertical_equilibrium_in_every_row(report):
+    """Every row of the chapter 3 heave table (RIGID1, RIGID2 at 1..15 kg; HINGE and RIGID at
+    15 kg) balances the load: rho L B sum DIS(i) = V(9) = -W (the programs' convention:
+    stiffness rho g L B per pontoon, the load W kg times g; legacy/cases/table1/T1PARAM gives
+    L = 0.6, B = 0.28, rho = 1000), whatever the joints do; RIGID (every joint rigid) heaves
+    all nine pontoons alike by -W / (9 rho L B).  Seed 8117's survivor
+    reproduction/sections/chapter3.py:124 (HINGE and RIGID run at +15 kg instead of -15) breaks
+    both."""
+    import csv
+
+    params = [float(x) for x in (Path(__file__).resolve().parents[1] / "legacy" / "cases" /
+                                 "table1" / "T1PARAM").read_text().split()]
+    L, B, rho = params[0], params[1], params[9]
+    with open(report / "tables" / "chapter3_heave.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["program"] for r in rows] == ["RIGID1"] * 15 + ["RIGID2"] * 15 + ["HINGE", "RIGID"]
+    for r in rows:
+        dis = [float(r[f"DIS({i})"]) for i in range(1, 10)]
+        w = float(r["load kg"])
+        # each DIS is printed to 6 decimals: nine roundings of at most 5e-7 m
+        assert rho * L * B * sum(dis) == pytest.approx(-w, abs=rho * L * B * 9 * 5e-7), r
+    rigid = [float(rows[-1][f"DIS({i})"]) for i in range(1, 10)]
+    assert rigid == pytest.approx([-15 / (9 * rho * L * B)] * 9, abs=5e-7)
