@@ -186,3 +186,25 @@ def test_the_interpreted_njit_is_the_identity_and_only_kernel_modules_are_interp
     assert str(err.value) == ("pontoon.path.fast is not one of the fast path's kernel modules "
                               "('pontoon.path.kernels', 'pontoon.path.twisted', "
                               "'pontoon.path.fast_state', 'pontoon.path.fast_kernel')")
+
+
+@pytest.mark.parametrize("formulation", ["beams", "rigid-modules"])
+def test_a_refresh_every_k_steps_counts_tied_steps_once(formulation):
+    """Mirror-symmetric loads tie every event in a mirror pair (15 modules: no joint on the
+    axis), so each step is taken outside the compiled loop (Engine.complex_event): each counts
+    as one step towards refresh_every (fast.py: I[SINCE] += 1), so k = 2 or 3 adds
+    floor(steps / k) full solves to those of a path that never refreshes, and the path stays the
+    full path's.  Seed 8117's survivor fast.py:292 (+= 2: a tied step counted twice) fails it."""
+    n = 15
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150
+    s = chain(n, 0.5 * (cf + cf[::-1]))
+    never = fast_load_path(build(s, formulation), keep_steps=False, compiled=False,
+                           refresh_every=10**9)
+    steps = len({round(e.load_factor, 9) for e in never.events})
+    assert steps == 5 and len(never.events) >= 2 * steps          # every step ties two or more
+    full = load_path(build(s, formulation), keep_steps=False)
+    for k in (2, 3):
+        p = fast_load_path(build(s, formulation), keep_steps=False, compiled=False,
+                           refresh_every=k)
+        assert_same_path(full, p, s)
+        assert p.stats["refreshes"] - never.stats["refreshes"] == steps // k
