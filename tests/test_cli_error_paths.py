@@ -15,15 +15,7 @@ import pytest
 from pontoon.cli import main
 from pontoon.errors import CyclingError, SingularSystemError, ValidationError
 
-ROOT = Path(__file__).resolve().parents[1]
-TABLE1 = ROOT / "golden" / "reference" / "cases" / "table1_hinged_rigid.toml"
-SPEC = f"""[base]
-case = "{TABLE1}"
-[load]
-kind = "centre_force"
-positions = [1, 5]
-magnitudes = [10.0]
-"""
+from test_cli_refusals import SPEC, TABLE1  # noqa: E402 - the same case and sweep spec
 MAT = """[mat]
 rows = 1
 columns = 2

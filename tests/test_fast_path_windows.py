@@ -51,10 +51,7 @@ def counted(monkeypatch):
 
 def test_windows_solved_counts_every_window_the_local_updates_solved(counted):
     n = 45
-    cf = np.zeros(n)
-    cf[3::9] = 15 * 9.81
-    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
-    s = chain(n, cf)
+    s = _distinct(n)
     fast = fast_load_path(build(s, "beams"), keep_steps=False, compiled=False)
     full = load_path(build(s, "beams"), keep_steps=False)
     assert_same_path(full, fast, s)
@@ -112,10 +109,7 @@ def test_the_rigid_chain_s_twisted_changes_equal_the_full_path_interpreted():
     one joint's unknowns) instead of a pivoted window; on a chain longer than its reach, on the
     interpreted kernels, every event is such a change, and the path is the full path's."""
     n = 80
-    cf = np.zeros(n)
-    cf[5::9] = 15 * 9.81
-    cf *= np.random.default_rng(2).uniform(0.5, 1.5, n)
-    s = chain(n, cf)
+    s = _distinct(n, first=5, seed=2)
     fast = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
     full = load_path(build(s, "rigid-modules"), keep_steps=False)
     assert_same_path(full, fast, s)
@@ -138,10 +132,12 @@ def test_a_symmetric_half_interpreted_equals_the_full_path(formulation):
     assert_same_path(full, fast, s)
 
 
-def _distinct(n: int = 40):
+def _distinct(n: int = 40, first: int = 3, seed: int = 1):
+    """A chain of n modules with a centre force on every 9th from ``first``, each scaled by a
+    seeded uniform factor: events at distinct load factors."""
     cf = np.zeros(n)
-    cf[3::9] = 15 * 9.81
-    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
+    cf[first::9] = 15 * 9.81
+    cf *= np.random.default_rng(seed).uniform(0.5, 1.5, n)
     return chain(n, cf)
 
 
