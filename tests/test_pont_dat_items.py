@@ -81,3 +81,42 @@ def test_a_code_that_is_not_whole_is_refused_not_truncated(item, text):
         read_pont_dat(_dat(**{item: text}))
     assert str(err.value) == (f"PONT.DAT line {LINE[item]} ({item}) = {float(text)}: must be a "
                               "whole number")
+
+
+def test_blank_lines_between_items_are_skipped_and_the_lines_still_counted():
+    """GW-BASIC's INPUT# skips empty lines: two blank lines before T1 change nothing read, and an
+    error on L (line 24 of the file without them) names line 26."""
+    plain = read_pont_dat(_dat())
+    lines = _dat().split("\n")
+    spaced = "\n".join(lines[:21] + ["", "   "] + lines[21:])
+    st = read_pont_dat(spaced)
+    assert st.modules == plain.modules and st.connections == plain.connections
+    assert np.array_equal(st.loads.joint_forces, F) and np.array_equal(st.loads.uniform, P)
+    bad = "\n".join(lines[:21] + ["", "   "] + lines[21:23] + [" x"] + lines[24:])
+    with pytest.raises(ValidationError) as err:
+        read_pont_dat(bad)
+    assert str(err.value) == "PONT.DAT line 26 (L) = ' x': must start with a number"
+
+
+def test_a_member_length_whose_stand_in_gm_vanishes_is_refused_naming_l():
+    """The beam formulation's stand-in module (draft = height = 1) has GM_L = 1/2 + L^2/12 - 1/2;
+    by hand, L^2/12 is lost beside 1/2 (half an ulp of 1/2 is 2**-54 = 5.6e-17) for L below
+    sqrt(12 * 2**-54) = 2.6e-8.  The refusal names L on its line, never the model's
+    ``module.height``, which PONT.DAT does not have."""
+    with pytest.raises(ValidationError) as err:
+        read_pont_dat(_dat(L=" 1e-8"))
+    assert str(err.value) == ("PONT.DAT line 24 (L) = 1e-08: member length is too small: L^2/12 "
+                              "vanishes beside 1/2 (the stand-in module's metacentric height GM_L)")
+    assert [m.length for m in read_pont_dat(_dat(L=" 1e-7")).modules] == [1e-7] * 8
+
+
+def test_an_axis_load_whose_double_exceeds_the_limit_is_refused_on_a_half_structure():
+    """M0 = 1 (a symmetric half): the axis joint carries half the centre load, so the whole centre
+    load is 2 F(N), held to the input limit 1e30 (pontoon/model/limits.py): F(9) = 5e29 gives
+    exactly 1e30 and is accepted, 6e29 is refused naming F(9) on line 43."""
+    st = read_pont_dat(_dat(M0=" 1", **{"F(9)": " 5e29"}))
+    assert st.symmetric_half and st.loads.centre_forces[-1] == 1e30
+    with pytest.raises(ValidationError) as err:
+        read_pont_dat(_dat(M0=" 1", **{"F(9)": " 6e29"}))
+    assert str(err.value) == ("PONT.DAT line 43 (F(9)) = 6e+29: twice this axis load (the whole "
+                              "centre load) must not exceed 1e+30")

@@ -103,10 +103,12 @@ def read_pont_dat(text: str) -> Structure:
     t1, t2, L = abs(r.number("T1")), abs(r.number("T2")), abs(r.number("L"))
     if not L > 0:
         raise ValidationError(r.where("L"), L, "member length must be positive")
-    # L^2/12 is the metacentric height of the stand-in module (draft = height = 1), which the
-    # beam formulation does not use; it must merely not underflow
-    if not L * L / 12 > 0:
-        raise ValidationError(r.where("L"), L, "member length is too small: L^2 underflows")
+    # the stand-in module (draft = height = 1) has the metacentric height GM_L = 1/2 + L^2/12 - 1/2
+    # (Structure's formula), which the beam formulation does not use; it must merely not vanish,
+    # which it does for L below about 2.6e-8 (L^2/12 under half an ulp of 1/2)
+    if not 1 / 2 + L * L / 12 - 1 / 2 > 0:
+        raise ValidationError(r.where("L"), L, "member length is too small: L^2/12 vanishes "
+                              "beside 1/2 (the stand-in module's metacentric height GM_L)")
     names = ["M6", "M7", "M8", "M9", "M10"]
     codes_line = r.line("M6 M7 M8 M9 M10")
     for name in names:
