@@ -45,14 +45,6 @@ def _table(data: dict, key: str, where: str) -> dict:
     return value
 
 
-def _whole(field: str, value, low: int) -> int:
-    """``value`` as an int; ValidationError unless it is a whole number (not a boolean) >= low."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value) \
-            or value < low:
-        raise ValidationError(field, value, f"must be a whole number >= {low}")
-    return int(value)
-
-
 def _check_keys(table: dict, allowed: set, where: str) -> None:
     for key in table:
         if key not in allowed:
@@ -254,7 +246,8 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
             raise ValidationError("PARAMS D1, D2, H", (p["D1"], p["D2"], p["H"]),
                                   "must give a positive lock angle 2*(D1-D2)/H")
         conn = Connection.hinged_rigid(ep)
-    water = Water(positive("PARAMS RO", p["RO"]), positive("PARAMS G", p["G"]))
+    water = _renamed(lambda: Water(positive("PARAMS RO", p["RO"]), positive("PARAMS G", p["G"])),
+                     FORTRAN_FIELDS)
     non_negative("PARAMS L1", p["L1"])
     n = int(pontoons)
 
@@ -266,7 +259,8 @@ def read_fortran(params: str | Path, loads: str | Path, pontoons: int, connectio
 
 
 FORTRAN_FIELDS = {"module.length": "PARAMS L", "module.breadth": "PARAMS B",
-                  "module.height": "PARAMS D", "module.draft": "PARAMS T", "module.EI": "--ei"}
+                  "module.height": "PARAMS D", "module.draft": "PARAMS T", "module.EI": "--ei",
+                  "structure.gap": "PARAMS L1", "water.density*water.g": "PARAMS RO*G"}
 
 
 def _renamed(make, names: dict[str, str]):
