@@ -274,6 +274,17 @@ MAT_REFUSALS = [
      "mat.rows = True: must be a whole number >= 1"),
     ("no module table", MAT[:MAT.index("[module]")] + MAT[MAT.index("[connection.row]"):],
      "case.module = None: a [module] table is required for a mat"),
+    # a table given as a number or a string: each of mat_case._keys' callers names its table
+    ("water a number", "water = 1000.0\n" + MAT, "water = 1000.0: must be a table"),
+    ("mat a number", "mat = 2\n" + MAT[MAT.index("[module]"):], "mat = 2: must be a table"),
+    ("module a number", "module = 0.6\n" + MAT[:MAT.index("[module]")] + MAT[MAT.index("[connection.row]"):],
+     "module = 0.6: must be a table"),
+    ("connection a string", 'connection = "hinged"\n' + MAT[:MAT.index("[connection.row]")]
+     + MAT[MAT.index("[[loads.module]]"):], "connection = 'hinged': must be a table"),
+    ("connection.row a string", MAT.replace('[connection.row]\nkind = "hinged"\n\n[connection.column]',
+                                            '[connection]\nrow = "hinged"\n\n[connection.column]'),
+     "connection.row = 'hinged': must be a table"),
+    ("a connections entry a number", "connections = [3]\n" + MAT, "connections[1] = 3: must be a table"),
 ]
 
 

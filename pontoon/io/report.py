@@ -41,8 +41,6 @@ def _num(x: float) -> str:
     text = f"{float(x):.16g}"
     if "e" in text or "E" in text:
         text = repr(float(x))
-    if text.endswith(".0"):
-        text = text[:-2]
     if text.startswith("0."):
         text = text[1:]
     elif text.startswith("-0."):
