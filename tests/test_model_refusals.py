@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from pontoon.errors import ValidationError
-from pontoon.model import Connection, Loads, Module
+from pontoon.model import Connection, Kind, Loads, Module, Water
 from pontoon.model.structure import Structure
 
 M = Module(0.6, 0.28, 0.2, 0.03)
@@ -174,3 +174,59 @@ def test_a_hinged_rigid_connection_needs_both_lock_angles():
             lambda: Connection("hinged-rigid", lock_positive=0.01))
     c = Connection.hinged_rigid(0.01)
     assert (c.lock_positive, c.lock_negative) == (0.01, 0.01)
+
+
+# --- lines of pontoon/errors.py, limits.py, structure.py, mat.py and mat_chain.py that no mapped
+# test executed (the coverage map of d909b0a, /work/prompts7/unexecuted-9d5fed9.txt)
+def test_a_value_float_cannot_read_is_not_a_real_number():
+    """errors.finite: a list or an object is refused by float()'s TypeError (a string or a
+    boolean earlier, by its type)."""
+    refused("module.length = [0.6]: must be a real number", lambda: Module([0.6], 0.28, 0.2, 0.03))
+    refused("water.g = {'g': 9.81}: must be a real number", lambda: Water(1000.0, {"g": 9.81}))
+    refused("module.mass = 'heavy': must be a real number",
+            lambda: Module(0.6, 0.28, 0.2, 0.03, mass="heavy"))
+
+
+def test_a_number_in_a_file_that_overflows_double_precision_is_refused():
+    """errors.number: 1e999 matches the REAL pattern but float() makes it infinite; 1.79e308
+    (below the largest double, 1.797e308) is read."""
+    from pontoon.errors import number
+    refused("N(1) = '1e999': must be finite: it overflows double precision (the largest "
+            "double is 1.797e308)", lambda: number("N(1)", "1e999"))
+    refused("N(1) = '-1.8D308': must be finite: it overflows double precision (the largest "
+            "double is 1.797e308)", lambda: number("N(1)", "-1.8D308"))
+    assert number("N(1)", "1.79D308") == 1.79e308
+    assert number("N(1)", " -2.5e-3 ") == -0.0025
+
+
+def test_a_count_below_one_is_not_a_number_of_modules():
+    """limits.check_modules: 0 and a negative count refused with the count's own rule; 1 is
+    the smallest structure."""
+    refused("loads.n = 0: must be a positive whole number of modules", lambda: Loads(0))
+    refused("loads.n = -3: must be a positive whole number of modules", lambda: Loads(-3))
+    refused("loads.n = 2.5: must be a positive whole number of modules", lambda: Loads(2.5))
+    assert Loads(1).n == 1 and Loads(2.0).n == 2
+
+
+def test_a_connection_given_as_a_dict_of_its_fields_is_that_connection():
+    """structure._as_connection and MatConnection.of: a dict of the fields builds the same
+    value object as the constructor (docs/user-guide.md: connections as dicts in the API)."""
+    from pontoon.model.mat import Mat, MatConnection
+    s = Structure([M, M, M], [{"kind": "elastic", "stiffness": 5.0},
+                              {"kind": "hinged-rigid", "lock_positive": 0.02,
+                               "lock_negative": 0.03}], Loads(3))
+    assert s.connections == [Connection("elastic", stiffness=5.0),
+                             Connection("hinged-rigid", lock_positive=0.02, lock_negative=0.03)]
+    c = MatConnection.of({"kind": "elastic", "stiffness": 7.0})
+    assert isinstance(c, MatConnection) and c == MatConnection("elastic", stiffness=7.0)
+    mat = Mat.grid(1, 2, M, {"kind": "rigid"})
+    assert mat.edges.kind.tolist() == [int(Kind.RIGID)]
+
+
+def test_only_a_chain_structure_becomes_a_mat():
+    from pontoon.model.mat import Mat
+    from pontoon.model.mat_chain import mat_from_chain
+    refused("structure = 'chain': must be a chain Structure", lambda: mat_from_chain("chain"))
+    refused("structure = 3: must be a chain Structure", lambda: mat_from_chain(3))
+    mat = mat_from_chain(Structure([M, M], [Connection("rigid")], Loads(2)))
+    assert isinstance(mat, Mat) and len(mat.row) == 2

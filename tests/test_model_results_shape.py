@@ -1,0 +1,50 @@
+"""pontoon.model.results and pontoon.model.shape on the branches no mapped test executed (the
+coverage map of d909b0a): a State's labels without a ``connection`` array, and the rigid-module
+shape asked for a step other than the end state."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from pontoon.model import Connection, Loads, Module, Structure
+from pontoon.model.results import State
+from pontoon.model.shape import module_shapes
+from pontoon.solver import solve
+
+
+def _state(states, axis=False):
+    n1 = len(states)
+    z = np.zeros(n1)
+    return State(1.0, np.array(states), z, np.zeros((n1, 2)), z, z, np.zeros((n1 - 1, 2)),
+                 np.zeros((n1 - 1, 2)), axis=axis)
+
+
+def test_labels_without_connections_take_every_inner_joint_as_hinged_rigid():
+    """State.labels' documented default: free ends, every inner joint hinged-rigid ('open',
+    'locked +', 'locked -' by its JointState sign), the last joint 'axis' on a symmetric half."""
+    assert _state([0, 0, 1, -1, 0]).labels() == ["free end", "open", "locked +", "locked -",
+                                                "free end"]
+    assert _state([0, -1, 1], axis=True).labels() == ["free end", "locked -", "axis"]
+    assert _state([0, 0]).labels() == ["free end", "free end"]
+
+
+def test_the_rigid_shape_is_of_the_end_state_only():
+    """Rigid modules keep heave and pitch for the end state only: another step is refused, the
+    end state (given or not) is the straight module z_m + theta_m (x - x_m) of chapter 3."""
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    s = Structure([m, m, m], [Connection.hinged_rigid(0.001)] * 2,
+                  Loads(3, centre_forces=[0.0, -30.0, 0.0]))
+    r = solve(s, "rigid-modules")
+    assert len(r.steps) >= 2
+    for other in (r.steps[0], dataclasses.replace(r.final)):
+        with pytest.raises(ValueError, match="^rigid modules: the heave and pitch are kept for "
+                                             "the end state only$"):
+            module_shapes(s, r, other)
+    for shapes in (module_shapes(s, r), module_shapes(s, r, r.final)):
+        x0 = np.array([0.0, 0.6, 1.2])
+        assert np.allclose(shapes.x0, x0) and np.allclose(shapes.x1, x0 + 0.6)
+        mid = shapes.at(np.array([0.5]))[:, 0]
+        assert np.allclose(mid, r.heave, rtol=0, atol=1e-15)
+        assert np.allclose(shapes.s0, r.pitch) and np.allclose(shapes.s1, r.pitch)
