@@ -57,10 +57,9 @@ def validate(mat) -> None:
             raise ValidationError(f"module.height[{m + 1}]", float(mat.height[m]),
                                   f"gives a metacentric height {name} = {gm[m]:.6g} that is not "
                                   "positive and finite (the module is unstable)")
-    for name, arr in zip("ABC", mat.hydrostatics()):
-        if not np.all(np.isfinite(arr) & (arr > 0)):
-            raise ValidationError(f"module (hydrostatic stiffness {name})", float(arr.min()),
-                                  "must be positive and finite (the inputs over- or underflow)")
+    # A = rho g L b, B = A d GM_L, C = A d GM_T cannot over- or underflow once GM_L, GM_T are
+    # positive and finite: every input lies in [1e-30, 1e30] (limits.py), so A is in
+    # [1e-90, 1e90] and B, C in about [9e-167, 9e208]; no refusal of them is needed
     _check_edges(mat, n, ROW, COLUMN)
     _check_loads(mat, n)
 

@@ -95,22 +95,15 @@ class Module:
                 raise ValidationError("module.mass", self.mass,
                                       f"must equal density*length*breadth*draft = {floating:.6g} "
                                       "(the module floats at its draft)")
-        try:
-            gm = d / 2 + L ** 2 / (12 * d) - D / 2
-        except OverflowError:
-            gm = math.inf
-        if not math.isfinite(gm):
-            raise ValidationError("module.length", L, f"gives a metacentric height GM_L = {gm}"
-                                  " that is not finite (length too large for the draft)")
+        # every input lies in [1e-30, 1e30] (pontoon/model/limits.py), so GM_L is finite
+        # (< 9e88) and, when positive, at least ~9e-47 (a difference of floats >= 5e-31); then
+        # k = rho g b lies in [1e-60, 1e60] and the pitch stiffness in [8e-167, 9e208]: neither
+        # can over- or underflow, and no refusal of them is needed
+        gm = d / 2 + L ** 2 / (12 * d) - D / 2
         if gm <= 0:
             raise ValidationError("module.height", D, f"gives a metacentric height GM_L = {gm:.6g}"
                                   " that is not positive (the module is unstable in pitch)")
         k = water.weight_density * b
-        for name, value in (("foundation modulus density*g*breadth", k),
-                            ("pitch stiffness density*g*length*breadth*draft*GM_L", k * L * d * gm)):
-            if not (math.isfinite(value) and value > 0):
-                raise ValidationError(f"module ({name})", value, "must be positive and finite "
-                                      "(the product of the inputs over- or underflows)")
         return Hydrostatics(foundation=k, heave=k * L, gm=gm, pitch=k * L * d * gm)
 
 
