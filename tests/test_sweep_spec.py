@@ -3,6 +3,7 @@ before any case runs (the --out folder is not even created); the cases a spec st
 (grid enumeration, seeded lock-angle draws within their tolerance)."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -226,3 +227,72 @@ def test_a_case_number_off_the_sweep_and_an_unknown_backend_are_refused(tmp_path
     with pytest.raises(ValueError, match=r"^backend 'threads': must be one of \('in-process', "
                                          r"'processes', 'scheduler'\)$"):
         client_for("threads")
+
+
+def test_a_sweep_folder_that_is_a_file_or_locked_by_another_sweep_is_refused(tmp_path):
+    """store.Store.check / open: --out that is a file, and a folder whose lock another sweep
+    holds (flock locks per open file, so a second open in this process meets the first's lock);
+    the file and the folder are left as they were."""
+    from pontoon.errors import ValidationError
+    from pontoon.sweep.store import Store
+    afile = tmp_path / "results"
+    afile.write_text("the user's\n")
+    with pytest.raises(ValidationError) as err:
+        Store.check(afile, "fp")
+    assert str(err.value) == f"--out = '{afile}': exists and is not a folder"
+    assert afile.read_text() == "the user's\n"
+    folder = tmp_path / "sweep"
+    with Store.open(folder, "fp", {"what": "first"}):
+        fds = len(os.listdir("/proc/self/fd"))
+        with pytest.raises(ValidationError) as err:
+            Store.open(folder, "fp", {"what": "second"}, field="out")
+        assert len(os.listdir("/proc/self/fd")) == fds          # the refused open closed its file
+        assert str(err.value) == (f"out = '{folder}': is being written by another pontoon sweep "
+                                  "(its lock is held); wait for it or use another folder")
+    with Store.open(folder, "fp", {"what": "third"}):       # free again once the first closed
+        pass
+
+
+def test_a_base_that_is_neither_a_chain_nor_a_mat_has_no_layout():
+    from pontoon.sweep.layouts import layout_of
+    with pytest.raises(TypeError, match="^a sweep's base must be a chain Structure or a Mat, not int$"):
+        layout_of(3)
+
+
+def test_an_empty_table_has_an_empty_per_joint_array():
+    import pyarrow as pa
+    from pontoon.sweep.envelope import per_joint
+    empty = pa.table({"displacement": pa.array([], type=pa.list_(pa.float64()))})
+    assert per_joint(empty, "displacement").shape == (0, 0)
+    two = pa.table({"displacement": pa.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])})
+    assert per_joint(two, "displacement").tolist() == [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]
+
+
+def test_a_random_sweep_draws_its_magnitudes_uniformly_within_the_range(tmp_path):
+    """load.magnitude_range = [low, high] (random mode only, docs/sweep.md): each case's magnitude
+    is drawn uniformly in it: 400 draws lie inside, spread over it (mean (low+high)/2 within
+    4 standard errors, sd (high-low)/sqrt(12) within 10 %), and the same seed gives the same."""
+    text = GOOD.replace("magnitudes = [147.15]", "magnitude_range = [100.0, 200.0]").replace(
+        "samples = 4\n", "")
+    text += '[sweep]\nmode = "random"\ncases = 400\nseed = 3\n'
+    spec = load_spec(write(tmp_path, text))
+    m = np.array([cases.case(spec, i).magnitude for i in range(400)])
+    assert m.min() >= 100.0 and m.max() <= 200.0
+    sd = 100.0 / np.sqrt(12)
+    assert abs(m.mean() - 150.0) < 4 * sd / np.sqrt(400)
+    assert abs(m.std() / sd - 1) < 0.1
+    assert cases.case(load_spec(write(tmp_path, text)), 17).magnitude == m[17]
+
+
+def test_from_dict_refuses_a_base_that_is_not_a_table():
+    """spec.from_dict is public (the moving-load section and the mat tests call it with tables
+    they build); a ``base`` that is not a table is named, as load_spec names one in a file."""
+    from pontoon.errors import ValidationError
+    from pontoon.io.inputs import load_case
+    from pontoon.sweep.spec import from_dict
+    structure = load_case(TABLE1)[0]
+    load = {"kind": "centre_force", "positions": [1], "magnitudes": [1.0]}
+    with pytest.raises(ValidationError) as err:
+        from_dict({"base": 3, "load": load}, structure)
+    assert str(err.value) == "base = 3: must be a table"
+    assert from_dict({"base": {}, "load": load}, structure).total == 1

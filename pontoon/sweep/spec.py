@@ -290,8 +290,6 @@ def from_dict(data: dict, base, base_options: dict | None = None,
     if "load" not in data or not isinstance(data["load"], dict):
         raise ValidationError("load", data.get("load"), "a [load] table is required")
     load = _load(data["load"], base, mode)
-    if mode == "grid" and load.magnitude_range is None and not load.magnitudes:
-        raise ValidationError("load.magnitudes", [], "must be a non-empty list of numbers")
     locks = None
     if "locks" in data:
         if not isinstance(data["locks"], dict):
