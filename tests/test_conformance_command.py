@@ -131,3 +131,13 @@ def test_a_port_that_outlives_its_timeout_is_stopped_and_told_so():
     by = {c.field: c for c in r.checks}
     assert r.status == "fail" and by["exit_status"].got == -1
     assert by["stderr"].got == "timed out after 0.5 s"
+
+
+def test_the_markdown_cells_show_floats_to_four_digits_and_cut_long_text_at_sixty():
+    """report._fmt: a float with 4 significant digits; text up to 60 characters whole, longer
+    text cut to its first 57 and '...' (60 in all)."""
+    from pontoon.conformance.report import _fmt
+    assert _fmt(0.000123456) == "0.0001235" and _fmt(2.0) == "2" and _fmt(3) == "3"
+    sixty = "x" * 59 + "y"
+    assert _fmt(sixty) == sixty
+    assert _fmt(sixty + "z") == "x" * 57 + "..."
