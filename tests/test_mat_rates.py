@@ -162,3 +162,57 @@ def test_admissible_rates_of_two_equal_rows():
     nu, t = admissible_rates(G, np.array([-1.0, 0.0]), np.array([1, 1]), np.array([0.0, 0.0]),
                              np.array([0, 1]))
     assert t == 0.0 and nu.sum() == pytest.approx(-1.0, abs=1e-13)
+
+
+def _two_loops():
+    """Two independent pairs of equal rows (G^T: l1 + l2 and l3 + l4 are fixed by statics, the
+    split of each pair is not), all four stops pushing (sign +1)."""
+    return sp.csr_matrix(np.array([[1.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 1.0]]))
+
+
+@pytest.mark.parametrize("scale,sign", [(1.0, 1), (1e3, 1), (1.0, -1)])
+def test_the_rates_keep_the_multipliers_that_need_not_reach_zero_off_it(scale, sign):
+    """``_spread`` (mat_rates' docstring): pair 1 carries (0.25, 0.25) at rate (-1, -1), so
+    its sum 0.5 - 2 t reaches 0 at t_max = 0.25 (by hand) and both its rows end there; pair 2
+    carries (1, 1) at rate sum -0.8, so its sum at t_max is 2 - 0.2 = 1.8.  LP 1 alone may
+    give pair 2 any split of 1.8 (its vertex: (1.8, 0), a second slot at zero that no
+    admissible set needs); of the solutions at t_max the one chosen keeps each row of pair 2
+    as far from 0 as the multipliers' scale allows (each slack <= 1, their sum 1.8): both
+    >= 0.8 of the scale.  Scaled by 1e3 and with every sign reversed (stops at -e-) the same."""
+    lam = sign * scale * np.array([0.25, 0.25, 1.0, 1.0])
+    nu0 = sign * scale * np.array([-1.0, -1.0, -0.4, -0.4])
+    nu, t = admissible_rates(_two_loops(), nu0, sign * np.ones(4, int), lam, np.arange(4))
+    assert t == pytest.approx(0.25, abs=1e-14)
+    total = sign * (lam + t * nu) / scale
+    assert total[:2] == pytest.approx([0.0, 0.0], abs=1e-12)
+    assert total[2] + total[3] == pytest.approx(1.8, abs=1e-12)
+    assert total[2] >= 0.8 - 1e-12 and total[3] >= 0.8 - 1e-12
+    assert (_two_loops().T @ nu) == pytest.approx(_two_loops().T @ nu0, rel=1e-13)
+
+
+def test_a_failed_linear_programme_is_a_singular_system_named_with_highs_message(monkeypatch):
+    """Both programmes' failure (HiGHS status != 0) is a SingularSystemError with its message,
+    not a result read from a missing point."""
+    import types
+
+    from pontoon.errors import SingularSystemError
+    from pontoon.formulations import mat_rates
+
+    real = mat_rates.linprog
+    G = sp.csr_matrix(np.array([[1.0, 0.0], [1.0, 0.0]]))
+    # carried (3, 1): LP 1 fails; carried (0, 0) at a falling sum: LP 1 solves (t = 0), LP 2 fails
+    for lam, solved in (([3.0, 1.0], 0), ([0.0, 0.0], 1)):
+        calls = []
+
+        def failing(*args, **kwargs):
+            calls.append(1)
+            if len(calls) <= solved:
+                return real(*args, **kwargs)
+            return types.SimpleNamespace(status=2, message="The problem is infeasible.", x=None)
+        monkeypatch.setattr(mat_rates, "linprog", failing)
+        with pytest.raises(SingularSystemError) as info:
+            admissible_rates(G, np.array([-8.0, 0.0]), np.array([1, 1]), np.array(lam),
+                             np.array([0, 1]))
+        assert str(info.value) == ("mat multiplier rates: linear programme failed (The problem "
+                                   "is infeasible.)")
+        assert len(calls) == solved + 1
