@@ -154,3 +154,59 @@ def test_axis_moment_of_a_half_by_both_formulations(connection):
         V = a.end_shear[-1, 0]
         by_hand = -(V * 1.0 + (100.0 - 1000 * a.displacement[-1]) * 1.0 * 0.5)
         assert a.moment[-1] == pytest.approx(by_hand, rel=1e-12)
+
+
+# --- hand-known answers for the load kinds and connections the tests above leave out
+K_T1 = 1000 * 9.81 * 0.28          # the foundation K = rho g b of a Table 1 module (eq 4.1)
+
+
+@pytest.mark.parametrize("connection", [Connection.hinged(), Connection.elastic(3.0),
+                                        Connection.rigid(), Connection.hinged_rigid(0.01)])
+@pytest.mark.parametrize("half", [False, True])
+def test_a_uniform_load_sinks_every_beam_chain_level_without_bending(connection, half):
+    """A uniform load q on identical beams on the foundation K: the chain sinks level by
+    y = q / K (the particular solution of EI y'''' + K y = q), no slope, no moment, no shear,
+    whatever joins the beams and for the half of a symmetric chain too."""
+    m = Module(0.6, 0.28, 0.2, 0.03, EI=50.0)
+    s = Structure.uniform(m, 4, connection, Loads(4, uniform=[10.0] * 4), symmetric_half=half)
+    f = _final(s)
+    assert f.displacement == pytest.approx(np.full(5, 10.0 / K_T1), rel=1e-9)
+    for name in ("slope", "moment", "end_moment", "end_shear", "relative_rotation"):
+        assert np.abs(getattr(f, name)).max() < 1e-8, name
+
+
+def _final(structure):
+    from pontoon.solver import solve
+    return solve(structure, "beams").final
+
+
+def test_a_joint_moment_and_a_joint_force_tilt_a_stiff_chain_as_one_rigid_body():
+    """Three rigidly joined beams, EI / (K L^4) = 1e6 (rigid to ~1e-7, as the test above), total
+    length Lt = 1.8, centre at x = 0.  A rigid body on the foundation K: K Lt z0 = sum F,
+    K Lt^3 / 12 theta = sum M + sum F x (moments conjugate to the slope, forces downward).
+    A moment M = 5 at joint 1 (x = -0.3): z = 12 M x / (K Lt^3); the bending moment at joint 2
+    by statics from the right end, K theta int_0.3^0.9 x (x - 0.3) dx = K theta 0.126, and at
+    joint 1 the mean of its two sides, which differ by M: M / 2 - K theta 0.126 (a centre
+    moment of module 2 alike, without the jump at joint 1).  A force
+    P = 30 at the right free end (x = 0.9): z = P / (K Lt) + 12 P 0.9 x / (K Lt^3)."""
+    L, Lt = 0.6, 1.8
+    m = Module(L, 0.28, 0.2, 0.03, EI=1e6 * K_T1 * L**4)
+    x = np.array([-0.9, -0.3, 0.3, 0.9])
+    s = Structure([m] * 3, [Connection.rigid()] * 2, Loads(3, joint_moments=[0.0, 5.0, 0.0, 0.0]))
+    f = _final(s)
+    theta = 12 * 5.0 / (K_T1 * Lt**3)
+    assert f.displacement == pytest.approx(theta * x, rel=1e-5)
+    assert f.rotation == pytest.approx(np.full(4, theta), rel=1e-5)
+    assert f.moment[2] == pytest.approx(K_T1 * theta * 0.126, rel=1e-5)
+    assert f.moment[1] == pytest.approx(2.5 - K_T1 * theta * 0.126, rel=1e-5)
+    assert f.moment[[0, 3]] == pytest.approx([0.0, 0.0], abs=1e-9)
+    # the same moment at the centre of module 2 (x = 0): the same tilt; no jump at joint 1, so
+    # its moment is the left side's, -K theta 0.126 (antisymmetric to joint 2's)
+    f = _final(Structure([m] * 3, [Connection.rigid()] * 2,
+                         Loads(3, centre_moments=[0.0, 5.0, 0.0])))
+    assert f.displacement == pytest.approx(theta * x, rel=1e-5)
+    assert f.moment[1:3] == pytest.approx([-K_T1 * theta * 0.126, K_T1 * theta * 0.126], rel=1e-5)
+    s = Structure([m] * 3, [Connection.rigid()] * 2, Loads(3, joint_forces=[0.0, 0.0, 0.0, 30.0]))
+    f = _final(s)
+    z = 30.0 / (K_T1 * Lt) + 12 * 30.0 * 0.9 * x / (K_T1 * Lt**3)
+    assert f.displacement == pytest.approx(z, rel=0, abs=1e-5 * np.abs(z).max())   # z(-0.3) = 0
