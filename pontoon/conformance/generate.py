@@ -76,7 +76,7 @@ def _is_suite(root: Path) -> bool:
     try:
         return json.loads((root / "suite.json").read_text())["format"].startswith(
             "pontoon conformance suite")
-    except (OSError, ValueError, KeyError, AttributeError):
+    except (OSError, ValueError, KeyError, AttributeError, TypeError):
         return False
 
 
