@@ -48,3 +48,19 @@ def test_the_rigid_shape_is_of_the_end_state_only():
         mid = shapes.at(np.array([0.5]))[:, 0]
         assert np.allclose(mid, r.heave, rtol=0, atol=1e-15)
         assert np.allclose(shapes.s0, r.pitch) and np.allclose(shapes.s1, r.pitch)
+
+
+@pytest.mark.parametrize("formulation", ["rigid-modules", "beams"])
+def test_a_symmetric_half_s_shape_stops_at_the_axis_with_half_the_centre_module(formulation):
+    """The module docstring: the half stops at its axis, the centre of its last module, whose
+    span is L/2 and ``share`` 1/2; every other module is whole (share 1).  Rigid modules'
+    spans include the gaps between them, the beams' have none (chapter 4)."""
+    m = Module(0.6, 0.28, 0.2, 0.03, EI=50.0)
+    s = Structure.uniform(m, 3, Connection.hinged(), Loads(3, centre_forces=[5.0, 0.0, 8.0]),
+                          symmetric_half=True, gap=0.1 if formulation == "rigid-modules" else 0.0)
+    shapes = module_shapes(s, solve(s, formulation))
+    step = 0.7 if formulation == "rigid-modules" else 0.6
+    assert shapes.share.tolist() == [1.0, 1.0, 0.5]
+    assert shapes.x0 == pytest.approx([0.0, step, 2 * step], abs=1e-15)
+    assert shapes.x1 == pytest.approx([0.6, step + 0.6, 2 * step + 0.3], abs=1e-15)
+    assert shapes.length == pytest.approx([0.6, 0.6, 0.3], abs=1e-15)
