@@ -67,3 +67,24 @@ def test_multipliers_that_do_not_stay_finite_are_a_singular_system():
     with pytest.raises(SingularSystemError) as info:
         s.solve(np.array([1.0, np.nan]))
     assert str(info.value) == "mat constraint system is singular (non-finite multipliers)"
+
+
+def test_a_singular_capacitance_matrix_is_a_singular_system():
+    """schur_update.BorderedSchur: a border whose capacitance matrix Z = -B^T W is singular
+    (here B^T W = 0: two removed rows whose border columns the base factor maps to nothing)
+    makes LAPACK warn of an exactly singular matrix; that is one SingularSystemError, so the
+    caller refactorizes, not a factor with a zero pivot used later."""
+    import types
+
+    from pontoon.formulations import schur_update
+    kept = types.SimpleNamespace(base=types.SimpleNamespace(delta=1e-10), kinv=np.ones(3))
+    S = schur_update._Operator(G, np.ones(3), np.zeros(4))
+    keep = (np.arange(2), np.arange(2))
+    with pytest.raises(SingularSystemError) as info:
+        schur_update.BorderedSchur(kept, S, keep, np.zeros(0, int), np.zeros((4, 2)),
+                                   np.zeros((2, 2)), sp.csr_matrix((0, 3)))
+    assert str(info.value).startswith("mat capacitance matrix: ")
+    assert "singular" in str(info.value).lower()
+    ok = schur_update.BorderedSchur(kept, S, keep, np.zeros(0, int), np.zeros((4, 2)),
+                                    -np.eye(2), sp.csr_matrix((0, 3)))
+    assert ok.Z is not None and ok.size == 4
