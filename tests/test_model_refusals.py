@@ -230,3 +230,24 @@ def test_only_a_chain_structure_becomes_a_mat():
     refused("structure = 3: must be a chain Structure", lambda: mat_from_chain(3))
     mat = mat_from_chain(Structure([M, M], [Connection("rigid")], Loads(2)))
     assert isinstance(mat, Mat) and len(mat.row) == 2
+
+
+def test_a_count_too_large_is_told_the_memory_it_would_need_in_the_right_unit():
+    """limits._gib: GiB below 2**40 bytes, TiB from it (BYTES_PER_MODULE = 4096: 2**28 modules
+    are exactly 1 TiB), and beyond floating point no number at all.  A Python int over 1.8e308
+    used to escape as float()'s OverflowError (a traceback) instead of this refusal."""
+    from pontoon.model.limits import check_modules
+    rule = ("is more than the largest structure pontoon accepts, 1,000,000 modules "
+            "(pontoon/model/limits.py): it would need ")
+    refused(f"loads.n = 268435456: {rule}about 1 TiB of memory", lambda: Loads(2**28))
+    refused(f"loads.n = 268435455: {rule}about 1.02e+03 GiB of memory", lambda: Loads(2**28 - 1))
+    refused(f"loads.n = 1000001: {rule}about 3.81 GiB of memory", lambda: Loads(10**6 + 1))
+    refused(f"n = 1.000e+400: {rule}more memory than any computer has",
+            lambda: check_modules("n", 10**400))
+    refused(f"n = 1.000e+301: {rule}more memory than any computer has",
+            lambda: check_modules("n", 10**301))
+    # the 1e300-byte cut: 3e296 modules are 1.23e300 bytes, 2e296 are 8.19e299 (7.45e287 TiB)
+    refused(f"n = 3.000e+296: {rule}more memory than any computer has",
+            lambda: check_modules("n", 3 * 10**296))
+    refused(f"n = 2.000e+296: {rule}about 7.45e+287 TiB of memory",
+            lambda: check_modules("n", 2 * 10**296))

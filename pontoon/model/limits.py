@@ -44,8 +44,12 @@ BYTES_PER_JOINT_STEP = 88
 
 
 def memory_needed(modules: float) -> float:
-    """Bytes one solve of ``modules`` modules needs (without the kept load-path steps)."""
-    return float(modules) * BYTES_PER_MODULE
+    """Bytes one solve of ``modules`` modules needs (without the kept load-path steps); inf for
+    a count beyond floating point (an int over 1.8e308, which float() refuses)."""
+    try:
+        return float(modules) * BYTES_PER_MODULE
+    except OverflowError:
+        return math.inf
 
 
 def _gib(nbytes: float) -> str:
