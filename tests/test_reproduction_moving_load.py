@@ -1,0 +1,144 @@
+"""The report's moving-load section (pontoon/reproduction/sections/moving_load.py, thesis section
+4.1.10.2) built in the test with its figures recorded (their data, not their pixels): the table
+and the numbers of its text read back from the shapes drawn, the clean sweep's mirror symmetry,
+the whole structure's PONT.DAT line by line against Appendix H's, and the pont.out parser on
+Appendix H's printed fields (golden/appendix_h.py)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from golden import appendix_h as gh
+from pontoon.reproduction.sections import moving_load as ml
+
+pytest.importorskip("matplotlib")
+port = pytest.importorskip("legacy.pontoon")
+
+TEMPLATE = ml.CASE.read_text(encoding="latin-1")
+
+
+@pytest.fixture(scope="module")
+def built():
+    import pontoon.reproduction.report as report
+    from pontoon.sweep import figures
+
+    drawn: dict[str, list] = {"shapes": [], "mirror": [], "envelope": [], "shape_figure": []}
+
+    def recorder(key):
+        def record(*args, **kwargs):
+            drawn[key].append((args, kwargs))
+            return b"not rendered"
+        return record
+
+    def shape_figure(name, title, x, shapes, labels, caption, **kwargs):
+        drawn["shape_figure"].append((name, title, x, shapes, labels, caption))
+        return report.Figure(name, b"not rendered", caption)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(figures, "shapes_figure", recorder("shapes"))
+        mp.setattr(figures, "mirror_figure", recorder("mirror"))
+        mp.setattr(figures, "envelope_figure", recorder("envelope"))
+        mp.setattr(ml, "shape_figure", shape_figure)
+        s = ml.build()
+    return s, drawn
+
+
+def test_the_whole_structure_s_pont_dat_changes_only_type_joints_and_loads():
+    half = TEMPLATE.replace("\x1a", "").splitlines()
+    for unit in (1, 8, 15):
+        text = ml.whole_structure_pont_dat(unit, TEMPLATE)
+        assert text.endswith("\r\n\x1a") and "\r\n" in text
+        lines = text[:-1].split("\r\n")[:-1]
+        assert len(lines) == 12 + 15
+        assert lines[0] == " 2" + half[0][2:]              # structure type 2: the whole structure
+        assert lines[1].startswith(" 16") and lines[1][3:] == half[1][3:]     # 16 joints
+        assert lines[2:12] == half[2:12]                     # every other number spelled as there
+        assert [ln.strip() for ln in lines[12:]] == ["12000" if u == unit else "0"
+                                                     for u in range(1, 16)]
+
+
+def test_a_template_without_pontinput1_s_layout_is_refused():
+    with pytest.raises(ValueError) as e:
+        ml.whole_structure_pont_dat(1, TEMPLATE.replace("Structure type", "Structure kind", 1))
+    assert str(e.value) == f"{ml.CASE} does not have PONTINPUT1's layout"
+
+
+def test_cycles_reads_r_deflections_and_conditions_of_appendix_h():
+    out, _ = port.run(TEMPLATE, masks="appendix-h")
+    cycles = ml._cycles(out)
+    golden = gh.load()
+    assert sorted(cycles) == [1, 2, 3, 4, 5]
+    for f in golden:
+        c = cycles[f.cycle]
+        if f.kind == "R":
+            assert c["R"] == pytest.approx(float(f.value), rel=1e-15)
+        elif f.kind == "DEFL.Y":
+            assert c["DEFL.Y"][f.joint] == pytest.approx(float(f.value), abs=5e-7)
+        elif f.kind == "COND.":
+            assert c["COND."][f.joint] == f.text
+    assert all(len(c["DEFL.Y"]) == len(c["COND."]) == 9 for c in cycles.values())
+
+
+def test_the_table_is_read_from_the_shapes_drawn(built):
+    s, drawn = built
+    (t,) = s.tables
+    assert t.name == "moving_load" and len(t.columns) == 7
+    ((args, _),) = [d for d in drawn["shapes"] if "legacy PONTOON port" in d[0][3]]
+    x, finals, labels, _title = args
+    assert list(x) == [12.0 * j for j in range(16)]                 # 16 joints, 12 m units
+    assert labels == [f"load on unit {u}" for u in range(1, 16)]
+    assert [r[0] for r in t.rows] == list(range(1, 16))
+    for (unit, cycles, port_max, port_at, locked, clean_max, clean_at), y in zip(t.rows, finals):
+        assert len(y) == 16 and cycles >= 1 and 0 <= locked <= 14
+        assert port_max == float(np.max(y)) and port_at == int(np.argmax(y)) + 1
+        assert port_at in (unit, unit + 1)          # the largest deflection is at the loaded unit
+        assert clean_at in (unit, unit + 1)
+    # the clean sweep is mirror-symmetric: unit u and unit 16-u, joint j and joint 17-j
+    for a, b in zip(t.rows, t.rows[::-1]):
+        assert a[5] == pytest.approx(b[5], abs=1e-6)
+        assert a[6] + b[6] == 17 or a[6] == b[6] == 8 or {a[6], b[6]} == {8, 9}
+
+
+def test_the_text_and_summary_state_the_numbers_of_the_table(built):
+    s, drawn = built
+    rows = s.tables[0].rows
+    ((args, _),) = [d for d in drawn["shapes"] if "legacy PONTOON port" in d[0][3]]
+    finals = args[1]
+    ends, interior = (rows[0][2], rows[-1][2]), [r[2] for r in rows[1:14]]
+    ratio = [min(ends) / max(interior), max(ends) / min(interior)]
+    text = " ".join(s.text)
+    assert (f"the end sinks {ends[0]:.4f} m (unit 1) and {ends[1]:.4f} m (unit 15): "
+            f"{ratio[0]:.2f} to {ratio[1]:.2f} times the largest deflection under an interior "
+            f"unit ({min(interior):.4f} to {max(interior):.4f} m, units 2-14)") in text
+    assert f"The clean solver's sweep gives {rows[0][5]:.4f} m at both ends." in text
+    mirror = max(float(np.max(np.abs(finals[k] - finals[14 - k][::-1]))) for k in range(15))
+    assert f"unit u and on unit 16-u give deflected shapes that differ by up to {mirror:.4f} m" in text
+    assert s.summary["units"] == 15 and s.summary["runs"] == 15 and s.summary["sweep_cases"] == 15
+    assert s.summary["mirror_residual_m"] == round(mirror, 6) and mirror > 1e-3
+    assert s.summary["max_deflection_m"] == round(max(float(np.max(y)) for y in finals), 6)
+    assert s.summary["end_to_interior_ratio"] == [round(r, 3) for r in ratio]
+    assert s.summary["sweep_mirror_residual_m"] < 1e-9
+    assert 0 <= s.summary["sweep_locked_joints_at_end"] <= 15 * 14
+
+
+def test_the_figures_show_the_units_the_thesis_figures_show(built):
+    s, drawn = built
+    assert [f.name for f in s.figures] == [
+        "moving_load_units_1_2_3", "moving_load_units_4_6_8", "moving_load_all",
+        "moving_load_mirror", "moving_load_sweep", "moving_load_envelope"]
+    ((args, _),) = [d for d in drawn["shapes"] if "legacy PONTOON port" in d[0][3]]
+    finals = args[1]
+    for (name, title, x, shapes, labels, caption), units, fig in zip(
+            drawn["shape_figure"], ((1, 2, 3), (4, 6, 8)), ("4.13-4.15", "4.16")):
+        assert labels == [f"load on unit {u}" for u in units]
+        assert all(y is finals[u - 1] for y, u in zip(shapes, units))
+        assert list(x) == [12.0 * j for j in range(16)]
+        assert f"figs {fig}" in title and f"figures {fig}" in caption
+    ((margs, _),) = drawn["mirror"]
+    assert margs[1] is finals and list(margs[0]) == [12.0 * j for j in range(16)]
+    sweep = [d for d in drawn["shapes"] if "sweep" in d[0][3]]
+    assert len(sweep) == 1 and len(sweep[0][0][1]) == 15
+    assert sweep[0][0][2] == [f"load on unit {u}" for u in range(1, 16)]
+    ((eargs, ekw),) = drawn["envelope"]
+    assert ekw == {"force": "(kgf m)"}
+    assert "cf. thesis figure 4.17" in s.figures[2].caption
