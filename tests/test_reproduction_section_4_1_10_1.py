@@ -1,0 +1,97 @@
+"""The report's section 4.1.10.1 (pontoon/reproduction/sections/section_4_1_10_1.py) built in
+the test, its figure recorded: every match the table claims re-judged from the row's own numbers
+against the thesis's printed R (golden/section_4_1_10_1.py), the counts of its text and summary
+recounted from the table, and the shapes figure's joints, cycles and labels."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from golden import section_4_1_10_1 as golden
+from pontoon.reproduction.sections import section_4_1_10_1 as sec
+
+pytest.importorskip("matplotlib")
+pytest.importorskip("legacy.pontoon")
+
+
+@pytest.fixture(scope="module")
+def built():
+    drawn = []
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(sec, "shape_figure", lambda *a, **k: drawn.append((a, k)) or "figure")
+        s = sec.build()
+    return s, drawn
+
+
+def _r4(text: str) -> str:
+    return f"{float(text):.4f}"
+
+
+def test_every_match_the_table_claims_is_the_row_s_own_numbers(built):
+    s, _ = built
+    (t,) = s.tables
+    assert t.name == "section_4_1_10_1_events" and len(t.columns) == 7
+    steps = [st for st in golden.steps() if st.r is not None]
+    assert [r[0] for r in t.rows if r[0] != ""] == [st.step for st in steps]
+    assert [r[1] for r in t.rows if r[0] != ""] == [st.r_text for st in steps]
+    assert [r[3] for r in t.rows] == list(range(1, 11))            # each port cycle once, in order
+    groups, current = [], None
+    for row in t.rows:
+        if row[0] != "":
+            current = [row[1], []]
+            groups.append(current)
+        current[1].append(row)
+    for thesis_r, rows in groups:
+        *firsts, last = rows
+        matched = _r4(last[4]) == _r4(thesis_r)
+        assert last[6].startswith("R and events" if matched else
+                                  f"events; R {_r4(last[4])} misses {thesis_r} in the 4th decimal")
+        if firsts:
+            assert last[6].endswith(f"(with cycle{'s' if len(firsts) > 1 else ''} "
+                                    f"{', '.join(str(r[3]) for r in firsts)})")
+        for r in firsts:
+            pct = 100 * (1 - float(r[4]) / float(last[4]))
+            assert r[6].startswith(f"first joint of the pair, {pct:.1f} % before the second")
+            assert ("the second is the cut at R = 1" in r[6]) == (float(last[4]) == 1.0)
+        for r in rows:
+            assert len(r[4].split(".")[1]) == 6
+
+
+def test_the_summary_and_text_recount_the_table(built):
+    s, _ = built
+    rows = s.tables[0].rows
+    steps = [st for st in golden.steps() if st.r is not None]
+    lasts = [rows[i] for i in range(len(rows)) if i + 1 == len(rows) or rows[i + 1][0] != ""]
+    matched = sum(r[6].startswith("R and events") for r in lasts)
+    strict = sum(_r4(rows[k][4]) == _r4(st.r_text) for k, st in enumerate(steps))
+    assert s.summary == {"printed_load_factors": len(steps), "load_factors_matched": matched,
+                         "event_sets_matched": len(lasts), "port_cycles": len(rows),
+                         "load_factors_matched_one_cycle_per_step": strict}
+    assert (len(steps), matched, len(rows), strict) == (6, 5, 10, 2)    # five of six, ten cycles
+    text = s.text[-1]
+    assert text.startswith(f"Matched: {matched} of the 6 printed load factors and 6 of the 6 "
+                           "sets of joint events")
+    assert f"Taken one port cycle per thesis step, {strict} of the 6 load factors match." in text
+    # the early first joints of the pairs the comparison matched (steps 4 and 5)
+    pairs = [(rows[4][4], rows[5][4]), (rows[6][4], rows[7][4])]
+    pct = [100 * (1 - float(a) / float(b)) for a, b in pairs]
+    assert (f"the first locks {min(pct):.0f}-{max(pct):.0f} % earlier "
+            f"({'; '.join(f'{float(a):.4f} against {float(b):.4f}' for a, b in pairs)})") in text
+
+
+def test_the_shapes_figure_draws_each_cycle_on_the_ten_joints(built):
+    s, drawn = built
+    ((args, kwargs),) = drawn
+    name, title, x, shapes, labels, caption = args
+    assert name == "section_4_1_10_1_shapes" and "figs 4.6-4.12" in title
+    assert np.allclose(x, 0.6 * np.arange(10))
+    assert len(shapes) == 10 and all(len(y) == 10 for y in shapes)
+    rows = s.tables[0].rows
+    assert labels == [f"cycle {r[3]}, R = {float(r[4]):.4f}" for r in rows]
+    assert kwargs == {"xlabel": "position along the nine pontoons (m)", "mm": True,
+                      "legend_outside": True}
+    # 15 kg on pontoon 5, between joints 5 and 6: the deepest point is there, and grows
+    for y in shapes:
+        assert int(np.argmax(y)) in (4, 5) and y.max() > 0
+    assert all(a.max() < b.max() for a, b in zip(shapes, shapes[1:]))
+    assert s.figures == ["figure"]
