@@ -1,0 +1,126 @@
+"""The report's Appendix H section (pontoon/reproduction/sections/appendix_h.py) built in the
+test without pcbasic (``have_tool`` answers no: the emulator's runs take minutes and have their
+own tests) and with its figure recorded: the counts table against the mismatch tables and the
+300 printed fields (golden/appendix_h.py), figure 4.18's curves against the printed
+deflections, and the reconciliation's numbers against Appendix H and the text's own claims."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from golden import appendix_h as gh
+from pontoon.reproduction.sections import appendix_h as ah
+
+pytest.importorskip("matplotlib")
+pytest.importorskip("legacy.pontoon")
+
+
+@pytest.fixture(scope="module")
+def built():
+    import matplotlib.pyplot as plt
+
+    figures = []
+
+    def record(fig):
+        figures.append(fig)
+        return b"not rendered"
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(ah, "png", record)
+        mp.setattr(ah, "have_tool", lambda name: False)
+        s = ah.build()
+    yield s, figures
+    for fig in figures:
+        plt.close(fig)
+
+
+def test_the_counts_table_has_a_row_per_spelling_and_arithmetic_and_agrees_with_the_mismatches(built):
+    s, _ = built
+    golden = gh.load()
+    assert s.summary["golden_fields"] == len(golden) == 300
+    counts = s.tables[0]
+    assert counts.name == "appendix_h_counts"
+    stems = [Path(n).stem.lower().replace("-", "_") for n in ah.SPELLINGS]
+    keys = [f"port_{a.replace('-', '_')}_{stem}" for stem in stems for a in ah.ARITHMETIC]
+    assert [r[0] for r in counts.rows] == keys
+    mismatches = {t.name: t for t in s.tables[1:] if t.name.startswith("appendix_h_mismatches_")}
+    for key, what, matched, total, consistent in counts.rows:
+        assert total == 300 and matched <= consistent <= 300
+        assert s.summary[f"{key}_matched"] == matched
+        name = f"appendix_h_mismatches_{key}"
+        assert (name in mismatches) == (matched < 300)
+        if matched < 300:
+            assert len(mismatches[name].rows) == 300 - matched
+            assert mismatches[name].folded
+        arith = next(a for a in ah.ARITHMETIC if key.startswith(f"port_{a.replace('-', '_')}_"))
+        assert f"--arithmetic {arith} " in what
+    # the x87 port on the exact spelling reproduces every printed digit (legacy/QUIRKS.md)
+    assert s.summary["legacy_port_matched"] == 300 == counts.rows[0][2]
+    assert s.summary["fig_4_18_axis_x_m"] == 90.0
+    assert s.summary["fig_4_18_series"] == ["golden", "port"]
+    assert any(t.startswith("pcbasic is not installed here") for t in s.text)
+    assert s.text[0].startswith("Appendix H prints 300 fields")
+
+
+def test_figure_4_18_draws_the_printed_and_the_port_s_deflections_of_each_cycle(built):
+    s, figures = built
+    golden = gh.load()
+    ((ax, *_),) = [f.axes for f in figures]
+    curves = [ln for ln in ax.lines if ln.get_label().startswith("cycle")]
+    assert [ln.get_label() for ln in curves] == [f"cycle {c}, {w}" for c in range(1, 6)
+                                                 for w in ("Appendix H", "port")]
+    for c in range(1, 6):
+        printed = [float(f.value) for f in golden if f.kind == "DEFL.Y" and f.cycle == c]
+        for ln in curves[2 * c - 2:2 * c]:
+            assert list(ln.get_xdata()) == [0, 12, 24, 36, 48, 60, 72, 84, 90]
+            assert ln.get_ydata() == pytest.approx(printed, abs=5e-7)
+        assert curves[2 * c - 2].get_linestyle() == "None"          # the printed values as marks
+        assert curves[2 * c - 2].get_color() is not None
+    axis = [ln for ln in ax.lines if not ln.get_label().startswith("cycle")]
+    assert len(axis) == 1 and list(axis[0].get_xdata()) == [90, 90]
+    assert ax.yaxis_inverted() and "+ down" in ax.get_ylabel()
+    assert "fig 4.18" in ax.get_title()
+    assert s.figures[0].name == "appendix_h_fig_4_18"
+
+
+def test_the_reconciliation_s_numbers_are_appendix_h_s_and_agree_once_exact(built):
+    s, _ = built
+    golden = gh.load()
+    (t,) = [t for t in s.tables if t.name == "appendix_h_vs_moving_load"]
+    half_p, half_e, whole_p, whole_e = t.rows
+    assert [r[:2] for r in t.rows] == [["symmetric half (Appendix H)", "printed"],
+                                       ["symmetric half (Appendix H)", "exact"],
+                                       ["whole, 15 units, load on unit 8", "printed"],
+                                       ["whole, 15 units, load on unit 8", "exact"]]
+    r1 = next(float(f.value) for f in golden if f.kind == "R" and f.cycle == 1)
+    axis = next(float(f.value) for f in golden if f.kind == "DEFL.Y" and f.cycle == 5 and f.joint == 9)
+    at84 = next(float(f.value) for f in golden if f.kind == "DEFL.Y" and f.cycle == 5 and f.joint == 8)
+    assert half_p[2] == 5 and half_p[3] == f"{r1:.6f}"
+    assert float(half_p[5]) == pytest.approx(axis, abs=1.5e-6)       # 0.331376 at 90 m
+    assert float(half_p[4]) == pytest.approx(at84, abs=1.5e-6)       # joint 8 at 84 m
+    assert whole_p[6] == "0.326730"         # the moving-load table's unit 8 (the docstring)
+    for r in (half_p, half_e):
+        assert r[6] == "" and r[5] != ""
+    for r in (whole_p, whole_e):
+        assert r[5] == "" and r[6] != ""
+    # "with every coefficient exact the two agree"
+    exact = [float(half_e[4]), float(whole_e[4]), float(whole_e[6])]
+    assert max(exact) - min(exact) < 1e-5
+    assert whole_e[3] == whole_p[3] and abs(float(half_e[3]) - float(whole_e[3])) <= 1.5e-6
+    text = s.text[-1]
+    assert text.startswith(f"Appendix H's largest deflection, {half_p[5]} m, and the moving-load "
+                           f"table's {whole_p[6]} m for unit 8")
+    assert f"joint 8 at 84 m ({half_p[4]} m)" in text
+    assert f"its first load factor is {half_p[3]} where the whole structure's is {whole_p[3]}" in text
+    assert f"takes {whole_p[2]} cycles to the half's {half_p[2]}" in text
+    assert (f"{half_e[4]} m at 84 m in the half, {whole_e[4]} and {whole_e[6]} m at 84 and 96 m "
+            "in the whole") in text
+
+
+def test_joint_positions_are_seven_units_and_a_half():
+    assert ah.JOINT_X.tolist() == [0, 12, 24, 36, 48, 60, 72, 84, 90]
+    data = ah.cycles_figure_data(gh.load(), None)
+    assert data["port"] == [] and len(data["golden"]) == 5
+    assert all(len(y) == 9 for y in data["golden"])
