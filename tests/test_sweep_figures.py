@@ -39,3 +39,105 @@ def test_figures_are_pngs():
                  figures.mirror_figure(x, shapes, "t")):
         with Image.open(io.BytesIO(data)) as im:
             assert im.format == "PNG" and im.size[0] > 300
+
+
+# --- what each figure shows, read back from the matplotlib Figure (its axes, lines, bars, labels)
+from types import SimpleNamespace  # noqa: E402
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def drawn(monkeypatch):
+    """The Figures the functions draw, kept instead of turned into PNG bytes."""
+    kept = []
+
+    def keep(fig):
+        kept.append(fig)
+        return b"png"
+    monkeypatch.setattr(figures, "_png", keep)
+    return kept
+
+
+def _data_lines(ax):
+    return [ln for ln in ax.get_lines() if len(ln.get_xdata()) > 2]
+
+
+def test_the_envelope_figure_shows_both_envelopes_the_moment_and_the_case_count(drawn):
+    x = np.array([0.0, 0.6, 1.2, 1.8])
+    env = SimpleNamespace(x=x, displacement_max=np.array([0.01, 0.03, 0.02, 0.0]),
+                          displacement_min=np.array([-0.01, 0.0, -0.02, -0.005]),
+                          moment_abs_max=np.array([0.0, 5.0, 7.0, 0.0]), cases=40, failed=0)
+    assert figures.envelope_figure(env, unit="mm", force="(N m)") == b"png"
+    (fig,) = drawn
+    a, b = fig.axes
+    down, up = _data_lines(a)
+    assert np.array_equal(down.get_xdata(), x) and np.array_equal(down.get_ydata(), env.displacement_max)
+    assert np.array_equal(up.get_ydata(), env.displacement_min)
+    assert [t.get_text() for t in a.get_legend().get_texts()] == ["largest displacement (down)",
+                                                                   "largest uplift"]
+    assert a.yaxis_inverted() and a.get_ylabel() == "joint displacement (mm, + down)"
+    assert a.get_title() == "Envelope over 40 cases"
+    (moment,) = _data_lines(b)
+    assert np.array_equal(moment.get_ydata(), env.moment_abs_max)
+    assert b.get_ylabel() == "largest |joint moment| (N m)"
+    assert b.get_xlabel() == "position along the structure (mm)"
+    env.failed = 3
+    figures.envelope_figure(env)
+    assert drawn[1].axes[0].get_title() == "Envelope over 40 cases (3 failed)"
+    assert drawn[1].axes[1].get_ylabel() == "largest |joint moment|"   # no force unit given
+
+
+def test_the_lock_figure_shows_two_bars_per_hinged_rigid_joint(drawn):
+    mask = np.array([False, True, False, True, True])
+    env = SimpleNamespace(p_lock=np.array([0, 0.5, 0, 0.25, 1.0]),
+                          p_locked_end=np.array([0, 0.4, 0, 0.0, 0.75]), cases=20)
+    figures.lock_figure(env, mask)
+    (a,) = drawn[0].axes
+    bars = a.patches
+    assert len(bars) == 6                                   # joints 2, 4, 5, twice each
+    path = [(round(p.get_x() + p.get_width() / 2, 9), p.get_height()) for p in bars[:3]]
+    end = [(round(p.get_x() + p.get_width() / 2, 9), p.get_height()) for p in bars[3:]]
+    assert path == [(1.8, 0.5), (3.8, 0.25), (4.8, 1.0)]    # left of each joint number
+    assert end == [(2.2, 0.4), (4.2, 0.0), (5.2, 0.75)]     # right of it
+    assert list(a.get_xticks()) == [2, 4, 5] and a.get_ylim() == (0, 1.05)
+    assert [t.get_text() for t in a.get_legend().get_texts()] == ["locks on the load path",
+                                                                   "locked at the end"]
+    assert a.get_title() == "How likely each joint is to lock (20 cases)"
+    assert a.get_ylabel() == "fraction of cases"
+    assert a.get_xlabel() == "joint (1-based; joint 1 is the left end)"
+
+
+def test_the_plan_figure_puts_each_module_s_heave_at_its_grid_place(drawn):
+    mat = SimpleNamespace(row=np.array([0, 0, 1]), column=np.array([0, 2, 1]))
+    env = SimpleNamespace(displacement_max=np.array([1.0, 2.0, 3.0]), cases=5)
+    figures.plan_figure(env, mat)
+    a = drawn[0].axes[0]
+    grid = a.get_images()[0].get_array()
+    assert grid.shape == (2, 3)
+    assert grid[0, 0] == 1.0 and grid[0, 2] == 2.0 and grid[1, 1] == 3.0
+    assert np.ma.getmaskarray(grid)[0, 1] or np.isnan(grid[0, 1])   # no module there
+    assert a.get_title() == "Envelope over 5 cases: largest heave of each module"
+    assert (a.get_xlabel(), a.get_ylabel()) == ("column (along x, 0-based)", "row (across y, 0-based)")
+    assert drawn[0].axes[1].get_ylabel() == "largest heave (+ down)"          # the colour bar
+
+
+def test_the_shapes_and_mirror_figures_draw_one_labelled_curve_per_shape_or_pair(drawn):
+    x = np.arange(6) * 1.0
+    shapes = [np.full(6, k + 1.0) for k in range(5)]
+    figures.shapes_figure(x, shapes, ["a", "b", "c", "d", "e"], "the shapes", unit="cm")
+    a = drawn[0].axes[0]
+    lines = _data_lines(a)
+    assert [ln.get_label() for ln in lines] == ["a", "b", "c", "d", "e"]
+    assert [ln.get_ydata()[0] for ln in lines] == [1.0, 2.0, 3.0, 4.0, 5.0]
+    assert a.yaxis_inverted() and a.get_title() == "the shapes"
+    assert (a.get_xlabel(), a.get_ylabel()) == ("position along the structure (cm)",
+                                                "joint displacement (cm, + down)")
+    figures.mirror_figure(x, shapes, "asymmetry", scale=10.0, scale_unit="dm")
+    a = drawn[1].axes[0]
+    lines = _data_lines(a)
+    # 5 positions: pairs (1, 5), (2, 4) and 3 with itself; shape k - mirror of shape 6-k
+    assert [ln.get_label() for ln in lines] == ["unit 1 - mirror of unit 5", "unit 2 - mirror of unit 4",
+                                                "unit 3 - its own mirror image"]
+    assert [ln.get_ydata()[0] for ln in lines] == [(1 - 5) * 10.0, (2 - 4) * 10.0, 0.0]
+    assert a.get_ylabel() == "difference (dm)" and a.get_title() == "asymmetry"
