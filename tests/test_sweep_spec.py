@@ -296,3 +296,33 @@ def test_from_dict_refuses_a_base_that_is_not_a_table():
         from_dict({"base": 3, "load": load}, structure)
     assert str(err.value) == "base = 3: must be a table"
     assert from_dict({"base": {}, "load": load}, structure).total == 1
+
+
+def test_the_joints_csv_numbers_a_chain_s_joints_and_a_mat_s_modules_and_slots():
+    """Envelope.joints_csv (docs/sweep.md): a chain has one row per joint 1..n+1; a mat one row
+    per module 1..n, then one per rotation slot 1..2C, slot k of connector (k+1)//2, bending for
+    odd k and twist for even k (the values as repr of the floats)."""
+    import csv
+    import io
+
+    from pontoon.sweep.envelope import Envelope
+    three = np.array([0.5, 0.25, 0.125])
+    chain = Envelope(4, 0, 4, np.array([0.0, 1.0, 2.0]), three, -three, three * 2, three / 2,
+                     three / 4, [])
+    rows = list(csv.reader(io.StringIO(chain.joints_csv().decode())))
+    assert rows[0] == ["joint", "x", "displacement_max", "displacement_min", "moment_abs_max",
+                       "p_lock", "p_locked_end"]
+    assert rows[1:] == [["1", "0.0", "0.5", "-0.5", "1.0", "0.25", "0.125"],
+                        ["2", "1.0", "0.25", "-0.25", "0.5", "0.125", "0.0625"],
+                        ["3", "2.0", "0.125", "-0.125", "0.25", "0.0625", "0.03125"]]
+    four = np.array([1.0, 2.0, 3.0, 4.0])
+    mat = Envelope(2, 0, 2, np.array([0.0, 1.0]), np.array([0.5, 0.75]), np.array([-0.5, 0.0]),
+                   four, four / 8, four / 16, [])
+    rows = list(csv.reader(io.StringIO(mat.joints_csv().decode())))
+    assert rows[:3] == [["module", "x", "displacement_max", "displacement_min"],
+                        ["1", "0.0", "0.5", "-0.5"], ["2", "1.0", "0.75", "0.0"]]
+    assert rows[3] == ["slot", "connector", "rotation", "moment_abs_max", "p_lock", "p_locked_end"]
+    assert rows[4:] == [["1", "1", "bending", "1.0", "0.125", "0.0625"],
+                        ["2", "1", "twist", "2.0", "0.25", "0.125"],
+                        ["3", "2", "bending", "3.0", "0.375", "0.1875"],
+                        ["4", "2", "twist", "4.0", "0.5", "0.25"]]
