@@ -102,9 +102,8 @@ def assemble(mat: Mat) -> convex.QP:
         ineq += [R[hr], -R[hr]]
         bound += [e.lock_positive[hr, r], e.lock_negative[hr, r]]
     G = sp.vstack(eq, format="csr")
-    C = sp.vstack(ineq, format="csr") if ineq else sp.csr_matrix((0, 3 * n))
-    return convex.QP(P, q, G, np.zeros(G.shape[0]), C,
-                     np.concatenate(bound) if bound else np.zeros(0))
+    C = sp.vstack(ineq, format="csr")        # 4 blocks always (bending and twist, +-)
+    return convex.QP(P, q, G, np.zeros(G.shape[0]), C, np.concatenate(bound))
 
 
 def end_state(mat: Mat) -> MatEndState:
