@@ -98,9 +98,9 @@ def experiment_mat(kind: str, pontoon: int, kg: float) -> "Mat":
     from pontoon.model.mat_loads import MatLoads
     from pontoon.model.structure import Module, Water
 
+    position(pontoon)                 # refuses a pontoon not on the mat before it is indexed
     force = np.zeros(ROWS * COLUMNS)
     force[pontoon - 1] = kg * G
-    position(pontoon)
     c = connection(kind)
     return Mat.grid(ROWS, COLUMNS, Module(0.6, 0.28, 0.2, 0.03, 5.04), c, c,
                     loads=MatLoads(ROWS * COLUMNS, force=force), water=Water(1000.0, G), gap=GAP)
