@@ -179,3 +179,13 @@ def test_a_steps_choice_that_is_not_one_of_none_events_all_is_refused():
         mat_json.to_dict(mres, steps="some")
     assert mat_json.to_dict(mres, steps="none")["steps"] == []
     assert len(mat_json.to_dict(mres, steps="all")["steps"]) == len(mres.steps) >= 1
+
+
+def test_report_numbers_are_printed_as_gw_basic_prints_them():
+    """pontoon.io.report._num (GW-BASIC PRINT, as Appendix H's tables show numbers): a leading
+    space for a value >= 0, a minus sign otherwise, no 0 before the decimal point, no '.0' on
+    whole numbers, an exponent where 16 digits do not reach."""
+    from pontoon.io.report import _num
+    assert [_num(x) for x in (0.25, -0.25, 3.0, -3.5, 0.0, 12.125, -0.0625)] == [
+        " .25", "-.25", " 3", "-3.5", " 0", " 12.125", "-.0625"]
+    assert _num(1e20) == " 1e+20" and _num(-2.5e-7) == "-2.5e-07"
