@@ -1,0 +1,64 @@
+"""pontoon.checks.validity's warnings read back against hand computations (docs/method.md
+section 10): rigidly joined modules under the same uniform load heave together by
+q / (rho g b) (a free body floating level: no slope), so every module breaks the same limit and
+the warning names at most NAMED = 5 of them and counts the rest."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pontoon.checks.validity import SMALL_ANGLE, _modules, validity_warnings
+from pontoon.model import Connection, Loads, Module, Structure, Water
+from pontoon.solver import solve
+
+RHO, G, L, B, H, D = 1000.0, 9.81, 2.0, 1.0, 0.5, 0.2
+
+
+def _level(n: int, q: float) -> Structure:
+    return Structure.uniform(Module(L, B, H, D), n, Connection.rigid(),
+                             Loads(n, uniform=np.full(n, q)), Water(RHO, G))
+
+
+def test_module_lists_name_at_most_five_and_count_the_rest():
+    assert _modules(np.array([2]), "leaves", "leave") == "module 3 leaves"
+    assert _modules(np.arange(5), "leaves", "leave") == "modules 1, 2, 3, 4, 5 leave"
+    assert _modules(np.arange(6), "leaves", "leave") == "modules 1, 2, 3, 4, 5 and 1 more leave"
+    assert _modules(np.array([0, 3, 4, 6, 7, 8, 9, 11]), "rotates", "rotate") == \
+        "modules 1, 4, 5, 7, 8 and 3 more rotate"
+
+
+@pytest.mark.parametrize("n", [1, 8])
+def test_a_level_heave_beyond_the_freeboard_is_one_deck_warning_naming_every_module(n):
+    q = 3200.0                                        # N/m: heave q / (rho g b) = 0.3262 m
+    heave = q / (RHO * G * B)
+    assert heave > H - D
+    st = _level(n, q)
+    warnings = validity_warnings(st, solve(st))
+    assert len(warnings) == 1, warnings                # level: no slope, no module rises
+    names = "module 1 submerges its" if n == 1 else "modules 1, 2, 3, 4, 5 and 3 more submerge their"
+    assert warnings[0].startswith(f"warning: {names} deck: module ")
+    assert f"sinks {heave:.4g}, more than its freeboard (height - draft) {H - D:.4g}" in warnings[0]
+    # just below the freeboard: no warning; without the depths: the deck is not checked
+    below = _level(n, 0.99 * (H - D) * RHO * G * B)
+    assert validity_warnings(below, solve(below)) == []
+    assert validity_warnings(st, solve(st), depths=False) == []
+
+
+def test_an_uplift_beyond_the_draft_is_one_warning_and_a_tilt_beyond_0_1_rad_another():
+    # one free module, its centre force upward: it rises F / (rho g L b)
+    F = -1.2 * D * RHO * G * L * B
+    st = Structure.uniform(Module(L, B, H, D), 1, Connection.rigid(),
+                           Loads(1, centre_forces=np.array([F])), Water(RHO, G))
+    (w,) = validity_warnings(st, solve(st))
+    assert w.startswith("warning: module 1 leaves the water: module 1 rises ")
+    assert f"rises {1.2 * D:.4g}, more than its draft {D:.4g}" in w
+    # a pure pitch moment M on one module: theta = M / (rho g L b d GM_L) (eqs 3.3-3.5:
+    # GM_L = d/2 + L^2/(12 d) - D/2); its ends move by theta L/2 = 0.15 m, inside draft and
+    # freeboard, so only the slope is warned of
+    gm = D / 2 + L**2 / (12 * D) - H / 2
+    M = 1.5 * SMALL_ANGLE * RHO * G * L * B * D * gm
+    st = Structure.uniform(Module(L, B, H, D), 1, Connection.rigid(),
+                           Loads(1, centre_moments=np.array([M])), Water(RHO, G))
+    (w,) = validity_warnings(st, solve(st))
+    assert w.startswith("warning: module 1 rotates beyond the small-angle limit 0.1 rad: "
+                        f"module 1 reaches a slope of {1.5 * SMALL_ANGLE:.4g} rad")
