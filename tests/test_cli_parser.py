@@ -44,3 +44,33 @@ def test_a_value_of_the_wrong_type_is_one_line_with_the_type_named(capsys, kind,
         parser.parse_args(["--n", "x"])
     assert stop.value.code == 2
     assert capsys.readouterr().err == f"pontoon: error: --n = 'x': {rule} (see pontoon --help)\n"
+
+
+@pytest.mark.parametrize("text, value", [("7", 7), ("+3", 3), ("-2", -2), (" 4 ", 4)])
+def test_a_count_in_ascii_digits_is_read(text, value):
+    from pontoon.commands.options import count
+    assert count(text) == value
+
+
+@pytest.mark.parametrize("text, rule", [("2.5", "must be a whole number"),
+                                        ("1e3", "must be a whole number"),
+                                        ("\u0663", "must be a whole number in the digits 0-9"),
+                                        ("nine", "must be a whole number in the digits 0-9"),
+                                        ("+", "must be a whole number in the digits 0-9")])
+def test_a_count_that_is_not_a_whole_number_in_ascii_digits_is_told_which_rule(text, rule):
+    """options.count: a real number is told it must be whole; anything else (an Arabic-Indic
+    digit three, a word, a bare sign) that it must be written in the digits 0-9."""
+    import argparse
+
+    from pontoon.commands.options import count
+    with pytest.raises(argparse.ArgumentTypeError) as err:
+        count(text)
+    assert str(err.value) == f"{text!r}: {rule}"
+
+
+def test_a_fractional_pontoon_count_is_one_line_naming_the_option(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["solve", "--fortran", "P", "L", "--pontoons", "2.5", "--connection", "hinged"])
+    assert stop.value.code == 2
+    assert capsys.readouterr().err == ("pontoon solve: error: --pontoons = '2.5': must be a whole "
+                                       "number (see pontoon solve --help)\n")
