@@ -141,3 +141,36 @@ def test_case_data_refuses_what_is_not_on_the_mat():
         mc.load_steps(3, 2)
     assert mc.load_steps(1, 30) == (1.0,) + tuple(float(v) for v in range(2, 31, 2))
     assert [mc.position(p) for p in (6, 7, 8, 3)] == [(1, 0), (1, 1), (1, 2), (0, 2)]
+
+
+def test_every_heave_row_carries_its_load(section):
+    """Vertical equilibrium of every row of every experiment table: the fifteen pontoons'
+    buoyancy rho g L b sum(z) carries the load kg g (the connectors are internal), i.e.
+    sum(z in mm) = kg / (rho L b) * 1000 with Table 4's L = 0.6, b = 0.28, rho = 1000; each heave
+    is printed to 4 decimals of a mm."""
+    for case in mc.experiment_cases():
+        t = next(t for t in section.tables if t.name == f"mat_{case.key}")
+        for kg, _locked, *z in t.rows:
+            assert all(round(v, 4) == v for v in z)
+            assert sum(z) == pytest.approx(kg / (1000.0 * 0.6 * 0.28) * 1000.0, abs=15 * 5e-5), (case.key, kg)
+        top = t.rows[-1]
+        assert section.summary[f"{case.key}_max_heave_mm"] == pytest.approx(max(top[2:]), abs=1e-4)
+        r, c = mc.position(case.pontoon)
+        assert max(top[2:]) == top[2 + 5 * r + c]            # the loaded pontoon sinks most
+
+
+def test_methods_table_names_the_mirrors_each_load_keeps_and_the_text_counts(section):
+    rows = next(t for t in section.tables if t.name == "mat_methods").rows
+    keeps = {r[0]: r[1] for r in rows}
+    assert keeps == {8: "both and the turn", 6: "across", 7: "across", 3: "along"}
+    assert [r[2] for r in rows if r[0] == 8] == ["clean", "a", "b", "c"]
+    assert set(section.summary["methods_mirrors_pontoon8"]) == {"clean", "a", "b", "c"}
+    for r in rows:       # the heave under the 18 kg: the clean solver's is the loaded pontoon's
+        if r[2] == "clean":
+            assert r[7] > 0
+    text = " ".join(section.text)
+    assert f"holds in {section.summary['loaded_pontoon_moves_most']} of the 8 cases" in text
+    assert f"locking at +-{mc.LOCK} rad" in text
+    t = next(t for t in section.tables if t.name == "mat_4x15_vs_chain")
+    for unit, _ce, _me, chain_max, mat_max, diff in t.rows:
+        assert chain_max == pytest.approx(mat_max, abs=2e-6) and diff < 1e-9
