@@ -39,3 +39,62 @@ def test_an_elastic_joint_whose_moment_is_not_k_phi_fails_the_check(k):
     mu[2] += 0.01 * np.abs(mu).max()
     check = joint_conditions(s, res)
     assert not check.ok and "joint 3 (elastic) moment - k phi" in check.detail
+
+
+STOP = 0.04
+
+def _hinged_rigid():
+    """Six modules with stops of STOP = 0.04 rad under LOADS: some joints lock, some stay open."""
+    s = Structure.uniform(Module(0.6, 0.28, 0.2, 0.03), N, Connection.hinged_rigid(STOP), LOADS)
+    res = solve(s, "rigid-modules")
+    labels = res.final.labels()
+    opened = [j for j in range(1, N) if labels[j] == "open"]
+    locked = [j for j in range(1, N) if labels[j].startswith("locked")]
+    assert opened and locked, labels
+    return s, res, labels, opened, locked
+
+
+def test_a_hinge_with_a_moment_fails_the_check():
+    s, res = _solved(Connection("hinged"))
+    assert joint_conditions(s, res).ok
+    res.final.moment[2] = 1e-3
+    check = joint_conditions(s, res)
+    assert not check.ok and check.detail == "worst: joint 3 (hinged) moment 0.001"
+
+
+@pytest.mark.parametrize("side", [1, -1])
+def test_an_open_joint_beyond_either_stop_fails_the_check(side):
+    s, res, labels, opened, _ = _hinged_rigid()
+    assert joint_conditions(s, res).ok
+    j = opened[0]
+    res.final.relative_rotation[j] = side * STOP * 1.02          # 2 % beyond the stop
+    check = joint_conditions(s, res)
+    assert not check.ok
+    assert check.detail.startswith(f"worst: joint {j + 1} (open) rotation {side * STOP * 1.02:.6g} "
+                                   "beyond its stops")
+    assert check.value == pytest.approx(0.02 * STOP / _rotation_scale(s, res), rel=1e-9)
+
+
+def _rotation_scale(s, res):
+    """joint_conditions' rotation scale: max(|phi|, the lock angles, max|w| / shortest module)."""
+    f = res.final
+    return max(np.abs(f.relative_rotation).max(), STOP,
+               np.abs(f.displacement).max() / s.lengths.min())
+
+
+def test_a_locked_joint_off_its_stop_or_pulling_fails_the_check():
+    s, res, labels, _, locked = _hinged_rigid()
+    j = locked[0]
+    sign = 1.0 if labels[j].endswith("+") else -1.0
+    phi, mu = res.final.relative_rotation, res.final.moment
+    assert phi[j] == pytest.approx(sign * STOP, abs=1e-12)
+    phi[j] = sign * STOP * 0.97                                  # 3 % short of its stop
+    check = joint_conditions(s, res)
+    assert not check.ok and f"joint {j + 1} ({labels[j]}) rotation" in check.detail
+    assert f"off its stop {sign * STOP:.6g}" in check.detail
+    phi[j] = sign * STOP
+    assert joint_conditions(s, res).ok
+    mu[j] = -mu[j]                                                # the moment pulls off the stop
+    check = joint_conditions(s, res)
+    assert not check.ok and check.detail == f"worst: joint {j + 1} ({labels[j]}) moment {mu[j]:.3g} pulls"
+    assert check.value == pytest.approx(abs(mu[j]) / np.abs(mu).max(), rel=1e-12)
