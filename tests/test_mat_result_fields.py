@@ -1,0 +1,45 @@
+"""Every field of a mat's end state (pontoon.model.results.MatState) read against a hand
+computation: two modules joined rigidly in a row are one rigid body (chapter 3's hydrostatics
+per module, eqs 3.40-3.44: A = rho g L b, B = A d GM_L), so a force F on the first module's
+centre (x = -L/2 from the body's centre) gives
+
+    heave z0 = F / (2 A),  pitch theta = -F (L/2) / (2 B + 2 A (L/2)^2)   (dz/dx, z down),
+
+module heaves z0 -+ theta L/2, no roll; the connector passes module 2 the shear that its own
+foundation balances, A (z0 + theta L/2), and, about the connector, the moment
+A z_2 L/2 + B theta (which is 0 for this body); no slot locked, each determined."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pontoon.model import Module
+from pontoon.model.mat import Mat, MatConnection
+from pontoon.model.mat_loads import MatLoads
+from pontoon.solver import solve_mat
+
+L, B_, D, d, F = 2.0, 1.5, 0.6, 0.3, 100.0
+
+
+def test_a_rigid_pair_s_end_state_is_the_rigid_body_s_by_hand():
+    mat = Mat.grid(1, 2, Module(L, B_, D, d), MatConnection("rigid"),
+                   loads=MatLoads(2, force=[F, 0.0]))
+    result = solve_mat(mat)
+    f = result.final
+    A = 1000.0 * 9.81 * L * B_
+    gm = d / 2 + L**2 / (12 * d) - D / 2                        # eq 3.43
+    B = A * d * gm
+    z0, theta = F / (2 * A), -F * (L / 2) / (2 * B + 2 * A * (L / 2) ** 2)
+    assert f.load_factor == 1.0 and len(result.steps) == 1
+    assert f.heave == pytest.approx([z0 - theta * L / 2, z0 + theta * L / 2], rel=1e-12)
+    assert f.pitch == pytest.approx([theta, theta], rel=1e-12)
+    assert f.roll == pytest.approx([0.0, 0.0], abs=1e-15)
+    assert f.rotation == pytest.approx([0.0, 0.0], abs=1e-15)
+    z2 = z0 + theta * L / 2
+    assert f.shear == pytest.approx([A * z2], rel=1e-12)
+    assert abs(A * z2 * L / 2 + B * theta) < 1e-12 * F * L
+    assert f.moment == pytest.approx([0.0, 0.0], abs=1e-9 * F * L)
+    assert f.states.tolist() == [0, 0] and f.determined.tolist() == [True, True]
+    assert not f.indeterminate
+    assert (result.row.tolist(), result.column.tolist()) == ([0, 0], [0, 1])
+    assert (result.a.tolist(), result.b.tolist(), result.direction.tolist()) == ([0], [1], [0])
