@@ -64,3 +64,19 @@ def test_a_symmetric_half_s_shape_stops_at_the_axis_with_half_the_centre_module(
     assert shapes.x0 == pytest.approx([0.0, step, 2 * step], abs=1e-15)
     assert shapes.x1 == pytest.approx([0.6, step + 0.6, 2 * step + 0.3], abs=1e-15)
     assert shapes.length == pytest.approx([0.6, 0.6, 0.3], abs=1e-15)
+
+
+def test_joint_states_speak_pontoon_s_cond_words_and_pontoon_s_labels():
+    """Appendix G line 4 (thesis text line 4339): J$(0) = "fixed (-)", J$(1) = "pin",
+    J$(2) = "fixed (+)", indexed by J(I) + 1 with J(I) = -1, 0, 1; docs/results.md's labels
+    'locked -', 'open', 'locked +'.  State.conds: rigid and elastic joints keep their names,
+    a symmetric half's axis is 'fixed (+)' (J(N) = 1)."""
+    from pontoon.model.states import JointState
+    assert [JointState(v).cond for v in (-1, 0, 1)] == ["fixed (-)", "pin", "fixed (+)"]
+    assert [JointState(v).label for v in (-1, 0, 1)] == ["locked -", "open", "locked +"]
+    s = _state([0, 1, 0, -1, 0])
+    assert s.conds() == ["pin", "fixed (+)", "pin", "fixed (-)", "pin"]
+    s.connection = np.array(["free end", "hinged-rigid", "rigid", "elastic", "free end"],
+                            dtype=object)
+    assert s.conds() == ["pin", "fixed (+)", "rigid", "elastic", "pin"]
+    assert _state([0, 0, 0], axis=True).conds() == ["pin", "pin", "fixed (+)"]
