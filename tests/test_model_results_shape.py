@@ -28,6 +28,11 @@ def test_labels_without_connections_take_every_inner_joint_as_hinged_rigid():
                                                 "free end"]
     assert _state([0, -1, 1], axis=True).labels() == ["free end", "locked -", "axis"]
     assert _state([0, 0]).labels() == ["free end", "free end"]
+    # 'held': a locked hinged-rigid joint whose stop pulls (pontoon.path.loadpath's rule); an
+    # open joint is never held, nor a free end
+    s = _state([0, 1, -1, 0, 1, 0])
+    s.held = np.array([True, True, True, True, False, False])
+    assert s.labels() == ["free end", "held +", "held -", "open", "locked +", "free end"]
 
 
 def test_the_rigid_shape_is_of_the_end_state_only():
