@@ -88,3 +88,33 @@ def test_a_singular_capacitance_matrix_is_a_singular_system():
     ok = schur_update.BorderedSchur(kept, S, keep, np.zeros(0, int), np.zeros((4, 2)),
                                     -np.eye(2), sp.csr_matrix((0, 3)))
     assert ok.Z is not None and ok.size == 4
+
+
+def test_a_free_slot_on_its_stop_with_a_round_off_rate_outward_is_settled():
+    """rigid_mat.RigidMat._settle: a free hinged-rigid slot at its stop (to 1e-12 of it, either
+    side) whose outward rate is at most SETTLE = 1e-9 of the largest hinged-rigid rate is not
+    turning: its rate is zeroed.  A slot off its stop, turning inward, locked, not hinged-rigid,
+    or turning faster keeps its rate."""
+    import types
+
+    from pontoon.formulations.rigid_mat import SETTLE, RigidMat
+    from pontoon.model.states import Slots
+    assert SETTLE == 1e-9
+    lock = 0.01
+    n = 11
+    slots = Slots(base=np.zeros(n, int), compliance=np.zeros(n),
+                  hinged_rigid=np.array([True] * 10 + [False]),
+                  lock_positive=np.full(n, lock), lock_negative=np.full(n, lock))
+    tiny = 0.5e-9       # the largest hinged-rigid rate is 2.0: the cut is 2e-9 (included)
+    dphi = np.array([tiny, tiny, -tiny, -tiny, 2e-9, tiny, -tiny, 2.0, 3e-9, -tiny, 5.0])
+    phi = np.array([lock, lock * (1 - 0.5e-12), -lock, -lock * (1 - 0.5e-12), lock,
+                    lock * 0.99, lock, lock, lock, 0.0, lock])
+    states = np.zeros(n, int)
+    out = dphi.copy()
+    RigidMat._settle(types.SimpleNamespace(slots=slots), out, states, phi)
+    expected = dphi.copy()
+    expected[:5] = 0.0             # on the stop (exactly, or within 1e-12) turning outward
+    assert out.tolist() == expected.tolist()
+    locked = dphi.copy()
+    RigidMat._settle(types.SimpleNamespace(slots=slots), locked, np.ones(n, int), phi)
+    assert locked.tolist() == dphi.tolist()
