@@ -28,6 +28,11 @@ def test_labels_without_connections_take_every_inner_joint_as_hinged_rigid():
                                                 "free end"]
     assert _state([0, -1, 1], axis=True).labels() == ["free end", "locked -", "axis"]
     assert _state([0, 0]).labels() == ["free end", "free end"]
+    # 'held': a locked hinged-rigid joint whose stop pulls (pontoon.path.loadpath's rule); an
+    # open joint is never held, nor a free end
+    s = _state([0, 1, -1, 0, 1, 0])
+    s.held = np.array([True, True, True, True, False, False])
+    assert s.labels() == ["free end", "held +", "held -", "open", "locked +", "free end"]
 
 
 def test_the_rigid_shape_is_of_the_end_state_only():
@@ -64,3 +69,19 @@ def test_a_symmetric_half_s_shape_stops_at_the_axis_with_half_the_centre_module(
     assert shapes.x0 == pytest.approx([0.0, step, 2 * step], abs=1e-15)
     assert shapes.x1 == pytest.approx([0.6, step + 0.6, 2 * step + 0.3], abs=1e-15)
     assert shapes.length == pytest.approx([0.6, 0.6, 0.3], abs=1e-15)
+
+
+def test_joint_states_speak_pontoon_s_cond_words_and_pontoon_s_labels():
+    """Appendix G line 4 (thesis text line 4339): J$(0) = "fixed (-)", J$(1) = "pin",
+    J$(2) = "fixed (+)", indexed by J(I) + 1 with J(I) = -1, 0, 1; docs/results.md's labels
+    'locked -', 'open', 'locked +'.  State.conds: rigid and elastic joints keep their names,
+    a symmetric half's axis is 'fixed (+)' (J(N) = 1)."""
+    from pontoon.model.states import JointState
+    assert [JointState(v).cond for v in (-1, 0, 1)] == ["fixed (-)", "pin", "fixed (+)"]
+    assert [JointState(v).label for v in (-1, 0, 1)] == ["locked -", "open", "locked +"]
+    s = _state([0, 1, 0, -1, 0])
+    assert s.conds() == ["pin", "fixed (+)", "pin", "fixed (-)", "pin"]
+    s.connection = np.array(["free end", "hinged-rigid", "rigid", "elastic", "free end"],
+                            dtype=object)
+    assert s.conds() == ["pin", "fixed (+)", "rigid", "elastic", "pin"]
+    assert _state([0, 0, 0], axis=True).conds() == ["pin", "pin", "fixed (+)"]
