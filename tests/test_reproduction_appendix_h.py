@@ -124,3 +124,51 @@ def test_joint_positions_are_seven_units_and_a_half():
     data = ah.cycles_figure_data(gh.load(), None)
     assert data["port"] == [] and len(data["golden"]) == 5
     assert all(len(y) == 9 for y in data["golden"])
+
+
+def test_the_original_under_pcbasic_is_run_with_both_masks_and_a_timeout_is_said(monkeypatch):
+    """The pcbasic branch of _runs with the emulator replaced (its real runs take minutes and are
+    tested in test_report_html): what it is given, the rows it makes, the note on a timeout."""
+    from legacy import oracle
+
+    calls = []
+
+    class Run:
+        def text(self, name):
+            assert name == "PONT.OUT"
+            return "pont.out text"
+
+    def run_basic(program, inputs, source=None, timeout=None):
+        calls.append((program, inputs, source, timeout))
+        if len(calls) == 2:
+            raise oracle.OracleTimeout("too slow")
+        return Run()
+
+    monkeypatch.setattr(ah, "optional", lambda name: None)          # no port runs
+    monkeypatch.setattr(ah, "have_tool", lambda name: name == "pcbasic")
+    monkeypatch.setattr(oracle, "run_basic", run_basic)
+    notes: list[str] = []
+    runs = ah._runs(notes)
+    assert [c[0] for c in calls] == ["PONTOON", "PONTOON"]
+    for (_, inputs, source, timeout), masks in zip(calls, ("printed", "appendix-h")):
+        assert inputs == {"PONT.DAT": ah.CASE.read_bytes(),
+                          "PCBASIC.INI": (ah.CASES / "PCBASIC.INI").read_bytes()}
+        assert source == oracle.pontoon_source(masks) and timeout == ah.PCBASIC_TIMEOUT == 900.0
+    (key, what, out), = runs
+    assert key == "pcbasic_printed_masks" and out == "pont.out text"
+    assert "printed output masks, on PONT-exact.DAT" in what and "with /D" in what
+    assert notes == ["pcbasic did not finish PONTOON (appendix-h masks) within 900 s on this "
+                     "machine (it takes seconds on an idle one): that row of the original under "
+                     "the emulator is missing."]
+
+
+def test_the_figure_s_legend_axis_note_and_joint_axis(built):
+    _, figures = built
+    ax = figures[0].axes[0]
+    assert len(ax.get_legend().get_texts()) == 10
+    (note,) = ax.texts
+    assert note.get_text() == "axis of symmetry: joint 9,\nthe middle of unit 8 (90 m)"
+    assert note.xy[0] == 90.0
+    (top,) = ax.child_axes
+    assert [t.get_text() for t in top.get_xticklabels()] == [str(j) for j in range(1, 10)]
+    assert list(top.get_xticks()) == [0, 12, 24, 36, 48, 60, 72, 84, 90]

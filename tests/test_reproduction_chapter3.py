@@ -106,6 +106,8 @@ def test_each_program_s_figure_has_heave_pitch_and_relative_pitch_panels(built):
             assert curves[0].get_color() == curves[-1].get_color()
             assert curves[0].get_linestyle() != curves[-1].get_linestyle()
         assert len(heave.lines) == len(pitch.lines) == 9          # no stop lines there
+        for ax, n in ((heave, 9), (pitch, 9), (rel, 8)):
+            assert len(ax.get_legend().get_texts()) == n
         stops = sorted(ln.get_ydata()[0] for ln in rel.lines if not ln.get_label().startswith("joint"))
         assert stops == pytest.approx([-EP, EP], rel=1e-4)
         assert "heave" in heave.get_ylabel() and "+ down" in heave.get_ylabel()

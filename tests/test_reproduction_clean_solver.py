@@ -230,6 +230,8 @@ def test_chapter3_figure_draws_the_eight_inner_joints_to_15_kg_with_the_stops(ch
     assert s.figures[0].name == "clean_chapter3_relative_pitch"
     assert "inner joints are 2-9" in s.figures[0].caption
     assert "joint k and 11-k" in s.figures[0].caption
+    assert "(joints 1 and 10 are the free ends, so the inner joints are 2-9)" in s.figures[0].caption
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [f"joint {j}" for j in range(2, 10)]
 
 
 def test_chapter3_counts_the_events_and_unlocks_it_states(chapter3):
