@@ -118,3 +118,14 @@ def test_a_free_slot_on_its_stop_with_a_round_off_rate_outward_is_settled():
     locked = dphi.copy()
     RigidMat._settle(types.SimpleNamespace(slots=slots), locked, np.ones(n, int), phi)
     assert locked.tolist() == dphi.tolist()
+
+
+def test_the_iterated_regularization_counts_its_steps():
+    """schur's module docstring: the residual reaches round-off in 2 to 5 steps; a zero
+    right-hand side takes none (its solution is 0 at once).  Each step shrinks the error by
+    delta / (s + delta) (delta = 1e-10 |S|): on this well-conditioned 2 x 2 S, 1e-10 after the
+    first step, round-off after the second, so exactly 2."""
+    s = schur.SchurSolve.factor(G[:2], np.ones(3), np.zeros(2))
+    assert s.solve(np.zeros(2)).tolist() == [0.0, 0.0] and s.steps == 0
+    s.solve(np.array([1.0, 2.0]))
+    assert s.steps == 2
