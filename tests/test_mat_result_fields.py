@@ -43,3 +43,25 @@ def test_a_rigid_pair_s_end_state_is_the_rigid_body_s_by_hand():
     assert not f.indeterminate
     assert (result.row.tolist(), result.column.tolist()) == ([0, 0], [0, 1])
     assert (result.a.tolist(), result.b.tolist(), result.direction.tolist()) == ([0], [1], [0])
+
+
+def test_a_single_module_answers_each_load_kind_with_its_own_hydrostatic_stiffness():
+    """One module, no connector: A z = F, B theta = M_1, C phi = M_2 (eqs 3.40-3.44: B = A d GM_L,
+    C = A d GM_T).  A pressure p is the force p L b (so z = p / (rho g)); a point load P at
+    (x, y) is P, P x, P y at the centre (MatLoads.generalized)."""
+    m = Module(L, B_, D, d)
+    A = 1000.0 * 9.81 * L * B_
+    Bp = A * d * (d / 2 + L**2 / (12 * d) - D / 2)
+    Cr = A * d * (d / 2 + B_**2 / (12 * d) - D / 2)
+    f = solve_mat(Mat.grid(1, 2, m, MatConnection("hinged"),
+                           loads=MatLoads(2, pressure=[500.0, 500.0]))).final
+    assert f.heave == pytest.approx([500.0 / 9810.0] * 2, rel=1e-12)
+    assert np.abs(f.pitch).max() < 1e-15 and np.abs(f.roll).max() < 1e-15
+    f = solve_mat(Mat.grid(1, 1, m, loads=MatLoads(1, point_module=[0], point_x=[0.4],
+                                                   point_y=[-0.3], point_force=[F]))).final
+    assert (f.heave[0], f.pitch[0], f.roll[0]) == pytest.approx((F / A, F * 0.4 / Bp,
+                                                                 -F * 0.3 / Cr), rel=1e-12)
+    f = solve_mat(Mat.grid(1, 1, m, loads=MatLoads(1, pitch_moment=[40.0],
+                                                   roll_moment=[-30.0]))).final
+    assert (f.heave[0], f.pitch[0], f.roll[0]) == pytest.approx((0.0, 40.0 / Bp, -30.0 / Cr),
+                                                                rel=1e-12, abs=1e-15)
