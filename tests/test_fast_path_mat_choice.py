@@ -27,3 +27,18 @@ def test_a_mat_takes_the_path_it_is_asked_for_and_auto_is_the_full_one(path, kin
     model, result = mat_load_path(_mat(), path)
     assert type(model) is kind
     assert result.steps and result.steps[-1].load_factor == 1.0
+
+
+def test_the_fast_path_given_a_plain_model_keeps_a_factorization_of_its_own():
+    """mat_fast_load_path on a RigidMat runs a KeptRigidMat of the same mat: the Path's stats
+    are that model's counters (a first factorization at least), and the events are the full
+    path's."""
+    from pontoon.path.loadpath import load_path
+    from pontoon.path.mat_fast import mat_fast_load_path
+    mat = _mat()
+    fast = mat_fast_load_path(RigidMat(mat))
+    assert set(fast.stats) == {"factorizations", "bordered", "drift", "loops"}
+    assert fast.stats["factorizations"] >= 1
+    full = load_path(RigidMat(mat))
+    assert [(e.joint, e.change) for e in fast.events] == [(e.joint, e.change) for e in full.events]
+    assert len(fast.events) > 0
