@@ -69,6 +69,15 @@ def test_summary_of_a_long_path_stays_short(tmp_path, capsys):
     assert rc == 0 and len(events) > 20
     assert f"more events (all of them: --json)" in out
     assert len(out.splitlines()) < 25
+    # the first six and the last six events, and the count of those between (docs/results.md)
+    lines = out.splitlines()
+    i = next(k for k, ln in enumerate(lines) if ln.startswith("load path: "))
+    assert lines[i].startswith(f"load path: {len(events)} events at ")
+    want = [f"  load factor {e['load_factor']:.6f}  joint {e['joint']:d}  {e['change']}"
+            for e in events]
+    assert lines[i + 1:i + 7] == want[:6]
+    assert lines[i + 7] == f"  ... {len(events) - 12} more events (all of them: --json) ..."
+    assert lines[i + 8:i + 14] == want[-6:]
 
 
 # --- validity warnings -------------------------------------------------------------------------
