@@ -98,3 +98,14 @@ def test_a_locked_joint_off_its_stop_or_pulling_fails_the_check():
     check = joint_conditions(s, res)
     assert not check.ok and check.detail == f"worst: joint {j + 1} ({labels[j]}) moment {mu[j]:.3g} pulls"
     assert check.value == pytest.approx(abs(mu[j]) / np.abs(mu).max(), rel=1e-12)
+
+
+def test_a_check_line_states_its_value_tolerance_verdict_and_detail():
+    """Check.line, as ``pontoon solve --check`` prints it (docs/user-guide.md section 3): a value
+    at its tolerance passes, one above fails."""
+    from pontoon.checks.solution import Check
+    at = Check("vertical equilibrium", 1e-9, 1e-9, "loads 5")
+    assert at.ok and at.line() == "vertical equilibrium: 1.00e-09 (tolerance 1e-09) ok; loads 5"
+    above = Check("joint conditions", 2.5e-7, 1e-7, "worst: joint 2")
+    assert not above.ok
+    assert above.line() == "joint conditions: 2.50e-07 (tolerance 1e-07) FAILED; worst: joint 2"
