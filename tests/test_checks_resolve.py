@@ -128,3 +128,17 @@ def test_pontoon_rules_stop_after_their_cycle_budget_by_name():
     assert len(pontoon_path(build(appendix_h(), "beams", "printed"), max_cycles=N_CYCLES).steps) == N_CYCLES
     with pytest.raises(CyclingError, match=rf"^PONTOON's rules: more than {N_CYCLES - 1} cycles$"):
         pontoon_path(build(appendix_h(), "beams", "printed"), max_cycles=N_CYCLES - 1)
+
+
+def test_rate_thresholds_are_rel_rate_times_the_largest_rate_of_each_kind():
+    """loadpath.rate_thresholds: a rotation (moment) rate below REL_RATE = 1e-12 times the
+    largest |rotation| (|moment|) rate of the hinged-rigid slots is zero; rates of either sign;
+    with no slot the thresholds are still positive (a floor, so that 'below' is never true of
+    an exact 0 threshold)."""
+    assert loadpath.REL_RATE == 1e-12
+    sp, sm = loadpath.rate_thresholds(np.array([0.01, -0.02, 0.005]), np.array([-3.0, 250.0]))
+    assert sp == 0.02 * 1e-12 and sm == 250.0 * 1e-12
+    sp, sm = loadpath.rate_thresholds(np.array([-4e-6]), np.array([0.5]))
+    assert sp == 4e-6 * 1e-12 and sm == 0.5 * 1e-12
+    sp, sm = loadpath.rate_thresholds(np.zeros(0), np.zeros(0))
+    assert 0.0 < sp < 1e-200 and 0.0 < sm < 1e-200
