@@ -99,6 +99,37 @@ def test_the_appendix_h_transcription_case_is_the_committed_one():
 _BAD_BUILD = cases_bad.build
 
 
+def _committed_run(cid: str, name: str):
+    """A stand-in for oracle.run_basic: the original's output as the committed case holds it."""
+    from legacy.oracle import OracleRun
+
+    def run(program, inputs, stdin, source=None, timeout=None):
+        data = (SUITE / "cases" / cid / "expected" / name).read_bytes()
+        return OracleRun(program, 0, "", "", {name: data})
+    return run
+
+
+@pytest.mark.parametrize("cid", ["pontinput1_appendix_h", "pontoon_generated_case006"])
+def test_the_pcbasic_cases_builders_give_the_committed_case_around_the_original_s_output(
+        cid, monkeypatch):
+    """The BASIC cases with the pcbasic run (minutes) replaced by its committed output: the
+    builder adds the inputs, the ports' arithmetic variants where they differ from the original,
+    the sources and options, and gives the committed case folder."""
+    name = "PONT.DAT" if cid.startswith("pontinput1") else "PONT.OUT"
+    monkeypatch.setattr(cases_legacy.oracle, "run_basic", _committed_run(cid, name))
+    if cid.startswith("pontinput1"):
+        case, data = cases_legacy._pontinput1_case()
+    else:
+        text = cases_legacy._decode("case006")["PONT.DAT"]
+        case, data = cases_legacy._pontoon_case(
+            cid, "PONTOON as printed on a generated PONT.DAT with locking and unlocking "
+            "(tests/recordings/pcbasic_pontoon/case006.txt)", text.encode("latin-1"), False,
+            "printed")
+    folder = SUITE / "cases" / cid
+    assert case == json.loads((folder / "case.json").read_text())
+    assert data == {k: v for k, v in _files(folder).items() if k != "case.json"}
+
+
 def _one_bad(progress):
     progress("one")
     yield next(_BAD_BUILD(lambda m: None))
