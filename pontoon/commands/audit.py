@@ -10,6 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from pontoon.errors import ValidationError
 from pontoon.io.atomic import write_atomic
 
 
@@ -22,18 +23,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "measure the effect of the code errata")
 
 
-def _check_target(path: str) -> Path:
+def _check_target(option: str, path: str) -> Path:
+    """The folder ``path`` would be written in; ValidationError naming ``option`` if it cannot."""
     target = Path(path)
     if target.is_dir():
-        raise IsADirectoryError(f"{path}: is a folder, not a file")
+        raise ValidationError(option, path, "is a folder, not a file")
     folder = target.parent if str(target.parent) else Path(".")
     if not folder.is_dir():
-        raise FileNotFoundError(f"{path}: folder {folder} does not exist")
+        raise ValidationError(option, path, f"its folder {folder} does not exist")
     return folder
 
 
-def _write_whole(path: str, text: str) -> None:
-    _check_target(path)
+def _write_whole(option: str, path: str, text: str) -> None:
+    _check_target(option, path)
     write_atomic(path, text)
 
 
@@ -41,19 +43,16 @@ def run(args: argparse.Namespace) -> int:
     from symbolic import audit
 
     measure = not args.no_effect
-    texts = {}
+    targets = [(opt, path) for opt, path in (("--json", args.json), ("--md", args.md)) if path]
     try:
-        for path in (args.json, args.md):       # every target checked before anything is written
-            if path:
-                _check_target(path)
-        if args.json:
-            texts[args.json] = audit.to_json(measure)
-        if args.md:
-            texts[args.md] = audit.to_markdown(measure)
-        for path, text in texts.items():
-            _write_whole(path, text)
-    except OSError as exc:
-        print(f"pontoon audit: {exc}", file=sys.stderr)
+        for opt, path in targets:       # every target checked before anything is written
+            _check_target(opt, path)
+        texts = {opt: audit.to_json(measure) if opt == "--json" else audit.to_markdown(measure)
+                 for opt, _ in targets}
+        for opt, path in targets:
+            _write_whole(opt, path, texts[opt])
+    except (ValidationError, OSError) as exc:
+        print(f"pontoon audit: error: {exc}", file=sys.stderr)
         return 2
     print(audit.table(measure, show_all=args.all))
     return 0
