@@ -326,3 +326,17 @@ def test_the_joints_csv_numbers_a_chain_s_joints_and_a_mat_s_modules_and_slots()
                         ["2", "1", "twist", "2.0", "0.25", "0.125"],
                         ["3", "2", "bending", "3.0", "0.375", "0.1875"],
                         ["4", "2", "twist", "4.0", "0.5", "0.25"]]
+
+
+def test_without_matplotlib_a_sweep_writes_its_tables_and_no_figures(tmp_path, monkeypatch, capsys):
+    """matplotlib is the [plot] extra (pyproject.toml): without it a sweep writes the manifest,
+    parts and envelope tables of docs/sweep.md and no figures/ folder."""
+    import sys
+    text = GOOD.replace("[1, 5, 9]", "[1, 9]").replace("samples = 4", "samples = 1")
+    spec = write(tmp_path, text)
+    monkeypatch.setitem(sys.modules, "pontoon.sweep.figures", None)     # import fails
+    bare = tmp_path / "bare"
+    assert main(["sweep", str(spec), "--out", str(bare), "--in-process", "--quiet"]) == 0
+    names = {p.name for p in bare.iterdir()}
+    assert {"sweep.json", "parts", "envelope.json", "envelope_joints.csv",
+            "envelope_by_load.csv"} <= names and "figures" not in names
