@@ -65,3 +65,30 @@ def test_a_single_module_answers_each_load_kind_with_its_own_hydrostatic_stiffne
                                                    roll_moment=[-30.0]))).final
     assert (f.heave[0], f.pitch[0], f.roll[0]) == pytest.approx((0.0, 40.0 / Bp, -30.0 / Cr),
                                                                 rel=1e-12, abs=1e-15)
+
+
+def test_an_elastic_pair_is_the_minimum_of_its_energy_assembled_here():
+    """Two modules in a row joined by an elastic connector (bending stiffness k), a force F on
+    the first: minimise 1/2 (A z_m^2 + B theta_m^2) summed + 1/2 k (theta_1 - theta_2)^2 - F z_1
+    - 30 theta_1 subject to the connector's continuity z_1 + theta_1 L/2 = z_2 - theta_2 L/2 (gap 0), a
+    KKT system solved with numpy; a pitch moment of 30 on the first loads the spring (F alone
+    leaves this pair's connector without moment, as the rigid pair above).  The spring's moment is k times the relative rotation, the
+    shear the continuity's multiplier."""
+    k = 3000.0
+    mat = Mat.grid(1, 2, Module(L, B_, D, d),
+                   MatConnection("elastic", stiffness=k, twist_stiffness=500.0),
+                   loads=MatLoads(2, force=[F, 0.0], pitch_moment=[30.0, 0.0]))
+    f = solve_mat(mat).final
+    A = 1000.0 * 9.81 * L * B_
+    B = A * d * (d / 2 + L**2 / (12 * d) - D / 2)
+    K = np.diag([A, B, A, B]) + k * np.outer([0, 1, 0, -1], [0, 1, 0, -1])
+    c = np.array([1.0, L / 2, -1.0, L / 2])
+    kkt = np.block([[K, c[:, None]], [c[None, :], np.zeros((1, 1))]])
+    z1, t1, z2, t2, lam = np.linalg.solve(kkt, [F, 30.0, 0.0, 0.0, 0.0])
+    assert abs(t1 - t2) > 1e-3 * abs(t1)            # the spring is loaded
+    assert f.heave == pytest.approx([z1, z2], rel=1e-12)
+    assert f.pitch == pytest.approx([t1, t2], rel=1e-12)
+    assert abs(f.rotation[0]) == pytest.approx(abs(t1 - t2), rel=1e-12)
+    assert abs(f.moment[0]) == pytest.approx(k * abs(t1 - t2), rel=1e-12)
+    assert abs(f.shear[0]) == pytest.approx(abs(lam), rel=1e-12)
+    assert f.rotation[1] == pytest.approx(0.0, abs=1e-15) and f.moment[1] == pytest.approx(0.0, abs=1e-9)
