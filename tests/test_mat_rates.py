@@ -216,3 +216,31 @@ def test_a_failed_linear_programme_is_a_singular_system_named_with_highs_message
         assert str(info.value) == ("mat multiplier rates: linear programme failed (The problem "
                                    "is infeasible.)")
         assert len(calls) == solved + 1
+
+
+def test_keep_first_names_the_locked_slots_whose_moment_statics_does_not_fix():
+    """RigidMat.keep_first: a critical slot is first kept when it is locked (either stop) and
+    its multiplier lies in the support of null(G^T), computed here by SVD (scipy's null_space)
+    of the active constraint rows: a 2 x 2 mat of hinged-rigid connectors with every slot
+    locked is a closed loop (12 rows, 3 redundant, all in the support); with slot 0 open, two
+    redundancies remain and slots 0 and 6 are fixed by statics."""
+    import scipy.linalg as la
+
+    from pontoon.model import Module
+    from pontoon.model.mat import MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    c = MatConnection("hinged-rigid", lock_positive=0.01, lock_negative=0.01)
+    model = rigid_mat.RigidMat(Mat.grid(2, 2, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                                        loads=MatLoads(4, force=np.full(4, 100.0))))
+    for states in (np.ones(8, int), np.array([1, -1, 1, -1, -1, 1, 1, 1]),
+                   np.array([0, 1, 1, 1, 1, 1, 1, 1])):
+        mode, comp = model.slots.modes(states)
+        G, _, active = model.constraints(mode, comp)
+        N = la.null_space(G.toarray().T)
+        rows = np.flatnonzero(np.abs(N).max(axis=1) > 1e-8)
+        free = np.zeros(8, bool)
+        free[active[rows[rows >= model.E] - model.E]] = True
+        expected = (states != 0) & free
+        assert model.keep_first(states, list(range(8))).tolist() == expected.tolist()
+    assert expected.tolist() == [False, True, True, True, True, True, False, True]
+    assert model.keep_first(np.ones(8, int), [3, 5]).tolist() == [True, True]
