@@ -177,3 +177,15 @@ def test_a_suite_json_that_is_not_this_suite_s_is_not_taken_for_one(tmp_path, te
     assert generate._is_suite(tmp_path) is False
     (tmp_path / "suite.json").write_text('{"format": "pontoon conformance suite 1"}')
     assert generate._is_suite(tmp_path) is True
+
+
+def test_every_clean_case_s_input_is_the_committed_one():
+    """cases_clean._cases (the golden reference cases and the EXTRA ones written from their
+    parameters): each case file as committed, description and all, without solving."""
+    every = cases_clean._cases()
+    committed = json.loads((SUITE / "suite.json").read_text())["cases"]
+    assert [c[0] for c in every] == [c for c in committed if c.startswith("clean_")]
+    for cid, what, text in every:
+        folder = SUITE / "cases" / cid
+        assert (folder / "input" / "case.toml").read_text() == text, cid
+        assert json.loads((folder / "case.json").read_text())["description"] == what, cid
