@@ -69,3 +69,31 @@ def test_a_beams_solve_notes_the_gap_it_does_not_model():
     none = Structure.uniform(BEAM, 2, Connection.rigid(), Loads(2, uniform=[1.0, 1.0]))
     assert not any("gap" in note for note in solve(none, "beams").notes)
     assert not any("gap" in note for note in solve(gap, "rigid-modules").notes)
+
+
+def test_pontoon_s_rule_applies_a_joint_moment_only_where_the_end_is_built_in():
+    """beams.py, PONTOON lines 111-112 (``moments_at_locked_only``, set by its rules): a joint
+    moment acts only on an element end that is built in.  Moments 4 at joint 1 and -3 at joint
+    2: with every joint pinned both are dropped (no response at all); with joint 1 locked only
+    joint 2's is dropped (the physical response to joint 1's moment alone); with both locked
+    the two rules agree."""
+    def model(moments, rule):
+        s = Structure.uniform(BEAM, 3, Connection.hinged_rigid(0.01),
+                              Loads(3, joint_moments=moments))
+        m = BeamModules(s)
+        m.moments_at_locked_only = rule
+        return m
+    zero = np.zeros(4)
+    both, first = [0.0, 4.0, -3.0, 0.0], [0.0, 4.0, 0.0, 0.0]
+    pinned = np.array([FREE] * 4)
+    assert np.abs(model(both, False).solve(pinned, zero, zero).y).max() > 1e-6
+    rule = model(both, True).solve(pinned, zero, zero)
+    assert np.abs(rule.y).max() == 0.0 and np.abs(rule.mu).max() == 0.0
+    one = np.array([FREE, LOCKED, FREE, FREE])
+    assert model(both, True).solve(one, zero, zero).y == pytest.approx(
+        model(first, False).solve(one, zero, zero).y, rel=1e-12, abs=1e-18)
+    assert np.abs(model(both, False).solve(one, zero, zero).y
+                  - model(first, False).solve(one, zero, zero).y).max() > 1e-6
+    two = np.array([FREE, LOCKED, LOCKED, FREE])
+    assert model(both, True).solve(two, zero, zero).y == pytest.approx(
+        model(both, False).solve(two, zero, zero).y, rel=1e-12, abs=1e-18)
