@@ -334,7 +334,9 @@ def test_without_matplotlib_a_sweep_writes_its_tables_and_no_figures(tmp_path, m
     import sys
     text = GOOD.replace("[1, 5, 9]", "[1, 9]").replace("samples = 4", "samples = 1")
     spec = write(tmp_path, text)
+    import pontoon.sweep
     monkeypatch.setitem(sys.modules, "pontoon.sweep.figures", None)     # import fails
+    monkeypatch.delattr(pontoon.sweep, "figures", raising=False)        # even once imported
     bare = tmp_path / "bare"
     assert main(["sweep", str(spec), "--out", str(bare), "--in-process", "--quiet"]) == 0
     names = {p.name for p in bare.iterdir()}
