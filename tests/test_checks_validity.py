@@ -62,3 +62,23 @@ def test_an_uplift_beyond_the_draft_is_one_warning_and_a_tilt_beyond_0_1_rad_ano
     (w,) = validity_warnings(st, solve(st))
     assert w.startswith("warning: module 1 rotates beyond the small-angle limit 0.1 rad: "
                         f"module 1 reaches a slope of {1.5 * SMALL_ANGLE:.4g} rad")
+
+
+@pytest.mark.parametrize("length", [0.5, 2.0, 12.0])
+def test_a_beam_span_s_largest_slope_is_found_at_its_inflection_point(monkeypatch, length):
+    """A cubic span with level ends (s0 = s1 = 0) and a drop c L between them: z(t) = c L (3t^2 -
+    2t^3), slope 6 c t (1 - t), whose largest value 1.5 c is at the inflection point t = 1/2,
+    not at either end (hand computation).  With c = 0.08 the ends' slopes are 0 and the middle's
+    0.12 > SMALL_ANGLE: the warning names the module and 0.12."""
+    from pontoon.checks import validity
+    from pontoon.model.shape import ModuleShapes
+
+    c = 0.08
+    one = np.ones(1)
+    shapes = ModuleShapes(x0=0 * one, x1=length * one, z0=0 * one, z1=c * length * one,
+                          s0=0 * one, s1=0 * one, share=one)
+    monkeypatch.setattr(validity, "module_shapes", lambda structure, result: shapes)
+    st = _level(1, 0.0)
+    warnings = validity_warnings(st, result=None, depths=False)
+    assert warnings == [f"warning: module 1 rotates beyond the small-angle limit {SMALL_ANGLE} rad: "
+                        f"module 1 reaches a slope of {1.5 * c:.4g} rad (docs/method.md section 10)"]
