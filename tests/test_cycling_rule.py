@@ -119,3 +119,39 @@ def test_a_held_joint_still_pulling_is_offered_release_first():
     """Not returned to 0: the release is tried first (the held rule as before)."""
     state, now_held, tried, _ = _resolve(False, dmu_locked=-5.0, dphi_free=+0.2)
     assert (state, tried) == (0, [0])
+
+
+# --- the guard's rules, one by one (docs: loadpath.Cycling) ------------------------------------
+
+def test_the_guard_stops_after_more_zero_length_steps_in_a_row_than_slots():
+    """size 3: three zero-length steps (dmin <= 1e-14) to new states are allowed, the fourth
+    stops the path; a step longer than 1e-14 starts the count again."""
+    guard = loadpath.Cycling(3, None)
+    for k in range(3):
+        guard.check(0.5, 0.0, ("a", k), k + 1)
+    with pytest.raises(CyclingError, match=r"at load factor 0\.5 after 4 events"):
+        guard.check(0.5, 1e-14, ("a", 3), 4)
+    guard = loadpath.Cycling(3, None)
+    for k in range(3):
+        guard.check(0.5, 0.0, ("b", k), k + 1)
+    guard.check(0.5, 2e-14, ("b", 3), 4)                 # a step: the count restarts
+    for k in range(4, 7):
+        guard.check(0.5, 0.0, ("b", k), k + 1)
+    with pytest.raises(CyclingError, match=r"after 8 events"):
+        guard.check(0.5, 0.0, ("b", 7), 8)
+
+
+def test_the_guard_stops_at_a_revisit_and_past_its_budget():
+    """The same (load factor to 12 digits, states) twice stops it; so does one event more than
+    the budget, 20 per slot + 100 by default."""
+    guard = loadpath.Cycling(2, None)
+    assert guard.budget == 140
+    guard.check(0.25, 0.1, "s", 1)
+    guard.check(0.25 + 1e-13, 0.1, "t", 2)
+    with pytest.raises(CyclingError):
+        guard.check(0.25 + 1e-13, 0.1, "s", 3)          # 0.25 to 12 digits, states "s" again
+    guard = loadpath.Cycling(2, 5)
+    for k in range(1, 6):
+        guard.check(0.1 * k, 0.1, k, k)
+    with pytest.raises(CyclingError, match=r"after 6 events"):
+        guard.check(0.6, 0.1, 6, 6)
