@@ -121,6 +121,18 @@ def test_a_chain_connection_becomes_the_mat_connection_of_the_same_kind_stiffnes
     assert e == MatConnection("elastic", stiffness=7.0)
 
 
+def test_an_object_with_only_one_of_a_connection_s_kind_and_stops_is_not_a_connection():
+    """MatConnection.of takes a chain Connection by its kind and its stops: an object with a
+    ``kind`` and no ``lock_positive`` (a Module-like record, a Kind), or the reverse, is refused
+    as not a connection, like any other non-connection."""
+    from types import SimpleNamespace
+
+    from pontoon.model.mat import MatConnection
+    for obj in (SimpleNamespace(kind="hinged"), SimpleNamespace(lock_positive=0.02, stiffness=1.0)):
+        refused(f"mat.row_connection = {obj!r}: must be a connection (or a dict of its fields)",
+                lambda: MatConnection.of(obj, "mat.row_connection"))
+
+
 def test_a_mat_refuses_a_draft_over_its_height_naming_the_module():
     """Module 3 (1-based) of a 2 x 2 mat drawn deeper than it is high; a draft equal to the
     height is accepted (the module floats awash)."""
