@@ -166,3 +166,22 @@ def test_a_symmetric_half_s_solve_is_the_independent_qp_with_the_axis_moment_by_
     given[n] = 0.0
     again = RigidModules(st).fields(sol.w, given, load_factor)
     assert given[n] == 0.0 and again.mu[n] == sol.mu[n]
+
+
+def test_a_locked_joint_takes_its_target_angle_and_a_free_one_ignores_its_target():
+    """RigidModules.solve's ``target`` is the relative rotation of a LOCKED joint and is not read
+    for any other mode (its docstring).  Unloaded table 1 chain, joint 4 locked at 0.01 rad and
+    the rest hinged: phi_4 = 0.01 exactly, and the chain stays in vertical equilibrium (no load:
+    sum of heaves 0); the same targets on a chain with every joint free (or springs) change
+    nothing: unloaded, it does not move."""
+    st = table1(centre_forces=np.zeros(9))
+    model = RigidModules(st)
+    target = np.zeros(10); target[4] = 0.01
+    mode = np.full(10, FREE); mode[4] = LOCKED
+    sol = model.solve(mode, np.zeros(10), target)
+    assert sol.phi[4] == pytest.approx(0.01, rel=1e-12)
+    assert abs(sol.z.sum()) < 1e-12 * np.abs(sol.z).max()
+    for other in (FREE, SPRING):
+        mode = np.full(10, other)
+        still = model.solve(mode, np.full(10, 0.01), np.full(10, 0.02))
+        assert np.abs(still.w).max() == 0.0 and np.abs(still.phi).max() == 0.0
