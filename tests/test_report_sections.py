@@ -112,3 +112,23 @@ def test_chapter3_caption_names_the_joints_rigid1_lets_past_minus_ep():
     figure = ch._figure("RIGID1", "fig 3.4", ch.LOADS_KG, runs, ep)
     assert "Joints 2, 3, 6 and 7 run past the lock line -EP" in figure.caption
     assert "RIGID1 quirk 1" in figure.caption
+
+
+def test_align_by_event_tells_a_partial_group_at_the_end_from_a_step_with_other_joints():
+    """The two blank-row rules that the case above never reaches: a thesis step whose events
+    begin our last steps but do not finish before R = 1 (the partial row, with what is missing),
+    and one whose first event is ours but whose second is not, followed by other steps (no event
+    here has these joints: the row is blank and our steps stand on their own rows)."""
+    from pontoon.reproduction.sections.clean_solver import align_by_event
+
+    thesis = [(1, 0.2, {(3, "lock +"), (8, "lock +")}),      # only 3 is ours, and 2 follows it
+              (2, 0.3, {(3, "lock +")}),
+              (3, 0.5, {(2, "lock -")}),
+              (4, 0.9, {(5, "lock -"), (6, "lock -")})]       # 5 locks, 6 never does: R = 1
+    ours = [(0.21, [(3, "lock +")]), (0.52, [(2, "lock -")]), (0.875, [(5, "lock -")])]
+    rows = align_by_event(thesis, ours)
+    assert rows == [
+        [1, 0.2, "3 lock +, 8 lock +", "", "", "blank: no event here has these joints"],
+        [2, 0.3, "3 lock +", 0.21, "3 lock +", ""],
+        [3, 0.5, "2 lock -", 0.52, "2 lock -", ""],
+        [4, 0.9, "5 lock -, 6 lock -", 0.875, "5 lock -", "6 lock -: no such event before R = 1"]]
