@@ -75,4 +75,6 @@ def test_cells_are_spelled_as_documented():
     assert _cell("a`b", True) == "``a`b``"
     assert _cell("`a", True) == "`` `a ``" and _cell("a`", True) == "`` a` ``"
     assert _cell("`a`", True) == "`` `a` ``"
+    # two runs of backticks, the longer first or last: the fence is one longer than the longest
+    assert _cell("a`b``c", True) == "```a`b``c```" and _cell("a``b`c", True) == "```a``b`c```"
     assert _cell("a|b", True) == "`a\\|b`"

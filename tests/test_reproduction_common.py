@@ -42,8 +42,8 @@ def test_script_module_imports_the_checkout_s_script():
     assert fit.__file__.endswith("scripts/fit_4_1_10_1.py") and hasattr(fit, "score")
 
 
-@pytest.mark.parametrize("mm", [False, True])
-def test_shape_figure_draws_each_shape_downward_in_its_unit(monkeypatch, mm):
+@pytest.mark.parametrize("mm, outside", [(False, False), (True, True), (True, False), (False, True)])
+def test_shape_figure_draws_each_shape_downward_in_its_unit(monkeypatch, mm, outside):
     pytest.importorskip("matplotlib")
     import matplotlib.pyplot as plt
 
@@ -54,7 +54,7 @@ def test_shape_figure_draws_each_shape_downward_in_its_unit(monkeypatch, mm):
     x = np.array([0.0, 1.0, 2.0])
     shapes = [np.array([0.001, 0.002, 0.003]), np.array([0.0, -0.001, 0.004])]
     f = common.shape_figure("n", "Title", x, shapes, ["a", "b"], "Cap", mm=mm,
-                            legend_outside=mm)
+                            legend_outside=outside)
     assert (f.name, f.png, f.caption) == ("n", b"png", "Cap")
     (fig,) = drawn
     (ax,) = fig.axes
@@ -67,5 +67,19 @@ def test_shape_figure_draws_each_shape_downward_in_its_unit(monkeypatch, mm):
     assert ax.get_xlabel() == "position along the structure (m)" and ax.get_title() == "Title"
     legend = ax.get_legend()
     assert [t.get_text() for t in legend.get_texts()] == ["a", "b"]
-    assert (legend._loc == 2) == mm          # 'upper left', outside the axes, when asked
+    assert (legend._loc == 2) == outside     # 'upper left', outside the axes, when asked
+    plt.close(fig)
+
+
+def test_shape_figure_labels_its_x_axis_as_asked(monkeypatch):
+    pytest.importorskip("matplotlib")
+    import matplotlib.pyplot as plt
+
+    from pontoon.reproduction import report
+
+    drawn = []
+    monkeypatch.setattr(report, "png", lambda fig: drawn.append(fig) or b"png")
+    common.shape_figure("n", "T", np.arange(2.0), [np.ones(2)], ["a"], "Cap", xlabel="unit (-)")
+    (fig,) = drawn
+    assert fig.axes[0].get_xlabel() == "unit (-)"
     plt.close(fig)

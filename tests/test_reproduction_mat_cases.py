@@ -112,4 +112,8 @@ def test_the_cases_are_the_thesis_s_in_its_order_with_its_ranges():
     assert [c.series for c in mc.experiment_cases(2)] == [2] * 4
     assert mc.load_steps(2, 18) == tuple(float(v) for v in range(2, 19, 2))
     assert mc.load_steps(3, 7) == (3.0, 4.0, 6.0)
+    # a range of one load (lo == hi is allowed: 0 < lo <= hi), odd and even, and an even range
+    # whose top is not on the 2 kg grid (every 2 kg from lo, up to hi)
+    assert mc.load_steps(4, 4) == (4.0,) and mc.load_steps(5, 5) == (5.0,)
+    assert mc.load_steps(2, 7) == mc.load_steps(2, 7.5) == (2.0, 4.0, 6.0)
     assert [mc.position(p) for p in (1, 5, 6, 15)] == [(0, 0), (0, 4), (1, 0), (2, 4)]
