@@ -74,3 +74,27 @@ def test_a_chain_connection_becomes_a_mat_connection_with_its_own_stops_in_both_
     assert el.kind == Kind.ELASTIC and el.pair("stiffness") == (4.0, 4.0)
     own = MatConnection("elastic", stiffness=4.0, twist_stiffness=9.0)
     assert own.pair("stiffness") == (4.0, 9.0)
+
+
+def test_mat_loads_resolve_to_each_module_s_centre_and_scale_every_kind_but_the_positions():
+    """MatLoads.generalized: F = force + p L b + the point forces on the module, M_1 = pitch
+    moment + P x, M_2 = roll moment + P y (two point loads on one module both count); scaled
+    multiplies the forces, moments, pressure and point forces, not the points' positions."""
+    loads = MatLoads(3, force=[1.0, 2.0, 3.0], pitch_moment=[0.5, -0.5, 0.25],
+                     roll_moment=[-0.1, 0.2, 0.3], pressure=[10.0, 0.0, 20.0],
+                     point_module=[2, 0, 2], point_x=[0.1, -0.2, -0.3], point_y=[0.05, 0.15, -0.1],
+                     point_force=[4.0, 5.0, 6.0])
+    L, b = np.array([0.6, 0.9, 0.75]), np.array([0.28, 0.3, 0.4])
+    F, M1, M2 = loads.generalized(L, b)
+    np.testing.assert_allclose(F, [1 + 10 * 0.6 * 0.28 + 5, 2, 3 + 20 * 0.75 * 0.4 + 4 + 6], rtol=1e-14)
+    np.testing.assert_allclose(M1, [0.5 + 5 * -0.2, -0.5, 0.25 + 4 * 0.1 + 6 * -0.3], rtol=1e-14)
+    np.testing.assert_allclose(M2, [-0.1 + 5 * 0.15, 0.2, 0.3 + 4 * 0.05 + 6 * -0.1], rtol=1e-14)
+    k = -2.5
+    s = loads.scaled(k)
+    for name in ("force", "pitch_moment", "roll_moment", "pressure", "point_force"):
+        np.testing.assert_allclose(getattr(s, name), k * getattr(loads, name), rtol=1e-15)
+    for name in ("point_module", "point_x", "point_y"):
+        np.testing.assert_array_equal(getattr(s, name), getattr(loads, name))
+    Fs, M1s, M2s = s.generalized(L, b)
+    np.testing.assert_allclose(np.concatenate([Fs, M1s, M2s]), k * np.concatenate([F, M1, M2]),
+                               rtol=1e-13)
