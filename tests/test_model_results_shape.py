@@ -85,3 +85,25 @@ def test_joint_states_speak_pontoon_s_cond_words_and_pontoon_s_labels():
                             dtype=object)
     assert s.conds() == ["pin", "fixed (+)", "rigid", "elastic", "pin"]
     assert _state([0, 0, 0], axis=True).conds() == ["pin", "pin", "fixed (+)"]
+
+
+def test_a_joint_s_rotation_is_the_mean_of_its_two_slopes_and_an_end_s_its_one_slope():
+    """State.rotation (its docstring) with slopes that differ on the two sides of every joint
+    (a test with equal sides, or with zeros, cannot tell the mean from either side)."""
+    s = _state([0, 0, 0, 0])
+    s.slope = np.array([[9.0, 1.0], [2.0, 4.0], [-3.0, 5.0], [7.0, 9.0]])   # [0, 0], [3, 1]: unused
+    np.testing.assert_array_equal(s.rotation, [1.0, 3.0, 1.0, 7.0])
+    assert s.slope[0, 0] == 9.0 and s.slope[-1, 1] == 9.0                   # left as given
+
+
+def test_a_mat_state_is_indeterminate_when_some_slot_s_moment_is_not_fixed_by_statics():
+    """MatState.indeterminate: False without ``determined`` and when every slot is determined,
+    True when one slot is not (the first, the last)."""
+    from pontoon.model.results import MatState
+    z = np.zeros(2)
+    m = MatState(1.0, np.zeros(4, int), z, z, z, np.zeros(4), np.zeros(4), np.zeros(2))
+    assert m.indeterminate is False
+    for determined, expected in (([True] * 4, False), ([False, True, True, True], True),
+                                 ([True, True, True, False], True)):
+        m.determined = np.array(determined)
+        assert m.indeterminate is expected
