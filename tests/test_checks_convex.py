@@ -88,3 +88,34 @@ def test_the_polish_takes_a_stop_as_active_within_1e_7_of_its_row_size(relative_
     x, _, z = convex._polish(qp, np.array([0.2, 1.0]), np.array([0.8, z2]))
     assert x[0] == pytest.approx(0.2, abs=1e-15) and z[0] == pytest.approx(0.8, abs=1e-15)
     assert x[1] == pytest.approx(1.0 + s if active else 1.0, rel=0, abs=1e-15)
+
+
+def test_residuals_scale_by_the_row_size_and_read_every_term():
+    """convex.residuals with rows that are not of size 1 (the other tests' rows are, where the
+    multiplier floor force / rows equals force * rows): P = diag(2, 1), q = (-1, -1),
+    2 x1 + 2 x2 = 2, 4 x1 <= 0.8 (the session-7 degenerate-data sweep).  By hand:
+
+    * x = (0.3, 0.7), y = 0.1, z = 0.05: P x = (0.6, 0.7), G^T y = (0.2, 0.2), C^T z = (0.2, 0);
+      stationarity |(0, -0.1)| / force 1 = 0.1; constraint scale max(|G||x| + |h| = 4,
+      |C||x| + |d| = 2) = 4; primal max(|2 - 2|, 1.2 - 0.8) / 4 = 0.1; the row scale 4, so the
+      multiplier scale max(0.1, 0.05, 1 / 4) = 0.25; complementarity |0.05 (0.8 - 1.2)| /
+      (0.25 * 4) = 0.02; dual 0.
+    * z = -0.05: dual 0.05 / 0.25 = 0.2; stationarity |(-0.4, -0.1)| = 0.4.
+    * y = 0.5: G^T y = (1, 1), force 1, stationarity |(0.8, 0.7)| = 0.8; multiplier scale 0.5,
+      complementarity 0.02 / (0.5 * 4) = 0.01.
+    * x = (0.2, 0.5): the equality's residual |1.4 - 2| = 0.6 over max(3.4, 1.6) = 3.4.
+    * x = (1, 0): the stop's scale is the larger, |C||x| + |d| = 4.8: primal 3.2 / 4.8.
+    """
+    qp = convex.QP(sp.csc_matrix(np.diag([2.0, 1.0])), np.array([-1.0, -1.0]),
+                   sp.csr_matrix(np.array([[2.0, 2.0]])), np.array([2.0]),
+                   sp.csr_matrix(np.array([[4.0, 0.0]])), np.array([0.8]))
+    x, y, z = np.array([0.3, 0.7]), np.array([0.1]), np.array([0.05])
+    r = convex.residuals(qp, x, y, z)
+    assert r == pytest.approx({"stationarity": 0.1, "primal": 0.1, "dual": 0.0,
+                               "complementarity": 0.02}, rel=1e-12, abs=1e-15)
+    r = convex.residuals(qp, x, y, -z)
+    assert (r["dual"], r["stationarity"]) == pytest.approx((0.2, 0.4), rel=1e-12)
+    r = convex.residuals(qp, x, np.array([0.5]), z)
+    assert (r["stationarity"], r["complementarity"]) == pytest.approx((0.8, 0.01), rel=1e-12)
+    assert convex.residuals(qp, np.array([0.2, 0.5]), y, z)["primal"] == pytest.approx(0.6 / 3.4)
+    assert convex.residuals(qp, np.array([1.0, 0.0]), y, z)["primal"] == pytest.approx(3.2 / 4.8)
