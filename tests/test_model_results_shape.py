@@ -107,3 +107,24 @@ def test_a_mat_state_is_indeterminate_when_some_slot_s_moment_is_not_fixed_by_st
                                  ([True, True, True, False], True)):
         m.determined = np.array(determined)
         assert m.indeterminate is expected
+
+
+def test_a_span_s_shape_and_its_integral_are_the_cubic_through_its_end_values_and_slopes():
+    """ModuleShapes.at and .integral on spans of length 0.5 and 1.5 (not 1 or 2, where L**2 and
+    L*2, or L and L**2, coincide) holding two different cubics given by their end values and end
+    slopes: the Hermite shape is that cubic, its integral the cubic's (numpy.polynomial, here)."""
+    from numpy.polynomial import Polynomial as P
+    from pontoon.model.shape import ModuleShapes
+    cubics = [P([1.0, 2.0, -3.0, 4.0]), P([-0.5, 0.25, 1.5, -2.0])]
+    x0, x1 = np.array([0.3, 0.8]), np.array([0.8, 2.3])
+    d = [c.deriv() for c in cubics]
+    shapes = ModuleShapes(x0, x1, np.array([c(a) for c, a in zip(cubics, x0)]),
+                          np.array([c(b) for c, b in zip(cubics, x1)]),
+                          np.array([c(a) for c, a in zip(d, x0)]),
+                          np.array([c(b) for c, b in zip(d, x1)]), np.ones(2))
+    np.testing.assert_allclose(shapes.length, [0.5, 1.5], rtol=1e-15)
+    t = np.array([0.0, 0.2, 0.5, 0.9, 1.0])
+    expected = [c(a + (b - a) * t) for c, a, b in zip(cubics, x0, x1)]
+    np.testing.assert_allclose(shapes.at(t), expected, rtol=1e-13, atol=1e-13)
+    integral = [c.integ()(b) - c.integ()(a) for c, a, b in zip(cubics, x0, x1)]
+    np.testing.assert_allclose(shapes.integral(), integral, rtol=1e-13)
