@@ -10,6 +10,7 @@ from __future__ import annotations
 from golden import section_4_1_10_1 as g41
 from pontoon.reproduction.examples import event_steps, section_4_1_10_1
 from pontoon.solver import solve
+import pytest
 
 SIGN = {"negative": -1, "positive": 1}
 
@@ -28,3 +29,33 @@ def test_the_first_two_steps_snap_the_mirror_joint_to_the_same_limit_and_state()
     # every state a joint ever has is one of the three of DESIGN.md (-1 locked negative, 0 pinned,
     # +1 locked positive)
     assert {int(s) for step in res.steps for s in step.states} <= {-1, 0, 1}
+
+
+def test_the_chord_rotation_divides_each_side_by_its_own_element_and_locks_at_each_own_stop():
+    """Line 176 with elements of unequal length (the thesis's cases have equal ones, where the
+    two lengths can be swapped unseen; session-7 degenerate-data sweep): at every step the
+    accumulated chord rotation T(I) is (y_I - y_(I+1)) / L_(I+1) - (y_(I-1) - y_I) / L_I of the
+    accumulated deflections (linear in them, so the sum over the cycles is the formula of the
+    sums), and the joint that governs a cycle lands exactly on its own limit: +0.02 when it
+    locks positive, -0.03 negative (stops of different sizes)."""
+    import numpy as np
+
+    from pontoon.formulations.beams import BeamModules
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.path.pontoon_rules import pontoon_path
+
+    L = np.array([0.6, 0.4, 0.9, 0.5, 0.7])
+    s = Structure([Module(x, 0.28, 0.2, 0.03, EI=50.0) for x in L],
+                  [Connection.hinged_rigid(0.02, 0.03)] * 4,
+                  Loads(5, centre_forces=[0, 80.0, 0, -30.0, 40.0]))
+    path = pontoon_path(BeamModules(s, "printed"))
+    assert [(e.joint, e.change) for e in path.events[:3]] == [(1, "lock +"), (3, "lock -"),
+                                                              (2, "lock +")]
+    for k, step in enumerate(path.steps):
+        y = step.vector[:6]
+        chord = np.zeros(6)
+        chord[1:5] = (y[1:5] - y[2:]) / L[1:] - (y[:4] - y[1:5]) / L[:-1]
+        np.testing.assert_allclose(step.chord, chord, rtol=1e-9, atol=1e-15, err_msg=str(k))
+    for k, limit in ((0, 0.02), (1, -0.03), (2, 0.02)):
+        joint = path.events[k].joint
+        assert path.steps[k].chord[joint] == pytest.approx(limit, rel=1e-12), k
