@@ -172,3 +172,47 @@ def test_the_figure_s_legend_axis_note_and_joint_axis(built):
     (top,) = ax.child_axes
     assert [t.get_text() for t in top.get_xticklabels()] == [str(j) for j in range(1, 10)]
     assert list(top.get_xticks()) == [0, 12, 24, 36, 48, 60, 72, 84, 90]
+
+
+def test_deflections_are_ordered_by_cycle_and_joint_whatever_the_order_of_the_fields():
+    """The parsed report lists its fields in print order, which is already by cycle and joint;
+    here they come shuffled, with other kinds between them."""
+    from types import SimpleNamespace as F
+
+    fields = [F(kind="DEFL.Y", cycle=2, joint=3, value="0.5"), F(kind="ROTN.Z", cycle=1, joint=1, value="9"),
+              F(kind="DEFL.Y", cycle=1, joint=2, value="-0.25"), F(kind="DEFL.Y", cycle=2, joint=1, value="0.125"),
+              F(kind="DEFL.Y", cycle=1, joint=1, value="0.75"), F(kind="DEFL.Y", cycle=2, joint=2, value="1.5"),
+              F(kind="R", cycle=1, joint=None, value="0.2")]
+    got = ah._deflections(fields)
+    assert [y.tolist() for y in got] == [[0.75, -0.25], [0.125, 1.5, 0.5]]
+
+
+def test_figure_4_18_draws_only_the_port_cycles_there_are(monkeypatch):
+    """Three printed cycles and a port that stopped after two, on three joints at 0, 12, 18 m:
+    three mark curves, two port curves, the axis at the last joint, one top tick per joint, the
+    axis note a tenth of the largest deflection above zero."""
+    import matplotlib.pyplot as plt
+
+    seen = []
+    monkeypatch.setattr(ah, "png", lambda fig: seen.append(fig) or b"png")
+    golden = [np.array([0.1, 0.2, 0.3]), np.array([0.2, 0.4, 0.5]), np.array([0.1, 0.3, 0.4])]
+    port = [np.array([0.1, 0.2, 0.31]), np.array([0.2, 0.41, 0.5])]
+    x = np.array([0.0, 12.0, 18.0])
+    ah.cycles_figure({"x": x, "golden": golden, "port": port})
+    (fig,) = seen
+    ax = fig.axes[0]
+    curves = [ln for ln in ax.lines if ln.get_label().startswith("cycle")]
+    assert [ln.get_label() for ln in curves] == ["cycle 1, Appendix H", "cycle 1, port",
+                                                 "cycle 2, Appendix H", "cycle 2, port",
+                                                 "cycle 3, Appendix H"]
+    for ln, y in zip(curves, [golden[0], port[0], golden[1], port[1], golden[2]]):
+        assert list(ln.get_xdata()) == list(x) and list(ln.get_ydata()) == list(y)
+    (axis,) = [ln for ln in ax.lines if not ln.get_label().startswith("cycle")]
+    assert list(axis.get_xdata()) == [18.0, 18.0]
+    (note,) = ax.texts
+    assert note.xy == pytest.approx((18.0, -0.05))                    # -0.1 * max 0.5
+    (top,) = [a for a in fig.axes[0].child_axes]
+    assert [t.get_text() for t in top.get_xticklabels()] == ["1", "2", "3"]
+    assert list(top.get_xticks()) == list(x)
+    assert len(ax.get_legend().get_texts()) == 5
+    plt.close(fig)
