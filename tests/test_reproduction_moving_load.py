@@ -61,6 +61,11 @@ def test_a_template_without_pontinput1_s_layout_is_refused():
     with pytest.raises(ValueError) as e:
         ml.whole_structure_pont_dat(1, TEMPLATE.replace("Structure type", "Structure kind", 1))
     assert str(e.value) == f"{ml.CASE} does not have PONTINPUT1's layout"
+    # the second rule on its own: the first line right, the second not the joints' count
+    assert "Nodes" in TEMPLATE.splitlines()[1]
+    with pytest.raises(ValueError) as e:
+        ml.whole_structure_pont_dat(1, TEMPLATE.replace("Nodes", "Members", 1))
+    assert str(e.value) == f"{ml.CASE} does not have PONTINPUT1's layout"
 
 
 def test_cycles_reads_r_deflections_and_conditions_of_appendix_h():
