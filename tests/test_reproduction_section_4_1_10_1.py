@@ -95,3 +95,85 @@ def test_the_shapes_figure_draws_each_cycle_on_the_ten_joints(built):
         assert int(np.argmax(y)) in (4, 5) and y.max() > 0
     assert all(a.max() < b.max() for a, b in zip(shapes, shapes[1:]))
     assert s.figures == ["figure"]
+
+
+# ---- _event_rows on hand-made port cycles (the real port splits only pairs, and never a step
+# into three cycles, never misses an R inside a split pair, never stops before step 6) ---------
+
+def _cycle(r: str, *events):
+    from pontoon.reproduction.sections.common import script_module
+
+    return script_module("fit_4_1_10_1").Cycle(r, frozenset(events), ())
+
+
+NEG, POS = "negative", "positive"
+CYCLES = [_cycle("0.0700", (7, "lock", NEG)), _cycle("0.0775", (4, "lock", NEG)),       # step 1
+          _cycle("0.1298", (5, "lock", POS), (6, "lock", POS)),                         # step 2
+          _cycle("0.1400", (4, "unlock", NEG)), _cycle("0.1520", (7, "unlock", NEG)),   # step 3
+          _cycle("0.3296", (3, "lock", NEG), (8, "lock", NEG)),                         # step 4
+          _cycle("0.6000", (2, "lock", NEG)), _cycle("0.6500"), _cycle("0.6915", (9, "lock", NEG)),
+          _cycle("0.9500", (4, "lock", POS)), _cycle("1.0", (7, "lock", POS))]          # step 6
+
+
+def test_event_rows_say_how_each_group_of_cycles_matches_its_step():
+    """Step 1 a pair matched (its first joint 100 (1 - .07 / .0775) = 9.7 % earlier, counted as
+    early); step 3 a pair whose R misses (not counted); step 5 three cycles ("cycles 7, 8"), not
+    counted as a pair; step 6 a pair whose second is the cut at R = 1 (not counted)."""
+    from types import SimpleNamespace
+
+    sc = SimpleNamespace(groups=((1, 2), (3,), (4, 5), (6,), (7, 8, 9), (10, 11)),
+                         r_match=(True, True, False, True, True, True))
+    rows, early = sec._event_rows(CYCLES, sc)
+    first = "first joint of the pair, {} % before the second: the thesis prints no R for it"
+    assert rows == [
+        [1, "0.0775", "4 lock negative; 7 lock negative", 1, "0.070000", "7 lock negative",
+         first.format("9.7")],
+        ["", "", "", 2, "0.077500", "4 lock negative", "R and events (with cycle 1)"],
+        [2, "0.1298", "5 lock positive; 6 lock positive", 3, "0.129800",
+         "5 lock positive; 6 lock positive", "R and events"],
+        [3, "0.1512", "4 unlock negative; 7 unlock negative", 4, "0.140000", "4 unlock negative",
+         first.format("7.9")],
+        ["", "", "", 5, "0.152000", "7 unlock negative",
+         "events; R 0.1520 misses 0.1512 in the 4th decimal (with cycle 4)"],
+        [4, "0.3296", "3 lock negative; 8 lock negative", 6, "0.329600",
+         "3 lock negative; 8 lock negative", "R and events"],
+        [5, "0.6915", "2 lock negative; 9 lock negative", 7, "0.600000", "2 lock negative",
+         first.format("13.2")],
+        ["", "", "", 8, "0.650000", "", first.format("6.0")],
+        ["", "", "", 9, "0.691500", "9 lock negative", "R and events (with cycles 7, 8)"],
+        [6, "1", "4 lock positive; 7 lock positive", 10, "0.950000", "4 lock positive",
+         first.format("5.0") + "; the second is the cut at R = 1 (line 196, legacy/QUIRKS.md "
+         "PONTOON quirk 4)"],
+        ["", "", "", 11, "1.000000", "7 lock positive", "R and events (with cycle 10)"]]
+    assert early == [(0.07, 0.0775, 1)]
+
+
+def test_event_rows_leave_unmatched_steps_blank_and_list_the_cycles_after_the_last_match():
+    from types import SimpleNamespace
+
+    sc = SimpleNamespace(groups=((1, 2), (3,)), r_match=(True, True, False, False, False, False))
+    rows, early = sec._event_rows(CYCLES, sc)
+    assert [r[0] for r in rows[:3]] == [1, "", 2]
+    blank = [r for r in rows if r[6] == "no port cycle gives these events"]
+    assert [r[:4] for r in blank] == [[3, "0.1512", "4 unlock negative; 7 unlock negative", ""],
+                                      [4, "0.3296", "3 lock negative; 8 lock negative", ""],
+                                      [5, "0.6915", "2 lock negative; 9 lock negative", ""],
+                                      [6, "1", "4 lock positive; 7 lock positive", ""]]
+    after = rows[3 + 4:]
+    assert [r[3] for r in after] == list(range(4, 12))
+    assert all(r[:3] == ["", "", ""] and r[6] == "after the thesis's last step" for r in after)
+    assert after[0][4:6] == ["0.140000", "4 unlock negative"]
+    assert early == [(0.07, 0.0775, 1)]
+
+
+def test_only_a_second_joint_at_r_1_itself_is_the_cut():
+    """A pair of step 6 whose second joint locks at R = 0.999, a real lock below the cut: no note
+    on the cut, and the pair counts as early (100 (1 - .95 / .999) = 4.9 %)."""
+    from types import SimpleNamespace
+
+    cycles = CYCLES[:10] + [_cycle("0.9990", (7, "lock", POS))]
+    sc = SimpleNamespace(groups=((1, 2), (3,), (4, 5), (6,), (7, 8, 9), (10, 11)),
+                         r_match=(True, True, False, True, True, True))
+    rows, early = sec._event_rows(cycles, sc)
+    assert rows[-2][6] == "first joint of the pair, 4.9 % before the second: the thesis prints no R for it"
+    assert early == [(0.07, 0.0775, 1), (0.95, 0.999, 6)]
