@@ -101,3 +101,34 @@ def test_a_wrong_edge_point_in_the_mat_qp_is_caught(monkeypatch):
     monkeypatch.setattr(mat_end_state, "_edge_geometry", wrong)
     caught = [not check_end_state(mat, solve(mat), tol=TOL).ok for mat in CASES]
     assert all(caught)
+
+
+def test_one_row_mat_of_unequal_modules_qp_equals_the_chain_qp():
+    """The same comparison with modules of unequal length, height and draft (a mat built from its
+    arrays; the grid above has identical modules, where an edge middle measured from the wrong
+    module, or its half length taken from the wrong one, is the same point; session-7
+    degenerate-data sweep): lengths 2.0, 1.2, 3.0, 1.6, drafts 0.3, 0.25, 0.35, 0.3, a gap 0.05,
+    forces of both signs and a point load off centre.  The chain QP (pontoon.checks.qp_chain)
+    assembles the same energy from the chain's arms; the two must give the same heave and pitch."""
+    from pontoon.model.mat import COLUMN, ROW, Edges  # noqa: F401
+    L = np.array([2.0, 1.2, 3.0, 1.6])
+    d = np.array([0.3, 0.25, 0.35, 0.3])
+    D = np.array([0.6, 0.5, 0.7, 0.65])
+    b = np.full(4, 1.2)
+    con = MatConnection("hinged-rigid", lock_positive=2e-3, lock_negative=1e-3,
+                        twist_lock_positive=2e-3, twist_lock_negative=2e-3)
+    f = np.array([1e3, 4e3, -5e2, 2e3])
+    water = Water(1000.0, 9.81)
+    mat = Mat(np.zeros(4, int), np.arange(4), L, b, D, d,
+              Edges.from_list([(k, k + 1, ROW, con) for k in range(3)]),
+              MatLoads(4, force=f, point_module=np.array([2]), point_x=np.array([0.9]),
+                       point_y=np.array([0.0]), point_force=np.array([3e3])), water, 0.05)
+    # the point load: 3e3 at 0.9 right of module 3's centre = a centre force and a moment 2700
+    chain = Structure([Module(*m) for m in zip(L, b, D, d)], [Connection.hinged_rigid(2e-3, 1e-3)] * 3,
+                      Loads(4, centre_forces=f + [0, 0, 3e3, 0], centre_moments=[0, 0, 2.7e3, 0]),
+                      water, 0.05)
+    a, c = mat_end_state.end_state(mat), qp_chain.end_state(chain)
+    assert np.abs(c.rotation).max() >= 1e-3 - 1e-12        # a stop is reached
+    np.testing.assert_allclose(a.heave, c.heave, rtol=0, atol=1e-9 * np.abs(c.heave).max())
+    np.testing.assert_allclose(a.pitch, c.pitch, rtol=0, atol=1e-9 * np.abs(c.heave).max())
+    np.testing.assert_allclose(a.roll, 0.0, atol=1e-12)
