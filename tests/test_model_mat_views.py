@@ -98,3 +98,23 @@ def test_mat_loads_resolve_to_each_module_s_centre_and_scale_every_kind_but_the_
     Fs, M1s, M2s = s.generalized(L, b)
     np.testing.assert_allclose(np.concatenate([Fs, M1s, M2s]), k * np.concatenate([F, M1, M2]),
                                rtol=1e-13)
+
+
+def test_mat_slots_give_bending_and_twist_of_each_connector_its_own_mode_and_stops():
+    """rigid_mat.mat_slots: slots 2e (bending) and 2e+1 (twist) of connector e; rigid LOCKED,
+    elastic SPRING with compliance 1/k of its own axis (k = 0: a hinge, FREE), hinged-rigid free
+    between its own axis' stops, hinged FREE.  A 1 x 5 row, one connector of each kind."""
+    from pontoon.formulations.rigid_mat import mat_slots
+    from pontoon.model.states import FREE, LOCKED, SPRING
+    m = Module(0.6, 0.28, 0.2, 0.03)
+    mat = Mat.grid(1, 5, m, overrides={
+        (0, 1): MatConnection("rigid"),
+        (1, 2): MatConnection("elastic", stiffness=4.0, twist_stiffness=0.0),
+        (2, 3): MatConnection("hinged-rigid", lock_positive=0.01, lock_negative=0.03,
+                              twist_lock_positive=0.02, twist_lock_negative=0.05)})
+    s = mat_slots(mat)
+    np.testing.assert_array_equal(s.base, [LOCKED, LOCKED, SPRING, FREE, FREE, FREE, FREE, FREE])
+    np.testing.assert_array_equal(s.compliance, [0, 0, 0.25, 0, 0, 0, 0, 0])
+    np.testing.assert_array_equal(s.hinged_rigid, [0, 0, 0, 0, 1, 1, 0, 0])
+    np.testing.assert_array_equal(s.lock_positive, [INF] * 4 + [0.01, 0.02, INF, INF])
+    np.testing.assert_array_equal(s.lock_negative, [INF] * 4 + [0.03, 0.05, INF, INF])
