@@ -78,3 +78,15 @@ def test_cells_are_spelled_as_documented():
     # two runs of backticks, the longer first or last: the fence is one longer than the longest
     assert _cell("a`b``c", True) == "```a`b``c```" and _cell("a``b`c", True) == "```a``b`c```"
     assert _cell("a|b", True) == "`a\\|b`"
+
+
+def test_embedded_figures_are_their_own_png_bytes_in_base64():
+    """embed_figures (the HTML page's source; write_report's test sees only the prefix): each
+    figure's link is the data URI of its own bytes, decoded back here."""
+    import base64
+    import re
+
+    md = render_markdown("T", _sections(), embed_figures=True)
+    (uri,) = re.findall(r"!\[The caption 1\]\(data:image/png;base64,([A-Za-z0-9+/=]+)\)", md)
+    assert base64.b64decode(uri) == PNG
+    assert "figures/pic.png" not in md
