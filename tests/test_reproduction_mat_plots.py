@@ -10,9 +10,9 @@ import pytest
 from pontoon.reproduction import mat_plots
 
 
-@pytest.mark.parametrize("loads", [[5.0], [5.0, 10.0, 15.0]])
-def test_profiles_draw_a_panel_per_row_and_column_and_a_curve_per_load(monkeypatch, loads):
-    rows, cols = 2, 3
+@pytest.mark.parametrize("loads, rows, cols", [([5.0], 2, 3), ([5.0, 10.0, 15.0], 2, 3),
+                                               ([5.0, 10.0], 3, 5), ([5.0], 4, 1)])
+def test_profiles_draw_a_panel_per_row_and_column_and_a_curve_per_load(monkeypatch, loads, rows, cols):
     rng = np.random.default_rng(0)
     states = [tuple(rng.normal(size=(rows, cols)) * 1e-3 for _ in range(3)) for _ in loads]
     seen = {}
@@ -24,7 +24,20 @@ def test_profiles_draw_a_panel_per_row_and_column_and_a_curve_per_load(monkeypat
     fig = mat_plots.profiles("p", "title", "caption", loads, states, 0.6, 0.28, 0.01)
     assert (fig.name, fig.png, fig.caption) == ("p", b"\x89PNG", "caption")
     axes = seen["axes"]
-    assert [a.get_title() for a in axes] == ["row 1", "row 2", "column 1", "column 2", "column 3"]
+    assert [a.get_title() for a in axes] == ([f"row {k}" for k in range(1, rows + 1)]
+                                             + [f"column {k}" for k in range(1, cols + 1)])
+    # the grid has rows x cols cells a line: a row panel spans cols of them, a column panel rows
+    for p, ax in enumerate(axes):
+        spec = ax.get_subplotspec()
+        along = p < rows
+        k = p if along else p - rows
+        span = cols if along else rows
+        assert spec.get_gridspec().get_geometry() == (2, rows * cols)
+        assert (spec.rowspan, spec.colspan) == (range(0 if along else 1, 1 if along else 2),
+                                                range(k * span, (k + 1) * span))
+    assert [a.get_ylabel() for a in axes] == ["displacement (mm, + down)" if p in (0, rows) else ""
+                                              for p in range(rows + cols)]
+    assert [a.get_legend() is not None for a in axes] == [p == rows - 1 for p in range(rows + cols)]
     for ax in axes:
         assert [ln.get_label() for ln in ax.get_lines()] == [f"{kg:g} kg" for kg in loads]
     # row 1's first curve: one segment per module, each of the module's length
