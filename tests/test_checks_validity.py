@@ -82,3 +82,29 @@ def test_a_beam_span_s_largest_slope_is_found_at_its_inflection_point(monkeypatc
     warnings = validity_warnings(st, result=None, depths=False)
     assert warnings == [f"warning: module 1 rotates beyond the small-angle limit {SMALL_ANGLE} rad: "
                         f"module 1 reaches a slope of {1.5 * c:.4g} rad (docs/method.md section 10)"]
+
+
+def test_each_warning_names_the_module_that_breaks_its_own_limit_most(monkeypatch):
+    """Three modules of different draft and height (drafts 0.1, 0.3, 0.2, freeboards 0.2, 0.2,
+    0.4; the tests above use identical modules, where the module that rises most is the one
+    that breaks its draft most; session-7 degenerate-data sweep), straight spans of length 1
+    with ends (z0, z1), downward positive: (-0.15, 0), (-0.32, 0.28), (0.45, 0.40).  By hand:
+    modules 1 and 2 rise beyond their drafts by 0.05 and 0.02, so module 1 is named though 2
+    rises more; modules 2 and 3 sink beyond their freeboards by 0.08 and 0.05, so module 2 is
+    named though 3 sinks more; slopes 0.15, 0.6, -0.05: modules 1 and 2 rotate, 2 the most."""
+    from pontoon.checks import validity
+    from pontoon.model.shape import ModuleShapes
+
+    z0, z1 = np.array([-0.15, -0.32, 0.45]), np.array([0.0, 0.28, 0.40])
+    shapes = ModuleShapes(x0=np.array([0.0, 1.0, 2.0]), x1=np.array([1.0, 2.0, 3.0]), z0=z0, z1=z1,
+                          s0=z1 - z0, s1=z1 - z0, share=np.ones(3))
+    monkeypatch.setattr(validity, "module_shapes", lambda structure, result: shapes)
+    mods = [Module(1.0, 1.0, h, d) for h, d in ((0.3, 0.1), (0.5, 0.3), (0.6, 0.2))]
+    st = Structure(mods, [Connection.rigid()] * 2, Loads(3), Water(RHO, G))
+    tail = "(the model keeps the waterplane; its answer is not valid there)"
+    assert validity_warnings(st, result=None) == [
+        f"warning: modules 1, 2 leave the water: module 1 rises 0.15, more than its draft 0.1 {tail}",
+        "warning: modules 2, 3 submerge their deck: module 2 sinks 0.28, more than its freeboard "
+        f"(height - draft) 0.2 {tail}",
+        f"warning: modules 1, 2 rotate beyond the small-angle limit {SMALL_ANGLE} rad: module 2 "
+        "reaches a slope of 0.6 rad (docs/method.md section 10)"]
