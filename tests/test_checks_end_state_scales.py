@@ -53,3 +53,31 @@ def test_a_planted_heave_pitch_rotation_or_moment_error_reads_delta_over_its_sca
         got = check_end_state(s, res).differences[name]
         array[2] -= delta
         assert got == pytest.approx(1e-4, rel=1e-6), name
+
+
+def test_a_mat_s_rotation_difference_is_relative_to_its_largest_half_size():
+    """check_end_state on a mat (the module docstring): rotations over max(|theta|, |phi|,
+    max|z| / the largest arm), the arm half the largest module length or breadth.  A 2 x 3 mat
+    of modules 1.5 long and 2.4 broad (arm 1.2, not 0.75) under an even load of 4000 per
+    module, which sinks it level: the heave term is the scale, and a pitch error delta of 1e-4
+    of it reads 1e-4."""
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.model import Water
+
+    loads = MatLoads(6, force=[4000.0, 4000.0, 4000.0, 4000.0, 4000.0, 4100.0])
+    mat = Mat.grid(2, 3, Module(1.5, 2.4, 0.6, 0.3), MatConnection("hinged"),
+                   MatConnection("hinged"), loads=loads, water=Water(1000.0, 9.81))
+    res = solve(mat)
+    check = check_end_state(mat, res)
+    assert check.ok, check.summary()
+    f, qp = res.final, check.qp
+    zs = _amax(qp.heave, f.heave)
+    rs = max(_amax(qp.pitch, f.pitch, qp.roll, f.roll), zs / 1.2)
+    assert rs == zs / 1.2
+    for name in ("pitch", "roll"):
+        array = getattr(f, name)
+        array[1] += 1e-4 * rs
+        got = check_end_state(mat, res).differences[name]
+        array[1] -= 1e-4 * rs
+        assert got == pytest.approx(1e-4, rel=1e-6), name
