@@ -79,3 +79,26 @@ def test_mirrored_half_has_the_loads_of_the_whole():
     assert whole.n == 5 and whole.connections[0].kind == Kind.HINGED_RIGID
     np.testing.assert_array_equal(whole.loads.centre_forces, [1, 0, 4, 0, 1])
     np.testing.assert_array_equal(whole.loads.uniform, [0, 2, 0, 2, 0])
+
+
+def test_the_mass_is_checked_within_a_tenth_of_a_percent_in_the_given_water():
+    """Module.hydrostatics' mass rule (its docstring: mass = rho L b d within 0.1 %) in sea water
+    of 1025 kg/m^3, not the default 1000: rho L b d = 1025 * 0.6 * 0.28 * 0.03 = 5.166 by hand;
+    0.09 % off is accepted, 0.11 % off (either side) refused with the floating mass named.  (The
+    test above is 19 % off, which any tolerance below that refuses.)"""
+    sea = Water(1025.0, 9.81)
+    floating = 1025 * 0.6 * 0.28 * 0.03
+    for off in (1.0009, 0.9991):
+        Module(**{**TABLE1, "mass": floating * off}).hydrostatics(sea)
+    for off in (1.0011, 0.9989):
+        with pytest.raises(ValidationError, match=r"must equal density\*length\*breadth\*draft = "
+                                                  r"5\.166 \(the module floats"):
+            Module(**{**TABLE1, "mass": floating * off}).hydrostatics(sea)
+
+
+def test_the_unstable_module_is_told_its_metacentric_height():
+    """GM_L = d/2 + L^2/(12 d) - D/2 = 0.5 + 0.09/12 - 1 = -0.4925 for L 0.3, d 1, D 2 (eq 3.5,
+    by hand; L = 0.3, where L**2 and L*2 differ)."""
+    with pytest.raises(ValidationError, match=r"^module.height = 2.0: gives a metacentric height "
+                                              r"GM_L = -0.4925 that is not positive"):
+        Module(0.3, 1.0, 2.0, 1.0).hydrostatics(Water())
