@@ -102,3 +102,17 @@ def test_the_unstable_module_is_told_its_metacentric_height():
     with pytest.raises(ValidationError, match=r"^module.height = 2.0: gives a metacentric height "
                                               r"GM_L = -0.4925 that is not positive"):
         Module(0.3, 1.0, 2.0, 1.0).hydrostatics(Water())
+
+
+def test_a_kind_is_parsed_whatever_its_case_spaces_and_underscores_and_refused_by_its_field():
+    """Kind.parse: case, surrounding spaces and '_' for '-' do not matter; 'hinge' is 'hinged';
+    a refusal names the field it was given (default connection.kind) and the four names."""
+    assert Kind.parse(" Hinged_Rigid ") is Kind.HINGED_RIGID
+    assert Kind.parse("HINGE") is Kind.HINGED and Kind.parse("Elastic") is Kind.ELASTIC
+    assert Kind.parse("rigid") is Kind.RIGID
+    four = r"\['elastic', 'hinged', 'hinged-rigid', 'rigid'\]$"
+    with pytest.raises(ValidationError, match=r"^connection.kind = 'pinned': must be one of " + four):
+        Kind.parse("pinned")
+    with pytest.raises(ValidationError, match=r"^mat.row_connection.kind = 'rigid-hinged': must be "
+                                              r"one of " + four):
+        Kind.parse("rigid-hinged", "mat.row_connection.kind")
