@@ -12,6 +12,7 @@ import pytest
 
 from golden import appendix_h as gh
 from pontoon.reproduction.sections import appendix_h as ah
+from tests.figure_recorder import close_figures, record_figures
 
 pytest.importorskip("matplotlib")
 pytest.importorskip("legacy.pontoon")
@@ -19,21 +20,12 @@ pytest.importorskip("legacy.pontoon")
 
 @pytest.fixture(scope="module")
 def built():
-    import matplotlib.pyplot as plt
-
-    figures = []
-
-    def record(fig):
-        figures.append(fig)
-        return b"not rendered"
-
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(ah, "png", record)
+        figures = record_figures(mp, ah)
         mp.setattr(ah, "have_tool", lambda name: False)
         s = ah.build()
     yield s, figures
-    for fig in figures:
-        plt.close(fig)
+    close_figures(figures)
 
 
 def test_the_counts_table_has_a_row_per_spelling_and_arithmetic_and_agrees_with_the_mismatches(built):

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from pontoon.reproduction.sections import chapter3 as ch
+from tests.figure_recorder import close_figures, record_figures
 
 pytest.importorskip("matplotlib")
 pytest.importorskip("legacy.rigid1")
@@ -21,20 +22,11 @@ EP = 2 * (D1 - D2) / H          # Table 1's locking angle, 0.011765 rad
 
 @pytest.fixture(scope="module")
 def built():
-    import matplotlib.pyplot as plt
-
-    figures = []
-
-    def record(fig):
-        figures.append(fig)
-        return b"not rendered"
-
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(ch, "png", record)
+        figures = record_figures(mp, ch)
         s = ch.build()
     yield s, figures
-    for fig in figures:
-        plt.close(fig)
+    close_figures(figures)
 
 
 def test_load_file_is_t1loadup_for_the_15_kg_lift():

@@ -14,6 +14,7 @@ from golden import appendix_h as gh
 from golden import section_4_1_10_1 as g4
 from pontoon.reproduction.report import Section
 from pontoon.reproduction.sections import clean_solver as cs
+from tests.figure_recorder import close_figures, record_figures
 
 pytest.importorskip("matplotlib")
 pytest.importorskip("legacy.pontoon")
@@ -23,11 +24,9 @@ T1PARAM = cs.ROOT / "legacy" / "cases" / "table1" / "T1PARAM"
 
 def _run(part):
     """``part`` on a fresh Section, with every solve() and every figure it makes recorded."""
-    import matplotlib.pyplot as plt
-
     import pontoon
 
-    solves, figures = [], []
+    solves = []
     real = pontoon.solve
 
     def spy(st, *args, **kwargs):
@@ -35,18 +34,13 @@ def _run(part):
         solves.append((st, args, kwargs, result))
         return result
 
-    def record(fig):
-        figures.append(fig)
-        return b"not rendered"
-
     s = Section("clean_solver", "test")
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(pontoon, "solve", spy)
-        mp.setattr(cs, "png", record)
+        figures = record_figures(mp, cs)
         part(s)
     yield s, solves, figures
-    for fig in figures:
-        plt.close(fig)
+    close_figures(figures)
 
 
 @pytest.fixture(scope="module")
