@@ -75,7 +75,7 @@ def test_the_unbroken_inputs_solve(tmp_path, capsys):
 
 CASE_ERRORS = [
     ("unknown key", ("draft = 0.03", "draft = 0.03\ncolour = 3"),
-     "module.colour = 3", "is not a known key"),
+     "module.colour = 3", "is not a known key; known: ['EI', 'breadth', 'draft', 'height', 'length', 'mass']"),
     ("string for a length", ("length = 0.6", 'length = "0.6"'),
      "module.length = '0.6'", "must be a real number"),
     ("boolean for a length", ("length = 0.6", "length = true"),
@@ -84,22 +84,22 @@ CASE_ERRORS = [
     ("zero breadth", ("breadth = 0.28", "breadth = 0.0"), "module.breadth = 0.0", "must be positive"),
     ("draft above height", ("draft = 0.03", "draft = 0.3"),
      "module.draft = 0.3", "must not exceed module.height = 0.2"),
-    ("NaN draft", ("draft = 0.03", "draft = nan"), "module.draft = nan", "must be finite"),
-    ("infinite length", ("length = 0.6", "length = inf"), "module.length = inf", "must be finite"),
-    ("NaN load", ("{ 2 = 100.0 }", "{ 2 = nan }"), "loads.centre_forces[2] = nan", "must be finite"),
+    ("NaN draft", ("draft = 0.03", "draft = nan"), "module.draft = nan", "must be finite (not NaN or infinity)"),
+    ("infinite length", ("length = 0.6", "length = inf"), "module.length = inf", "must be finite (not NaN or infinity)"),
+    ("NaN load", ("{ 2 = 100.0 }", "{ 2 = nan }"), "loads.centre_forces[2] = nan", "must be finite (not NaN or infinity)"),
     ("infinite load in a list", ("{ 2 = 100.0 }", "[0.0, -inf, 0.0]"),
-     "loads.centre_forces[2] = -inf", "must be finite"),
+     "loads.centre_forces[2] = -inf", "must be finite (not NaN or infinity)"),
     ("boolean load", ("{ 2 = 100.0 }", "[0.0, true, 0.0]"),
      "loads.centre_forces[2] = True", "must be a real number"),
     # eq 3.5: GM_L = d/2 + L^2/(12 d) - D/2 = 0.015 + 0.01/0.36 - 0.1 = -0.0572222
     ("negative metacentric height", ("length = 0.6", "length = 0.1"), "module.height = 0.2",
-     "metacentric height GM_L = -0.0572222 that is not positive"),
+     "gives a metacentric height GM_L = -0.0572222 that is not positive (the module is unstable in pitch)"),
     ("lock angle 0", ("lock_positive = 0.01", "lock_positive = 0.0"),
      "connection.lock_positive = 0.0", "must be a positive magnitude (the lock angle)"),
     ("negative lock angle", ("lock_negative = 0.01", "lock_negative = -0.01"),
      "connection.lock_negative = -0.01", "must be a positive magnitude (the lock angle)"),
     ("NaN lock angle", ("lock_positive = 0.01", "lock_positive = nan"),
-     "connection.lock_positive = nan", "must be finite"),
+     "connection.lock_positive = nan", "must be finite (not NaN or infinity)"),
     ("load on module 4 of 3", ("{ 2 = 100.0 }", "{ 4 = 100.0 }"),
      "loads.centre_forces[4] = 100.0", "module 4 does not exist (there are 3)"),
     ("load on module 0", ("{ 2 = 100.0 }", "{ 0 = 100.0 }"),
@@ -121,13 +121,13 @@ CASE_ERRORS = [
      ('kind = "hinged-rigid"\nlock_positive = 0.01', 'kind = "elastic"\nstiffness = 5.0\nlock_positive = 0.01'),
      "connection.lock_positive = 0.01", "applies only to kind = 'hinged-rigid' (this joint is 'elastic')"),
     ("unknown connection kind", ('kind = "hinged-rigid"', 'kind = "welded"'),
-     "connection.kind = 'welded'", "must be one of"),
+     "connection.kind = 'welded'", "must be one of ['elastic', 'hinged', 'hinged-rigid', 'rigid']"),
     ("zero modules", ("modules = 3", "modules = 0"), "structure.modules = 0",
-     "must be a positive integer"),
+     "must be a positive integer (the number of copies of [module])"),
     ("fractional modules", ("modules = 3", "modules = 2.5"), "structure.modules = 2.5",
-     "must be a positive integer"),
+     "must be a positive integer (the number of copies of [module])"),
     ("boolean modules", ("modules = 3", "modules = true"), "structure.modules = True",
-     "must be a positive integer"),
+     "must be a positive integer (the number of copies of [module])"),
     ("symmetric_half as a string", ("modules = 3", 'modules = 3\nsymmetric_half = "no"'),
      "structure.symmetric_half = 'no'", "must be true or false"),
     ("negative gap", ("modules = 3", "modules = 3\ngap = -0.01"), "structure.gap = -0.01",
@@ -135,16 +135,16 @@ CASE_ERRORS = [
     ("zero water density", ("density = 1000.0", "density = 0.0"), "water.density = 0.0",
      "must be positive"),
     ("weight density beyond the range of inputs", ("density = 1000.0\ng = 9.81", "density = 1e300\ng = 1e300"),
-     "water.density = 1e+300", "must be 0 or between 1e-30 and 1e+30 in magnitude"),
+     "water.density = 1e+300", "must be 0 or between 1e-30 and 1e+30 in magnitude (pontoon computes in double precision: see pontoon/model/limits.py)"),
     ("weight density overflows", ("density = 1000.0\ng = 9.81", "density = 1e30\ng = 1e30"),
-     "water.density*water.g = 1.0000000000000001e+60", "must lie between 1e-30 and 1e+30"),
+     "water.density*water.g = 1.0000000000000001e+60", "must lie between 1e-30 and 1e+30, as every input does (the weight density; pontoon/model/limits.py)"),
     ("interior joint index out of range", ("[loads]", "[[joints]]\nindex = 4\nkind = \"rigid\"\n\n[loads]"),
      "joints[1].index = 4", "must be an interior joint 2..3"),
     ("joint given twice", ("[loads]", "[[joints]]\nindex = 2\nkind = \"rigid\"\n\n"
                                       "[[joints]]\nindex = 2\nkind = \"hinged\"\n\n[loads]"),
      "joints[2].index = 2", "is given twice (also joints[1])"),
     ("[module] and [[modules]] together", ("[structure]", "[[modules]]\nlength = 1.0\n\n[structure]"),
-     "case.module", "give either a [module] table or a [[modules]] list, not both"),
+     "case.module = {'length': 0.6, 'breadth': 0.28, 'height': 0.2, 'draft': 0.03}", "give either a [module] table or a [[modules]] list, not both"),
     ("loads not a table", ("[loads]\ncentre_forces = { 2 = 100.0 }\n", ""), None, None),
     ("unknown formulation", ("[loads]", '[solve]\nformulation = "fem"\n\n[loads]'),
      "solve.formulation = 'fem'", "must be one of ['rigid-modules', 'beams']"),
@@ -157,8 +157,7 @@ def test_wrong_case_file_names_field_value_and_rule(tmp_path, capsys, edit, fiel
     out = tmp_path / "never.json"
     rc, err = _solve([_case(tmp_path, _edit(CASE, *edit)), "--json", out], capsys)
     assert rc == 2
-    assert err.startswith("pontoon solve: error: ") and err.count("\n") == 1
-    assert field in err and rule in err
+    assert err == f"pontoon solve: error: {field}: {rule}\n"      # the whole line, nothing else
     assert not out.exists()
 
 
@@ -239,19 +238,20 @@ DAT_ERRORS = [
     ("ends before the load codes", "".join(DAT_LINES[:10]), "PONT.DAT after line 10 (M6 M7 M8 M9 M10) = 'end of file'", "is missing"),
     ("ends inside the loads", "".join(DAT_LINES[:15]), "PONT.DAT after line 15 (P(4)) = 'end of file'",
      "is missing"),
-    ("E not a number", _edit(DAT, " 21000000000", " abc"), "PONT.DAT line 3 (E) = ' abc",
+    ("E not a number", _edit(DAT, " 21000000000", " abc"), "PONT.DAT line 3 (E) = ' abc  ; Modulus of Elasticity'",
      "must start with a number"),
     ("a load code not a number", _edit(DAT, " 1             0             0", " 1  x  0"),
-     "PONT.DAT line 11 (M7) = 'x'", "must be a real number"),
+     "PONT.DAT line 11 (M7) = 'x'", "must be a real number, 0 or 1 (a load code)"),
     ("a load code 2", _edit(DAT, " 1             0             0             0             1",
-                            " 1  2  0  0  1"), "PONT.DAT line 11 (M7) = '2'", "must be 0 or 1"),
+                            " 1  2  0  0  1"), "PONT.DAT line 11 (M7) = '2'",
+     "must be 0 or 1 (a load code: PONTINPUT1 lines 72-83 set it to 1 or leave it 0)"),
     ("four load codes", _edit(DAT, " 1             0             0             0             1",
                               " 1 0 0 0"), "PONT.DAT line 11 (M6 M7 M8 M9 M10) = ' 1 0 0 0'",
      "must hold the five load codes M6 M7 M8 M9 M10"),
     ("N = 0", _edit(DAT, " 9            ; Number", " 0            ; Number"),
-     "PONT.DAT line 2 (N) = 0", "must be at least 2 joints"),
+     "PONT.DAT line 2 (N) = 0", "must be at least 2 joints (one member)"),
     ("N = 1", _edit(DAT, " 9            ; Number", " 1            ; Number"),
-     "PONT.DAT line 2 (N) = 1", "must be at least 2 joints"),
+     "PONT.DAT line 2 (N) = 1", "must be at least 2 joints (one member)"),
     ("N = 2.5", _edit(DAT, " 9            ; Number", " 2.5          ; Number"),
      "PONT.DAT line 2 (N) = 2.5", "must be a whole number"),
     ("structure type 4", _edit(DAT, " 1            ; Structure", " 4            ; Structure"),
@@ -259,11 +259,11 @@ DAT_ERRORS = [
     ("member length 0", _edit(DAT, " 12           ; Member", " 0            ; Member"),
      "PONT.DAT line 10 (L) = 0.0", "member length must be positive"),
     ("E = 0", _edit(DAT, " 21000000000", " 0"), "PONT.DAT lines 3, 5 (E, I) = 0.0",
-     "E*I must be positive"),
+     "E*I must be positive, between 1e-30 and 1e+30 as every input (pontoon/model/limits.py)"),
     ("E overflows", _edit(DAT, " 21000000000", " 1E400"), "PONT.DAT line 3 (E) = '1E400'",
      "must be a finite number (it overflows double precision)"),
     ("E*I beyond the range", _edit(DAT, " 21000000000", " 1E30"),
-     "PONT.DAT lines 3, 5 (E, I) = 3.2000000000000003e+30", "E*I must be positive, between 1e-30"),
+     "PONT.DAT lines 3, 5 (E, I) = 3.2000000000000003e+30", "E*I must be positive, between 1e-30 and 1e+30 as every input (pontoon/model/limits.py)"),
     ("K = 0", _edit(DAT, " 12000\n .01", " 0\n .01"), "PONT.DAT line 7 (K) = 0.0",
      "foundation modulus must be positive"),
     ("lock angle 0", _edit(DAT, " .01          ; Positive", " 0            ; Positive"),
@@ -278,7 +278,7 @@ def test_wrong_pont_dat_names_field_value_and_rule(tmp_path, capsys, text, field
     dat.write_text(text, encoding="latin-1")
     out = tmp_path / "never.txt"
     rc, err = _solve(["--pont-dat", dat, "--report", out], capsys)
-    assert rc == 2 and field in err and rule in err
+    assert rc == 2 and err == f"pontoon solve: error: {field}: {rule}\n"
     assert not out.exists()
 
 
@@ -319,14 +319,14 @@ def _fortran(tmp_path, capsys, params=PARAMS, loads=None, extra=("--pontoons", 9
 
 FORTRAN_ERRORS = [
     ("nine parameters", dict(params="\n".join(PARAMS.split()[:9])), "PARAMS = 9",
-     "must hold exactly the 10 values"),
-    ("eleven parameters", dict(params=PARAMS + "5.0\n"), "PARAMS = 11", "must hold exactly the 10 values"),
+     "must hold exactly the 10 values ['L', 'B', 'D', 'T', 'D1', 'D2', 'L1', 'H', 'G', 'RO'], one a line"),
+    ("eleven parameters", dict(params=PARAMS + "5.0\n"), "PARAMS = 11", "must hold exactly the 10 values ['L', 'B', 'D', 'T', 'D1', 'D2', 'L1', 'H', 'G', 'RO'], one a line"),
     ("two values on a line", dict(params=_edit(PARAMS, "0.6\n0.28\n", "0.6 0.28\n")),
-     "PARAMS line 1 = '0.6 0.28'", "must hold one value"),
-    ("two loads on a line", dict(loads="0 0\n" * 9), "LOADS line 1 = '0 0'", "must hold one value"),
+     "PARAMS line 1 = '0.6 0.28'", "must hold one value (the Fortran programs READ one value a line and skip the rest)"),
+    ("two loads on a line", dict(loads="0 0\n" * 9), "LOADS line 1 = '0 0'", "must hold one value (the Fortran programs READ one value a line and skip the rest)"),
     ("breadth not a number", dict(params=_edit(PARAMS, "0.28", "abc")), "PARAMS B = 'abc'",
-     "must be a real number"),
-    ("breadth NaN", dict(params=_edit(PARAMS, "0.28", "NaN")), "PARAMS B = 'NaN'", "must be finite"),
+     "must be a real number (digits 0-9, an optional point and exponent)"),
+    ("breadth NaN", dict(params=_edit(PARAMS, "0.28", "NaN")), "PARAMS B = 'NaN'", "must be finite (not NaN or infinity)"),
     ("zero length", dict(params=_edit(PARAMS, "0.6\n", "0.0\n")), "PARAMS L = 0.0", "must be positive"),
     ("draft above height", dict(params=_edit(PARAMS, "0.03", "0.3")), "PARAMS T = 0.3",
      "must not exceed module.height = 0.2"),
@@ -339,11 +339,11 @@ FORTRAN_ERRORS = [
                          extra=("--pontoons", 9, "--connection", "hinged-rigid")),
      "PARAMS D1, D2, H = (0.004, 0.005, 0.2)", "must give a positive lock angle 2*(D1-D2)/H"),
     ("load file one short", dict(loads="0\n" * 17), "LOADS = 17",
-     "must hold 2*NP = 18 values for --pontoons 9"),
+     "must hold 2*NP = 18 values for --pontoons 9 (force and moment per pontoon)"),
     ("load file for 9 with --pontoons 8", dict(extra=("--pontoons", 8, "--connection", "hinged")),
-     "LOADS = 18", "must hold 2*NP = 16 values for --pontoons 8"),
+     "LOADS = 18", "must hold 2*NP = 16 values for --pontoons 8 (force and moment per pontoon)"),
     ("a load not a number", dict(loads="0\n" * 8 + "15kg\n" + "0\n" * 9), "LOADS F(9) = '15kg'",
-     "must be a real number"),
+     "must be a real number (digits 0-9, an optional point and exponent)"),
     ("--pontoons 0", dict(extra=("--pontoons", 0, "--connection", "hinged")), "--pontoons = 0",
      "must be a positive integer"),
     ("--pontoons -3", dict(extra=("--pontoons", -3, "--connection", "hinged")), "--pontoons = -3",
@@ -354,9 +354,9 @@ FORTRAN_ERRORS = [
                                                  "--ke", -1)), "--ke = -1.0", "must not be negative"),
     ("--ke without elastic", dict(extra=("--pontoons", 9, "--connection", "rigid", "--ke", 5)),
      "--ke = 5.0", "applies only to --connection elastic"),
-    ("without --pontoons", dict(extra=("--connection", "hinged")), "--fortran = ",
+    ("without --pontoons", dict(extra=("--connection", "hinged")), "--fortran = ['{P}', '{LOADS}']",
      "needs --pontoons N and --connection"),
-    ("without --connection", dict(extra=("--pontoons", 9)), "--fortran = ",
+    ("without --connection", dict(extra=("--pontoons", 9)), "--fortran = ['{P}', '{LOADS}']",
      "needs --pontoons N and --connection"),
     ("negative --ei for beams", dict(extra=("--pontoons", 9, "--connection", "hinged",
                                             "--formulation", "beams", "--ei", -2)),
@@ -371,7 +371,9 @@ FORTRAN_ERRORS = [
                          ids=[c[0] for c in FORTRAN_ERRORS])
 def test_wrong_fortran_input_names_field_value_and_rule(tmp_path, capsys, kw, field, rule):
     rc, err = _fortran(tmp_path, capsys, **kw)
-    assert rc == 2 and field in err and rule in err
+    loads = T1 / "T1LOAD" if kw.get("loads") is None else tmp_path / "F"
+    field = field.replace("{P}", str(tmp_path / "P")).replace("{LOADS}", str(loads))
+    assert rc == 2 and err == f"pontoon solve: error: {field}: {rule}\n"
 
 
 def test_missing_fortran_file(tmp_path, capsys):
@@ -416,12 +418,16 @@ def test_no_input_at_all(capsys):
                                           ("--ke", "5"), ("--ei", "1e4")])
 def test_fortran_options_without_fortran(tmp_path, capsys, option, value):
     rc, err = _solve([_case(tmp_path, CASE), option, value], capsys)
-    assert rc == 2 and f"{option} = " in err and "applies only to --fortran PARAMS LOADS" in err
+    shown = {"--pontoons": "3", "--connection": "'rigid'", "--ke": "5.0", "--ei": "10000.0"}[option]
+    assert rc == 2
+    assert err == f"pontoon solve: error: {option} = {shown}: applies only to --fortran PARAMS LOADS\n"
 
 
 def test_pontoon_rules_with_rigid_modules(tmp_path, capsys):
+    """The command's own refusal, before the solver's (which names ``rules``, not the option)."""
     rc, err = _solve([_case(tmp_path, CASE), "--rules", "pontoon"], capsys)
-    assert rc == 2 and "rules = 'pontoon'" in err and "applies to the beam formulation only" in err
+    assert rc == 2 and err == ("pontoon solve: error: --rules = 'pontoon': applies to the beam "
+                               "formulation only (PONTOON's rules act on beam elements)\n")
 
 
 # --- output files: whole or not at all --------------------------------------------------------
