@@ -46,45 +46,61 @@ def refused(tmp_path, capsys, text: str) -> str:
     return err
 
 
-BAD = [
-    (GOOD.replace('"normal"', '"lognormal"'), "locks.distribution = 'lognormal': must be one of"),
-    (GOOD.replace("[1, 5, 9]", "[1, 5, 10]"), "load.positions[3] = 10: module 10 is off the structure"),
-    (GOOD.replace("[1, 5, 9]", "[0, 5]"), "load.positions[1] = 0: module 0 is off"),
+BAD = [   # each refusal's whole line after "pontoon sweep: error: " (docs/sweep.md states the rules)
+    (GOOD.replace('"normal"', '"lognormal"'),
+     "locks.distribution = 'lognormal': must be one of ['normal', 'uniform']"),
+    (GOOD.replace("[1, 5, 9]", "[1, 5, 10]"),
+     "load.positions[3] = 10: module 10 is off the structure (modules 1..9)"),
+    (GOOD.replace("[1, 5, 9]", "[0, 5]"), "load.positions[1] = 0: module 0 is off the structure (modules 1..9)"),
     (GOOD.replace('kind = "centre_force"', 'kind = "joint_force"').replace("[1, 5, 9]", "[11]"),
-     "joint 11 is off the structure (joints 1..10)"),
+     "load.positions[1] = 11: joint 11 is off the structure (joints 1..10)"),
     (GOOD.replace("tolerance = 0.001", "tolerance = -0.001"), "locks.tolerance = -0.001: must not be negative"),
-    (GOOD.replace("tolerance = 0.001", "tolerance = 0.005"), "lock angle must stay positive"),
+    # 0.011765 - 3 x 0.005 = -0.003235; uniform: 0.011765 - 0.012 = -0.000235 (by hand)
+    (GOOD.replace("tolerance = 0.001", "tolerance = 0.005"),
+     "locks.tolerance = 0.005: could draw a lock_positive angle of -0.003235 <= 0 at joint 2 (nominal "
+     "0.011765, normal truncated at 3 sd): a lock angle must stay positive"),
     (GOOD.replace('"normal"', '"uniform"').replace("tolerance = 0.001", "tolerance = 0.012"),
-     "could draw a lock_positive angle of"),
+     "locks.tolerance = 0.012: could draw a lock_positive angle of -0.000235 <= 0 at joint 2 (nominal "
+     "0.011765, uniform): a lock angle must stay positive"),
     (GOOD.replace("samples = 4", "samples = 0"), "locks.samples = 0: must be a whole number >= 1"),
-    (GOOD.replace("samples = 4", "sample = 4"), "locks.sample = 4: is not a known key"),
-    (GOOD.replace('kind = "centre_force"', 'kind = "tank"'), "load.kind = 'tank': must be one of"),
-    (GOOD.replace("magnitudes = [147.15]", "magnitudes = []"), "load.magnitudes = []: must be a non-empty list"),
+    (GOOD.replace("samples = 4", "sample = 4"),
+     "locks.sample = 4: is not a known key; known: ['distribution', 'joints', 'relative', 'samples', "
+     "'sides', 'tolerance', 'truncate']"),
+    (GOOD.replace('kind = "centre_force"', 'kind = "tank"'),
+     "load.kind = 'tank': must be one of ['uniform', 'centre_force', 'joint_force']"),
+    (GOOD.replace("magnitudes = [147.15]", "magnitudes = []"), "load.magnitudes = []: must be a non-empty list of numbers"),
     (GOOD.replace("magnitudes = [147.15]", 'magnitudes = ["heavy"]'), "load.magnitudes[1] = 'heavy': must be a real number"),
-    (GOOD + "[sweep]\nmode = \"random\"\n", "sweep.cases = None: is required"),
-    (GOOD + "[sweep]\nmode = \"sobol\"\n", "sweep.mode = 'sobol': must be one of"),
-    (GOOD + "[sweep]\ncases = 10\n", "sweep.cases = 10: applies only to mode = \"random\""),
-    (GOOD.replace("samples = 4", "joints = [1]"), "locks.joints[1] = 1: joint 1 is off"),
-    (GOOD.replace(str(TABLE1), str(HALF)), "is a symmetric half"),
-    (GOOD.replace(str(TABLE1), str(TABLE1) + ".missing"), "does not exist"),
-    (GOOD.replace("[base]", "[bas]"), "base = None: a [base] table"),
+    (GOOD + "[sweep]\nmode = \"random\"\n", 'sweep.cases = None: is required with mode = "random"'),
+    (GOOD + "[sweep]\nmode = \"sobol\"\n", "sweep.mode = 'sobol': must be one of ['grid', 'random']"),
+    (GOOD + "[sweep]\ncases = 10\n", 'sweep.cases = 10: applies only to mode = "random" (a grid has '
+     "positions x magnitudes x lock samples cases)"),
+    (GOOD.replace("samples = 4", "joints = [1]"), "locks.joints[1] = 1: joint 1 is off the structure (joints 2..9)"),
+    (GOOD.replace(str(TABLE1), str(HALF)),
+     f"base.case = '{HALF}': is a symmetric half: a sweep moves one load and draws each joint's lock "
+     "angle, which a half would mirror; give the whole structure"),
+    (GOOD.replace(str(TABLE1), str(TABLE1) + ".missing"), f"case file = '{TABLE1}.missing': does not exist"),
+    (GOOD.replace("[base]", "[bas]"), "base = None: a [base] table with case = FILE (or pont_dat = FILE) is required"),
     (GOOD.replace("magnitudes = [147.15]", "magnitude_range = [0, 100]"),
-     "load.magnitude_range = [0, 100]: applies only to sweep.mode = \"random\""),
-    ("[base\n", "is not valid TOML"),
+     'load.magnitude_range = [0, 100]: applies only to sweep.mode = "random" (a grid takes magnitudes)'),
+    ("[base\n", "sweep spec = '{TMP}/spec.toml': is not valid TOML: Expected ']' at the end of a table "
+     "declaration (at line 1, column 6)"),
 ]
 
 
 @pytest.mark.parametrize("text, message", BAD, ids=[m[:40] for _, m in BAD])
 def test_bad_spec_is_refused_before_any_case_runs(tmp_path, capsys, text, message):
-    assert message in refused(tmp_path, capsys, text)
+    line = f"pontoon sweep: error: {message}\n".replace("{TMP}", str(tmp_path))
+    assert refused(tmp_path, capsys, text) == line
 
 
 def test_a_joint_that_is_not_hinged_rigid_cannot_have_a_lock_tolerance(tmp_path, capsys):
     text = GOOD.replace(str(TABLE1), str(MIXED)).replace("samples = 4", "samples = 4\njoints = \"all\"")
-    spec_joints = load_spec(write(tmp_path, text)).locks.joints
-    other = next(j for j in range(2, 10) if j not in spec_joints)
-    err = refused(tmp_path, capsys, text.replace('joints = "all"', f"joints = [{other}]"))
-    assert f"locks.joints[1] = {other}: is not a hinged-rigid joint" in err
+    # mixed_rigid_modules.toml: 9 modules, hinged-rigid by default, joint 3 rigid, 6 elastic, 8 hinged
+    assert load_spec(write(tmp_path, text)).locks.joints == (2, 4, 5, 7, 9)
+    for other in (3, 6, 8):
+        err = refused(tmp_path, capsys, text.replace('joints = "all"', f"joints = [2, {other}]"))
+        assert err == (f"pontoon sweep: error: locks.joints[2] = {other}: is not a hinged-rigid joint "
+                       "of the base case (those are [2, 4, 5, 7, 9])\n")
 
 
 def test_a_folder_that_is_not_a_sweeps_is_refused_and_left_alone(tmp_path, capsys):
