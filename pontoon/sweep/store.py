@@ -112,18 +112,24 @@ class Store:
             os.close(fd)
             raise ValidationError(field, str(out), "is being written by another pontoon sweep "
                                   "(its lock is held); wait for it or use another folder") from None
-        manifest = cls.check(out, fingerprint, field)      # again, under the lock
-        if manifest is None:
-            manifest = {"writer": WRITER, "fingerprint": fingerprint, "spec": description,
-                        "files": {}}
-            _atomic_write(out / MANIFEST, (json.dumps(manifest, indent=1, sort_keys=True)
-                                           + "\n").encode())
-        (out / PARTS).mkdir(exist_ok=True)
-        # a killed run's unfinished batch (pontoon.io.atomic's temporary files; ".tmp-*" of
-        # sweeps written before it)
-        for stale in [*(out / PARTS).glob(".*.tmp"), *(out / PARTS).glob(_TMP + "*")]:
-            stale.unlink()
-        return cls(out, manifest, fd)
+        store = cls(out, None, fd)
+        try:                     # a refusal or failure from here on lets go of the lock
+            manifest = cls.check(out, fingerprint, field)      # again, under the lock
+            if manifest is None:
+                manifest = {"writer": WRITER, "fingerprint": fingerprint, "spec": description,
+                            "files": {}}
+                _atomic_write(out / MANIFEST, (json.dumps(manifest, indent=1, sort_keys=True)
+                                               + "\n").encode())
+            (out / PARTS).mkdir(exist_ok=True)
+            # a killed run's unfinished batch (pontoon.io.atomic's temporary files; ".tmp-*" of
+            # sweeps written before it)
+            for stale in [*(out / PARTS).glob(".*.tmp"), *(out / PARTS).glob(_TMP + "*")]:
+                stale.unlink()
+        except BaseException:
+            store.close()
+            raise
+        store.manifest = manifest
+        return store
 
     def close(self) -> None:
         if self._lock is not None:
