@@ -141,3 +141,39 @@ def test_the_shapes_and_mirror_figures_draw_one_labelled_curve_per_shape_or_pair
                                                 "unit 3 - its own mirror image"]
     assert [ln.get_ydata()[0] for ln in lines] == [(1 - 5) * 10.0, (2 - 4) * 10.0, 0.0]
     assert a.get_ylabel() == "difference (dm)" and a.get_title() == "asymmetry"
+
+
+def test_the_envelope_band_spans_uplift_to_displacement_and_each_curve_has_its_own_style(drawn):
+    """The grey band of the envelope figure runs between the two envelopes at every x; the
+    shapes figure gives curve k the style styles(n)[k] (colour, marker and line style told apart,
+    test above) over the x it is given; with an even number of positions every curve of the
+    mirror figure is a pair, shape k minus shape n+1-k read backwards."""
+    x = np.array([0.0, 0.6, 1.3, 1.8])
+    env = SimpleNamespace(x=x, displacement_max=np.array([0.01, 0.03, 0.02, 0.0]),
+                          displacement_min=np.array([-0.01, 0.0, -0.02, -0.005]),
+                          moment_abs_max=np.array([0.0, 5.0, 7.0, 0.0]), cases=4, failed=0)
+    figures.envelope_figure(env)
+    a, b = drawn[0].axes
+    band, = a.collections
+    vertices = band.get_paths()[0].vertices
+    for xi, lo, hi in zip(x, env.displacement_min, env.displacement_max):
+        at = vertices[np.isclose(vertices[:, 0], xi)][:, 1]
+        assert lo == pytest.approx(at.min()) and hi == pytest.approx(at.max())
+    assert [list(ln.get_ydata()) for ln in a.get_lines() if len(ln.get_xdata()) == 2] == [[0, 0]]
+    moment, = _data_lines(b)
+    assert np.array_equal(moment.get_xdata(), x)
+    shapes = [x * (k + 1) for k in range(4)]
+    figures.shapes_figure(x, shapes, list("abcd"), "t")
+    lines = _data_lines(drawn[1].axes[0])
+    for ln, st, y in zip(lines, figures.styles(4), shapes):
+        assert np.array_equal(ln.get_xdata(), x) and np.array_equal(ln.get_ydata(), y)
+        assert ln.get_color() == st["color"] and ln.get_marker() == st["marker"]
+        assert ln.get_linestyle() == st["linestyle"]
+    rising = [np.array([0.0, 1.0, 2.0, 4.0]) * (k + 1) for k in range(4)]
+    figures.mirror_figure(x, rising, "m", scale=1.0)
+    lines = _data_lines(drawn[2].axes[0])
+    assert [ln.get_label() for ln in lines] == ["unit 1 - mirror of unit 4", "unit 2 - mirror of unit 3"]
+    assert np.array_equal(lines[0].get_ydata(), rising[0] - rising[3][::-1])
+    assert np.array_equal(lines[1].get_ydata(), rising[1] - rising[2][::-1])
+    assert np.array_equal(lines[0].get_xdata(), x)
+    assert figures.styles(1)[0]["marker"] == "o"          # one curve: no division by zero
