@@ -275,7 +275,12 @@ class BeamModules:
                 rr2, v = subst(rr_, 0.5 * kg[code, e1].ravel())
                 cc2, v = subst(cc_, v)
                 A.append(Terms.of(rr2, cc2, v, shape, cond1))
-                r2, v = subst(d1, 0.5 * p[code, e1])
+                # the whole structure's joint n, the mirror image of joint n-1, carries -M_{n-1}
+                # on the centre element's right end (its share as _fixed_tables gives it)
+                share = 1.0 if n == 1 else 0.5
+                takes = not self.moments_at_locked_only or code % 2 == 1
+                pc = p[code, e1] - share * self.Mj[n - 1] * takes * rr[code, e1]
+                r2, v = subst(d1, 0.5 * pc)
                 b.append(Terms.of(r2, 0, v, (size, 1), cond1))
                 c2, v = subst(d1, -rl[code, e1])
                 phi.append(Terms.of(e1, c2, v, (n + 1, size), cond1))
@@ -284,8 +289,7 @@ class BeamModules:
                 for i in range(2):
                     c2, v = subst(d1, fsign[i] * k[code, e1, i])
                     out.append(Terms.of(frow(e1, i), c2, v, (nout, size), cond1))
-                    out0.append(Terms.of(frow(e1, i), 0, -fsign[i] * p[code, e1, i], (nout, 1),
-                                         cond1))
+                    out0.append(Terms.of(frow(e1, i), 0, -fsign[i] * pc[i], (nout, 1), cond1))
                 # the axis (joint n): deflection from the shape, slope 0, moment by statics
                 L = self.L[-1]
                 D = np.array([1.0, L, 1.0, L])
@@ -294,7 +298,7 @@ class BeamModules:
                 arm = np.array([(q * (0.5 - X)).integ()(0.5) - (q * (0.5 - X)).integ()(0.0)
                                 for q in shape_polys(Ends(code))])
                 row = k[code, e1, 1] - k[code, e1, 0] * L / 2 + self.K[-1] * L**2 * arm * D
-                const = -p[code, e1, 1] + p[code, e1, 0] * L / 2 - self.q[-1] * L**2 / 8
+                const = -pc[1] + pc[0] * L / 2 - self.q[-1] * L**2 / 8
                 c2, v = subst(d1, row)
                 for target, t0 in ((mu, mu0), (out, out0)):
                     r = n if target is mu else frow(e1, 3)
