@@ -268,3 +268,53 @@ def test_moving_load_runs_each_unit_of_the_port_s_structure_and_is_mirror_symmet
     assert worst < 1e-9 * scale
     assert s.summary["moving_load_mirror_residual_m"] < 1e-9
     assert "(the original: 0.03 m)" in s.text[-1] and "unit u and unit 16-u" in s.text[-1]
+
+
+# ---- build(), the parts' texts, the figure's title, Table 3's module (session 8) ------------
+
+def test_build_opens_with_the_docstring_s_list_and_runs_the_four_parts_in_order(monkeypatch):
+    """build() with each part replaced by a recorder (the parts have their own fixtures above):
+    one section, the module docstring's list of what it compares first, then the four parts in
+    the docstring's order (Appendix H, 4.1.10.1, chapter 3, the moving load)."""
+    called = []
+    for name in ("_appendix_h", "_section_4_1_10_1", "_chapter3", "_moving_load"):
+        monkeypatch.setattr(cs, name, lambda s, name=name: called.append((name, s)))
+    s = cs.build()
+    assert (s.key, s.title) == ("clean_solver", "The clean solver on the thesis's examples")
+    assert [n for n, _ in called] == ["_appendix_h", "_section_4_1_10_1", "_chapter3", "_moving_load"]
+    assert all(sec is s for _, sec in called)
+    (text,) = s.text
+    assert text.startswith("- Appendix H with the printed coefficients and PONTOON's own event rules")
+    assert "- Section 4.1.10.1 in both formulations" in text
+    assert text.endswith("- The moving load with derived coefficients: mirror symmetric, unlike the original.\n")
+
+
+def test_section_4_1_10_1_text_says_the_corrected_model_has_no_step_6_before_r_1(section_4_1_10_1):
+    """The part's one paragraph, and its claim held by the table: with the derived coefficients
+    (both formulations) thesis step 6 (joints 4 and 7 at R = 1) has no event of ours."""
+    s, _, _ = section_4_1_10_1
+    (text,) = s.text
+    assert text.startswith("The clean solver with the derived coefficients locks each mirror pair in one event")
+    assert "the corrected model has no event before R = 1" in text
+    (t,) = s.tables
+    step6 = [r for r in t.rows if r[3] == 6]
+    assert len(step6) == 6                                    # one per formulation and load
+    for r in step6:
+        if r[1] in ("derived", "n/a"):
+            assert r[6:8] == ["", ""] and r[8].startswith("blank: the load path reaches R = 1")
+
+
+def test_chapter3_figure_has_its_title(chapter3):
+    _, _, figures = chapter3
+    (ax,) = figures[0].axes
+    assert ax.get_title() == ("Clean solver, rigid modules, Table 1: locking and unlocking "
+                              "(cf. thesis figs 3.4d, 3.5d)")
+
+
+def test_moving_load_units_are_table_3_s_12_m_units_2_m_high_at_0_5_m_draft(moving_load):
+    """Thesis Table 3 (section 4.1.10.2): length 12, height 2, draft 0.5 m; the unit 12 m wide."""
+    _, solves, _ = moving_load
+    for st, *_ in solves:
+        for m in st.modules:
+            assert (m.length, m.breadth, m.height, m.draft) == (12.0, 12.0, 2.0, 0.5)
+        assert (st.water.density, st.water.g) == (1000.0, 1.0) and not st.symmetric_half
