@@ -34,11 +34,25 @@ def built():
         drawn["shape_figure"].append((name, title, x, shapes, labels, caption))
         return report.Figure(name, b"not rendered", caption)
 
+    real_run, real_sweep = port.run, ml.clean_sweep
+
+    def run(text, **kwargs):                 # the port's runs: their pont.out, in order
+        out = real_run(text, **kwargs)
+        drawn["port_runs"].append((text, kwargs, out[0]))
+        return out
+
+    def clean_sweep():
+        drawn["sweep"] = real_sweep()
+        return drawn["sweep"]
+
+    drawn["port_runs"] = []
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(figures, "shapes_figure", recorder("shapes"))
         mp.setattr(figures, "mirror_figure", recorder("mirror"))
         mp.setattr(figures, "envelope_figure", recorder("envelope"))
         mp.setattr(ml, "shape_figure", shape_figure)
+        mp.setattr(port, "run", run)
+        mp.setattr(ml, "clean_sweep", clean_sweep)
         s = ml.build()
     return s, drawn
 
@@ -147,3 +161,94 @@ def test_the_figures_show_the_units_the_thesis_figures_show(built):
     ((eargs, ekw),) = drawn["envelope"]
     assert ekw == {"force": "(kgf m)"}
     assert "cf. thesis figure 4.17" in s.figures[2].caption
+
+
+# ---- session 8: the port's columns from its own pont.out, the clean columns from the sweep's
+# shapes, the sweep's summary from its table, the build without the port, the sweep's refusal --
+
+def _clean_shapes(drawn):
+    (sweep,) = [d for d in drawn["shapes"] if "sweep" in d[0][3]]
+    return sweep[0][1]
+
+
+def test_the_section_opens_with_the_docstring_s_description(built):
+    s, _ = built
+    assert s.text[0].startswith("The structure (Table 3; Appendix H's input): 15 pontoon units of "
+                                "12 m in line, E = 2.1e10, I = 3.2, K = 12000,")
+    assert s.text[0].endswith("Figure 4.18 (the load steps with the load on unit 8) is in the "
+                              "Appendix H section. ") and "\n" not in s.text[0]
+
+
+def test_the_port_columns_are_each_run_s_last_cycle(built):
+    """Each unit's run of the port (recorded) read with golden.appendix_h's parser in the test:
+    its number of cycles, the last cycle's largest DEFL.Y and its joint, and the joints whose
+    last COND. is not 'pin'."""
+    s, drawn = built
+    runs = drawn["port_runs"]
+    assert len(runs) == 15
+    for row, (text, kwargs, out) in zip(s.tables[0].rows, runs):
+        assert text == ml.whole_structure_pont_dat(row[0], TEMPLATE) and kwargs == {"masks": "appendix-h"}
+        fields = gh.parse_report(out)
+        last = max(f.cycle for f in fields)
+        assert row[1] == len({f.cycle for f in fields}) == last
+        defl = {f.joint: float(f.value) for f in fields if f.kind == "DEFL.Y" and f.cycle == last}
+        assert sorted(defl) == list(range(1, 17))
+        top = max(defl.values())
+        assert row[2] == top and row[3] == min(j for j, v in defl.items() if v == top)
+        cond = [f.text.strip() for f in fields if f.kind == "COND." and f.cycle == last]
+        assert len(cond) == 16 and row[4] == sum(c != "pin" for c in cond)
+    assert any(r[4] > 0 for r in s.tables[0].rows)             # locks are counted, not all pins
+
+
+def test_the_clean_columns_are_the_sweep_s_largest_deflection_and_its_joint(built):
+    s, drawn = built
+    clean = _clean_shapes(drawn)
+    for row, w in zip(s.tables[0].rows, clean):
+        assert row[5] == round(float(np.max(w)), 6)
+        assert row[6] == int(np.argmax(w)) + 1 or abs(w[row[6] - 1] - np.max(w)) <= 1e-9 * np.max(w)
+
+
+def test_the_sweep_summary_is_its_table_s(built):
+    """The largest deflection of the 15 shapes, and the joints whose final state is not free
+    (JointState.FREE = 0) counted over the sweep's table, read with pyarrow in the test."""
+    s, drawn = built
+    clean = _clean_shapes(drawn)
+    spec, table = drawn["sweep"]
+    assert s.summary["sweep_max_deflection_m"] == round(max(float(np.max(w)) for w in clean), 6)
+    states = table.column("state").to_pylist()
+    assert len(states) == 15 and all(len(st) == 16 for st in states)
+    locked = sum(v != 0 for st in states for v in st)
+    assert s.summary["sweep_locked_joints_at_end"] == locked and 0 < locked < 15 * 16
+
+
+def test_without_the_port_only_the_clean_sweep_is_drawn(built, monkeypatch):
+    """build() when _port_runs finds no port or no input (its own test is in
+    test_reproduction_missing_ingredients.py): the sentence, available = False, no table, and the
+    sweep's two figures only (the sweep of the fixture reused, not run again)."""
+    from pontoon.sweep import figures
+
+    _, drawn = built
+    monkeypatch.setattr(ml, "_port_runs", lambda: None)
+    monkeypatch.setattr(ml, "clean_sweep", lambda: drawn["sweep"])
+    monkeypatch.setattr(figures, "shapes_figure", lambda *a, **k: b"not rendered")
+    monkeypatch.setattr(figures, "envelope_figure", lambda *a, **k: b"not rendered")
+    s = ml.build()
+    assert s.text[1] == ("The legacy PONTOON port or Appendix H's PONT.DAT is missing: only the "
+                         "clean solver's sweep was run.")
+    assert len(s.text) == 2 and not s.tables
+    assert [f.name for f in s.figures] == ["moving_load_sweep", "moving_load_envelope"]
+    assert s.summary["available"] is False and s.summary["sweep_cases"] == 15
+    assert "units" not in s.summary and "mirror_residual_m" not in s.summary
+
+
+@pytest.mark.parametrize("complete, failed", [(False, 0), (True, 1)])
+def test_a_sweep_that_did_not_complete_is_not_drawn(monkeypatch, complete, failed):
+    from types import SimpleNamespace
+
+    from pontoon.sweep import runner
+
+    summary = SimpleNamespace(complete=complete, failed=failed)
+    monkeypatch.setattr(runner, "run", lambda spec, out, how, progress: summary)
+    with pytest.raises(RuntimeError) as e:
+        ml.clean_sweep()
+    assert str(e.value) == f"the moving-load sweep did not complete: {summary}"
