@@ -208,3 +208,56 @@ def test_figure_4_18_draws_only_the_port_cycles_there_are(monkeypatch):
     assert list(top.get_xticks()) == list(x)
     assert len(ax.get_legend().get_texts()) == 5
     plt.close(fig)
+
+
+# ---- session 8: the notes of _runs in the text, the paragraph on missed fields and its claims,
+# the figure's x labels -----------------------------------------------------------------------
+
+def test_what_could_not_be_run_is_said_in_the_text_after_the_count(monkeypatch):
+    """build() with _runs replaced by one that runs nothing and leaves a note (as a pcbasic
+    timeout does): the note stands after the opening sentence, the counts table is empty, the
+    figure has the printed values alone, and no port count is claimed."""
+    note = "pcbasic did not finish PONTOON (printed masks) within 900 s on this machine."
+    monkeypatch.setattr(ah, "_runs", lambda notes: notes.append(note) or [])
+    monkeypatch.setattr(ah, "have_tool", lambda name: True)
+    monkeypatch.setattr(ah, "reconcile", lambda s: None)
+    figures = record_figures(monkeypatch, ah)
+    s = ah.build()
+    close_figures(figures)
+    assert s.text[0].startswith("Appendix H prints 300 fields") and s.text[1] == note
+    assert s.text[2].startswith("Why fields are missed")            # pcbasic is there: no such line
+    assert s.tables[0].name == "appendix_h_counts" and s.tables[0].rows == []
+    assert s.summary["fig_4_18_series"] == ["golden"] and "legacy_port_matched" not in s.summary
+
+
+def test_the_paragraph_on_missed_fields_holds_on_the_mismatch_tables(built):
+    """'MBF double arithmetic (pcbasic) and plain IEEE double miss the last digits of the
+    16-digit R values; PONT.DAT as PONTINPUT1 writes it under pcbasic spells .01 so that it is
+    read in single precision, which moves every R in the 8th digit': on the exact spelling the
+    x87 port has no mismatch and the other two miss all five R values by less than 1e-9
+    (relative); on PONT.DAT every arithmetic misses R(1)-R(4) by 1e-9 to 1e-7 (R(5) is the
+    cut at R = 1, missed only in its spelling)."""
+    s, _ = built
+    (why,) = [t for t in s.text if t.startswith("Why fields are missed")]
+    assert "lines 101, 105 and 106 print 5 decimals where Appendix H has 6 (joints) and 4" in why
+    tables = {t.name[len("appendix_h_mismatches_"):]: t for t in s.tables
+              if t.name.startswith("appendix_h_mismatches_")}
+    assert "port_x87_pont_exact" not in tables
+
+    def r_moves(key):
+        rows = [r for r in tables[key].rows if r[1] == "R"]
+        assert [r[0] for r in rows] == [1, 2, 3, 4, 5], key
+        return [abs(float(r[5]) / float(r[4]) - 1) for r in rows]
+    for key in ("port_ieee_pont_exact", "port_mbf_double_pont_exact"):
+        assert max(r_moves(key)) < 1e-9
+    for key in ("port_x87_pont", "port_ieee_pont", "port_mbf_double_pont"):
+        *moved, cut = r_moves(key)                 # R(5) is the cut at R = 1 either way
+        assert all(1e-9 < d < 1e-7 for d in moved) and cut < 1e-15, key
+
+
+def test_figure_4_18_labels_its_position_axis_and_its_joint_axis(built):
+    _, figures = built
+    ax = figures[0].axes[0]
+    assert ax.get_xlabel() == "position along the half structure (m)"
+    (top,) = ax.child_axes
+    assert top.get_xlabel() == "joint"
