@@ -136,3 +136,31 @@ def test_the_linear_limits_balance_the_load():
         assert len(r["DIS"]) == len(r["TE"]) == 9
         assert RO * L * B * float(np.sum(r["DIS"])) == pytest.approx(-15.0, abs=1e-3)
         assert np.allclose(r["DIS"], r["DIS"][::-1], atol=1e-6)        # mirror symmetric load
+
+
+# ---- session 8: the section's two paragraphs, the mirror style of odd and even counts -------
+
+def test_the_section_says_what_it_runs_and_that_rigid2_is_rigid1(built):
+    s, _ = built
+    assert (s.key, s.title) == ("chapter3", "Chapter 3 programs on the Table 1 pontoons (figures 3.4, 3.5)")
+    opening, same = s.text
+    assert opening.startswith("RIGID1 and RIGID2 (appendices D, E; legacy ports, byte-identical to "
+                              "the compiled originals) are run on ``legacy/cases/table1``")
+    assert "\n" not in opening and "W = 1 ... 15 kg" in opening
+    assert same.startswith("RIGID1 and RIGID2 as printed are the same program (legacy/quirks/RIGID2.md)")
+
+
+@pytest.mark.parametrize("n", [8, 9, 3, 2])
+def test_mirror_style_draws_the_left_of_a_pair_solid_and_the_right_dashed_on_top(n):
+    """mirror_style's docstring for every item of n = 8, 9 (the joints and pontoons), 3 and 2: i
+    and n+1-i share a colour; the left one (i < n+1-i) is solid with dots, the right one dashed
+    with crosses and drawn on top (a higher zorder); a middle item (odd n) is its own left one."""
+    for i in range(1, n + 1):
+        style, mirror = ch.mirror_style(i, n), ch.mirror_style(n + 1 - i, n)
+        assert style["color"] == mirror["color"]
+        if i <= n + 1 - i:
+            assert (style["ls"], style["marker"]) == ("-", ".")
+        else:
+            assert (style["ls"], style["marker"]) == ("--", "x")
+            assert style["zorder"] > mirror["zorder"]
+    assert len({ch.mirror_style(i, n)["color"] for i in range(1, n + 1)}) == (n + 1) // 2
