@@ -90,3 +90,30 @@ def test_embedded_figures_are_their_own_png_bytes_in_base64():
     (uri,) = re.findall(r"!\[The caption 1\]\(data:image/png;base64,([A-Za-z0-9+/=]+)\)", md)
     assert base64.b64decode(uri) == PNG
     assert "figures/pic.png" not in md
+
+
+def test_an_empty_cell_is_empty_in_a_code_column_too():
+    """A blank cell of a code column is no empty code span (two bare backticks on the page)."""
+    assert _cell("", True) == "" and _cell(" \n ", True) == ""
+    assert _cell(None, True) == "`None`"
+
+
+def test_summary_json_is_indented_by_two_with_sorted_keys(tmp_path):
+    """summary.json as written: the per-section counts, keys sorted, two spaces per level."""
+    out = write_report(tmp_path / "rep", "Title", _sections())
+    assert (out / "summary.json").read_text() == (
+        '{\n  "first": {\n    "a": 1,\n    "b": 2\n  },\n  "second": {}\n}\n')
+
+
+def test_png_gives_the_figure_s_png_bytes_and_closes_it():
+    """report.png: the bytes of a PNG file (its signature and an IHDR chunk), and the figure
+    closed afterwards, as its docstring says."""
+    import matplotlib.pyplot as plt
+
+    from pontoon.reproduction.report import png
+
+    fig, ax = plt.subplots(figsize=(2, 1))
+    ax.plot([0, 1], [0, 1])
+    data = png(fig)
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    assert not plt.fignum_exists(fig.number)

@@ -140,3 +140,19 @@ def test_build_states_the_counts_of_the_errata_it_is_given(monkeypatch):
     assert [r[0] for r in s.tables[1].rows] == [".1524", "-.081"]
     assert s.tables[2].rows == [["E6", "text", "L6", "p6", "d6", ".1524 stands for 8/52.5: rounded"],
                                 ["E7", "ocr", "L7", "p7", "d7", ".1524 stands for 8/52.5: rounded"]]
+
+
+def test_build_counts_without_measuring_and_measures_the_errata_once(monkeypatch):
+    """The counts come from the audit without measured effects (measuring runs the port on three
+    cases per erratum); the errata's effects are measured, once."""
+    from symbolic import audit
+
+    calls = []
+    monkeypatch.setattr(audit, "build", lambda measure_effects: calls.append(("build", measure_effects)) or [])
+    monkeypatch.setattr(audit, "counts", lambda entries: {"checked": 0})
+    monkeypatch.setattr(audit, "headline", lambda counts: "HEAD.")
+    monkeypatch.setattr(audit, "errata", lambda measure_effects: calls.append(("errata", measure_effects)) or [])
+    s = er.build()
+    assert calls == [("build", False), ("errata", True)]
+    assert s.text[0].startswith("``symbolic.audit`` sets each printed form beside its sympy derivation")
+    assert s.text[1].startswith("HEAD. The 0 errors of the code are 0 lines")

@@ -93,3 +93,17 @@ def test_event_steps_groups_ties_within_1e_9_and_numbers_joints_from_1():
                      (2.0, [(3, "lock +"), (6, "lock +")]), (2.0 + 3e-9, [(8, "lock +")])]
     assert all(isinstance(r, float) for r, _ in steps)
     assert ex.event_steps(_events()) == []
+
+
+def test_event_steps_tolerance_is_relative_from_r_1_not_later():
+    """At R = 1.2 the tolerance is 1.2e-9: events 1.1e-9 apart are one step, 1.3e-9 apart two
+    (an absolute floor above 1, say 1.5e-9, would join them)."""
+    tied = ex.event_steps(_events((1.2, 0, "lock +"), (1.2 + 1.1e-9, 8, "lock +")))
+    assert tied == [(1.2, [(1, "lock +"), (9, "lock +")])]
+    apart = ex.event_steps(_events((1.2, 0, "lock +"), (1.2 + 1.3e-9, 8, "lock +")))
+    assert [r for r, _ in apart] == [1.2, 1.2 + 1.3e-9]
+    # below R = 1 the floor is 1e-9 itself: 0.9e-9 apart tie, 1.1e-9 apart do not
+    assert len(ex.event_steps(_events((0.5, 0, "lock -"), (0.5 + 0.9e-9, 1, "lock -")))) == 1
+    assert len(ex.event_steps(_events((0.5, 0, "lock -"), (0.5 + 1.1e-9, 1, "lock -")))) == 2
+    # the tolerance is inclusive: exactly 1e-9 apart (from R = 0, where the difference is exact)
+    assert len(ex.event_steps(_events((0.0, 0, "lock -"), (1e-9, 1, "lock -")))) == 1

@@ -177,3 +177,14 @@ def test_only_a_second_joint_at_r_1_itself_is_the_cut():
     rows, early = sec._event_rows(cycles, sc)
     assert rows[-2][6] == "first joint of the pair, 4.9 % before the second: the thesis prints no R for it"
     assert early == [(0.07, 0.0775, 1), (0.95, 0.999, 6)]
+
+
+def test_the_section_opens_with_what_it_runs(built):
+    """The module docstring's description, on one line, before the matched-counts paragraph."""
+    s, _ = built
+    assert (s.key, s.title) == ("section_4_1_10_1",
+                                "Section 4.1.10.1: load-factor events of the experimental example")
+    opening, matched = s.text
+    assert opening.startswith("Nine Table 2 pontoons, 15 kg on pontoon 5. The thesis prints no EI")
+    assert "EI = 17000 kgf m^2" in opening and "\n" not in opening
+    assert matched.startswith("Matched: ")
