@@ -260,14 +260,15 @@ class RigidModules:
         return m_left - (vl * self.a[-1] + (q - K * z) * L * L / 8)
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray) -> RigidSolution:
-        """The accumulated solution from an accumulated ``vector`` and ``mu``."""
+        """The accumulated solution from an accumulated ``vector`` and ``mu``.  On the axis of a
+        symmetric half ``mu[n]`` is already the axis moment at the step's load (the mu map of
+        ``terms`` is ``axis_moment`` as a map, its constant scaled by each increment's load):
+        kept as it is.  (Recomputed here with the whole uniform load, it was the end state's
+        value at every step: the axis module's end moment wrong before load factor 1.)"""
         n = self.n
         w = vector[: n + 1]
         shear = vector[n + 1:].reshape(n, 2)
         z, theta, phi = self.kinematics(w)
-        if self.half:
-            mu = mu.copy()
-            mu[n] = self.axis_moment(shear[-1, 0], z[-1], 1.0, mu[n - 1])
         return RigidSolution(w, mu, z, theta, phi, shear, np.stack([mu[:-1], mu[1:]], 1))
 
 
