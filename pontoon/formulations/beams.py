@@ -391,12 +391,8 @@ class BeamModules:
     # -- the load-path interface (pontoon.path.loadpath.Formulation) ---------------------------------
     def commit(self, mode: np.ndarray) -> None:
         """The load path accepted the joint modes ``mode`` (printed coefficients keep a history)."""
-        if self.printed:
-            mode = np.asarray(mode).copy()
-            mode[0] = FREE
-            if not self.half:
-                mode[self.n] = FREE
-            self.history.commit(self.element_ends(mode))
+        if self.printed:   # element_ends pins the free ends itself (joints 0 and, whole, n)
+            self.history.commit(self.element_ends(np.asarray(mode)))
             self._version += 1
 
     def increment(self, mode: np.ndarray, compliance: np.ndarray) -> Increment:

@@ -192,8 +192,7 @@ class RigidModules:
             L = self.structure.modules[-1].length
             K = 2 * self.A[-1] / L
             c = (K * L * L / 8 - self.A[-1] * self.a[-1]) * 0.5
-            mrow[n] = mrow[n - 1]
-            mrow[n, 0], mrow[n, 2] = c, c
+            mrow[n, 0], mrow[n, 2] = c, c          # its middle entry: sc, as every row's
             mu0[n] = self.Fz[-1] * self.a[-1] - self.structure.loads.uniform[-1] * L * L / 8
         mcol = 2 * w[:, None] + np.array([-1, 1, 3])
         if self.half:
