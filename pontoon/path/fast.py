@@ -100,7 +100,7 @@ class Engine:
         mode0 = model.forced(base) if hasattr(model, "forced") else base
         zob = np.random.default_rng(20261217).integers(-2**62, 2**62, (n, 3), dtype=np.int64)
         per = max(1, size // max(n, 1))
-        self.min_margin = 8 * per
+        self.min_margin = 8 * per       # the smallest window margin: 8 slots' unknowns
         # the twisted block factorization (pontoon.path.twisted) needs p unknowns per slot
         # and a block-tridiagonal matrix
         bp = per if size == per * n and max(kl, ku) < 2 * per and per == 2 else 0
@@ -306,7 +306,9 @@ def fast_load_path(model: Formulation, keep_steps: bool = True, max_events: int 
                    refresh_every: int | None = None, compiled: bool | None = None) -> Path:
     """The load path of ``model`` from 0 to 1 by local updates; the same Path as
     loadpath.load_path (events, steps, solves) plus ``stats``.  ``progress(events,
-    load_factor)`` is called every ``chunk`` events and at the end.  ``compiled``: run the
+    load_factor)`` is called every ``chunk`` events and at the end.  ``refresh_every``: a
+    full solve after that many steps (default max(1000, slots)); ``max_events``: the event
+    budget (default loadpath.Cycling's, 20 per slot + 100).  ``compiled``: run the
     kernels compiled (numba) or interpreted (pontoon.path.interpreted: the same source, the
     same path bit for bit); None: ``compiled_pays(model)``."""
     if compiled is None:
