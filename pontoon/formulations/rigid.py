@@ -192,8 +192,7 @@ class RigidModules:
             L = self.structure.modules[-1].length
             K = 2 * self.A[-1] / L
             c = (K * L * L / 8 - self.A[-1] * self.a[-1]) * 0.5
-            mrow[n] = mrow[n - 1]
-            mrow[n, 0], mrow[n, 2] = c, c
+            mrow[n, 0], mrow[n, 2] = c, c          # its middle entry: sc, as every row's
             mu0[n] = self.Fz[-1] * self.a[-1] - self.structure.loads.uniform[-1] * L * L / 8
         mcol = 2 * w[:, None] + np.array([-1, 1, 3])
         if self.half:
@@ -260,14 +259,15 @@ class RigidModules:
         return m_left - (vl * self.a[-1] + (q - K * z) * L * L / 8)
 
     def unpack(self, vector: np.ndarray, mu: np.ndarray) -> RigidSolution:
-        """The accumulated solution from an accumulated ``vector`` and ``mu``."""
+        """The accumulated solution from an accumulated ``vector`` and ``mu``.  On the axis of a
+        symmetric half ``mu[n]`` is already the axis moment at the step's load (the mu map of
+        ``terms`` is ``axis_moment`` as a map, its constant scaled by each increment's load):
+        kept as it is.  (Recomputed here with the whole uniform load, it was the end state's
+        value at every step: the axis module's end moment wrong before load factor 1.)"""
         n = self.n
         w = vector[: n + 1]
         shear = vector[n + 1:].reshape(n, 2)
         z, theta, phi = self.kinematics(w)
-        if self.half:
-            mu = mu.copy()
-            mu[n] = self.axis_moment(shear[-1, 0], z[-1], 1.0, mu[n - 1])
         return RigidSolution(w, mu, z, theta, phi, shear, np.stack([mu[:-1], mu[1:]], 1))
 
 
