@@ -141,3 +141,18 @@ def test_the_markdown_cells_show_floats_to_four_digits_and_cut_long_text_at_sixt
     sixty = "x" * 59 + "y"
     assert _fmt(sixty) == sixty
     assert _fmt(sixty + "z") == "x" * 57 + "..."
+
+
+def test_without_quiet_each_finished_case_is_a_progress_line_with_its_verdict(capsys):
+    """stderr: ``[k/n] id: status`` as each case finishes (k counts them, in the order they
+    finish), with the known difference that explains a failure."""
+    rc = main(["conformance", "--exe", f"cp {shlex.quote(str(X87))} {{workdir}}/PONT.DAT",
+               "--select", "pontinput1_appendix_h", "--jobs", "1"])
+    assert rc == 1
+    assert capsys.readouterr().err.splitlines() == [
+        "[1/1] pontinput1_appendix_h: fail (explained: arithmetic x87)"]
+    rc = main(["conformance", "--exe", "true", "--select", "bad_fortran_breadth", "--jobs", "2"])
+    err = capsys.readouterr().err.splitlines()
+    assert rc == 1 and [ln[:6] for ln in err] == ["[1/2] ", "[2/2] "]
+    assert sorted(ln[6:] for ln in err) == ["bad_fortran_breadth_nan: fail",
+                                            "bad_fortran_breadth_not_a_number: fail"]
