@@ -4,6 +4,7 @@ the 4 x 15 mat is the 15-unit chain, the interpolated load steps are the solver'
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,10 +14,37 @@ from pontoon.reproduction import mat_cases as mc
 
 
 @pytest.fixture(scope="module")
-def section():
+def built():
+    """The section built once, with what it hands its helpers recorded (each helper still runs):
+    the clean solves, the thesis's methods, the kept-mirror residuals and the three figures."""
+    from legacy import mat_methods as mm
+    from pontoon import solver
+    from pontoon.reproduction import mat_plots
     from pontoon.reproduction.sections import mat_arrays
 
-    return mat_arrays.build()
+    seen: dict[str, list] = {k: [] for k in ("solve", "methods", "kept", "profiles", "plan_views",
+                                             "mat_and_chain")}
+
+    def spy(key, real):
+        def call(*args, **kwargs):
+            out = real(*args, **kwargs)
+            seen[key].append((args, kwargs, out))
+            return out
+        return call
+    with pytest.MonkeyPatch.context() as mp:
+        for key, module, name in (("solve", solver, "solve"), ("methods", mm, "solve"),
+                                  ("kept", mat_arrays, "_kept_mirror"),
+                                  ("profiles", mat_plots, "profiles"),
+                                  ("plan_views", mat_plots, "plan_views"),
+                                  ("mat_and_chain", mat_plots, "mat_and_chain")):
+            mp.setattr(module, name, spy(key, getattr(module, name)))
+        s = mat_arrays.build()
+    return s, seen
+
+
+@pytest.fixture(scope="module")
+def section(built):
+    return built[0]
 
 
 def test_section_is_registered_and_runs(section):
@@ -174,3 +202,115 @@ def test_methods_table_names_the_mirrors_each_load_keeps_and_the_text_counts(sec
     t = next(t for t in section.tables if t.name == "mat_4x15_vs_chain")
     for unit, _ce, _me, chain_max, mat_max, diff in t.rows:
         assert chain_max == pytest.approx(mat_max, abs=2e-6) and diff < 1e-9
+
+
+# ---- session 8: what the section hands its helpers, against Table 4 and its own tables -------
+
+T1PARAM = [float(v) for v in (Path(__file__).resolve().parents[1] / "legacy" / "cases" / "table1"
+                              / "T1PARAM").read_text().split()]
+
+
+def test_each_profile_figure_is_its_case_s_loads_and_states_on_table_4_s_pontoons(built):
+    """profiles(name, title, caption, loads, states, L, b, gap) per case: Table 4's L and b
+    (legacy/cases/table1/T1PARAM), the gap of mat_cases, the case's loads, and states whose heave
+    is the case table's row by row (4 decimals of a mm); the title names the range and pontoon."""
+    s, seen = built
+    L, B, _D, _T, _D1, _D2, L1 = T1PARAM[:7]
+    calls = seen["profiles"]
+    assert len(calls) == 8
+    tables = {t.name: t for t in s.tables}
+    for case, (args, kwargs, _) in zip(mc.experiment_cases(), calls):
+        name, title, caption, loads, states, length, breadth, gap = args
+        assert not kwargs and name == f"mat_{case.key}"
+        assert (length, breadth, gap) == (L, B, L1)
+        assert list(loads) == list(case.loads_kg) and len(states) == len(loads)
+        lo, hi = case.loads_kg[0], case.loads_kg[-1]
+        assert f"{lo:g}-{hi:g} kg on pontoon {case.pontoon}" in title
+        assert f"load on pontoon {case.pontoon}" in caption
+        for row, (z, _t, _p) in zip(tables[f"mat_{case.key}"].rows, states):
+            assert z.shape == (3, 5)
+            assert 1000 * z.ravel() == pytest.approx(row[2:], abs=5e-5)
+
+
+def test_the_mirror_residual_is_the_largest_kept_mirror_at_each_case_s_largest_load(built):
+    s, seen = built
+    kept = seen["kept"]
+    assert [args[0] for args, _, _ in kept] == [c.pontoon for c in mc.experiment_cases()]
+    for (args, _, _), (pargs, _, _) in zip(kept, seen["profiles"]):
+        last = pargs[4][-1]                                    # the state at the largest load
+        assert all(a is b for a, b in zip(args[1:], last))
+    worst = max(out for _, _, out in kept)
+    assert s.summary["clean_mirror_residual"] == worst
+    assert f"keeps each such mirror to {worst:.1e} of the largest displacement" in " ".join(s.text)
+
+
+def test_series2_summary_and_text_are_the_end_state_table_s_largest(section):
+    t = next(t for t in section.tables if t.name == "mat_series2_end_state")
+    cases = {c.pontoon: c for c in mc.experiment_cases(2)}
+    for pontoon, kg, *_ in t.rows:
+        assert kg == max(cases[pontoon].loads_kg)
+    diff, kkt = max(r[4] for r in t.rows), max(r[5] for r in t.rows)
+    assert section.summary["series2_max_path_vs_qp_m"] == diff
+    assert section.summary["series2_max_kkt"] == kkt
+    assert (f"end state is the convex QP's to {diff:.1e} m, and the QP's KKT residuals are below "
+            f"{kkt:.1e}.") in " ".join(section.text)
+
+
+def test_the_methods_run_on_table_4_s_pontoon_with_18_kg_on_the_loaded_one(built):
+    """Each method's call: Table 4's pontoon (L, b, D, d, the gap, rho, g of T1PARAM), the 3 x 5
+    mat as n = 5 along, m = 3 rows, 18 kg on the loaded pontoon alone; beside the clean solver on
+    the hinged mat under the same 18 kg g."""
+    from legacy import mat_methods as mm
+
+    s, seen = built
+    L, B, D, T, _D1, _D2, L1, _H, G, RO = T1PARAM
+    calls = seen["methods"]
+    assert [args[0] for args, _, _ in calls] == list(mm.METHODS) * 4
+    pontoons = [8, 6, 7, 3]
+    for k, (args, kwargs, _) in enumerate(calls):
+        method, pt, n, m, force = args
+        assert not kwargs and (n, m) == (5, 3)
+        assert (pt.L, pt.b, pt.D, pt.d, pt.L1, pt.rho, pt.g) == (L, B, D, T, L1, RO, G)
+        r, c = mc.position(pontoons[k // 3])
+        want = np.zeros((3, 5))
+        want[r, c] = 18.0
+        assert np.array_equal(force, want)
+    clean = seen["solve"][8:12]                  # after the eight experiments, one per pontoon
+    for (args, _, result), p in zip(clean, pontoons):
+        (mat,) = args
+        want = np.zeros(15)
+        want[p - 1] = 18.0 * G
+        assert np.array_equal(mat.loads.force, want) and set(mat.edges.kind) == {0}   # hinged
+    # each method's largest relative error over the four loads, to 6 decimals
+    for i, method in enumerate(mm.METHODS):
+        worst = 0.0
+        for k, (_, _, result) in enumerate(clean):
+            right = result.final.heave.reshape(3, 5)
+            got = calls[3 * k + i][2].z
+            worst = max(worst, float(np.max(np.abs(got - right))) / float(np.max(np.abs(right))))
+        assert s.summary[f"method_{method}_max_relative_error"] == round(worst, 6)
+
+
+def test_the_methods_mirrors_of_pontoon_8_are_the_table_s_along_and_across(section):
+    rows = [r for r in next(t for t in section.tables if t.name == "mat_methods").rows if r[0] == 8]
+    assert section.summary["methods_mirrors_pontoon8"] == {r[2]: [r[3], r[4]] for r in rows}
+    assert section.summary["methods_mirrors_pontoon8"]["a"][0] > 1e-3          # (a): along lost
+
+
+def test_the_4x15_figure_is_unit_8_s_chain_and_mat_at_the_unit_centres(built):
+    s, seen = built
+    ((args, _, _),) = seen["mat_and_chain"]
+    name, title, caption, x, chain, mat_rows = args
+    assert list(x) == [6.0 + 12.0 * k for k in range(15)]                   # 12 m units
+    assert int(np.argmax(chain)) == 7 and np.asarray(mat_rows).shape == (4, 15)
+    assert "load on unit 8" in title
+    pairs = seen["solve"][12:]
+    assert len(pairs) == 30 and s.summary["mat_4x15_runs"] == 15
+    table = next(t for t in s.tables if t.name == "mat_4x15_vs_chain").rows
+    for unit, row in enumerate(table, 1):
+        (_, _, mat), (chain_args, _, chain_res) = pairs[2 * unit - 2], pairs[2 * unit - 1]
+        assert chain_args[1:] == ("rigid-modules",)
+        assert row[1:5] == [len(chain_res.events), len(mat.events), round(float(chain_res.heave.max()), 6),
+                            round(float(mat.final.heave.max()), 6)]
+        if unit == 8:
+            assert np.array_equal(chain, chain_res.heave)

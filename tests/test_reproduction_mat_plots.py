@@ -102,6 +102,8 @@ def test_plan_views_write_each_module_s_heave_in_mm_and_mark_the_load(monkeypatc
         assert [t.get_text() for t in ax.get_yticklabels()] == ["1", "2"]
         assert ax.get_xlabel() == "column (along x)" and ax.get_ylabel() == "row"
     assert fig._suptitle.get_text() == "Plan"
+    bars = [ax for ax in fig.axes if not ax.get_title()]          # one colour bar per panel
+    assert [ax.get_ylabel() for ax in bars] == ["heave (mm, + down)"] * 2
     mat_plots.plan_views("z", "Zero", "cap", [("zero", np.zeros((1, 2)))])
     (zero,) = [ax for ax in seen[1].axes if ax.get_title()]
     assert zero.images[0].get_clim() == (-1.0, 1.0) and not zero.lines   # no load marked

@@ -5,6 +5,9 @@ the whole structure's PONT.DAT line by line against Appendix H's, and the pont.o
 Appendix H's printed fields (golden/appendix_h.py)."""
 from __future__ import annotations
 
+import contextlib
+import io
+
 import numpy as np
 import pytest
 
@@ -53,7 +56,9 @@ def built():
         mp.setattr(ml, "shape_figure", shape_figure)
         mp.setattr(port, "run", run)
         mp.setattr(ml, "clean_sweep", clean_sweep)
-        s = ml.build()
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            s = ml.build()
+    drawn["stderr"] = err.getvalue()
     return s, drawn
 
 
@@ -252,3 +257,33 @@ def test_a_sweep_that_did_not_complete_is_not_drawn(monkeypatch, complete, faile
     with pytest.raises(RuntimeError) as e:
         ml.clean_sweep()
     assert str(e.value) == f"the moving-load sweep did not complete: {summary}"
+
+
+def test_the_section_s_sweep_runs_quietly(built):
+    """The in-process sweep inside ``pontoon reproduce`` draws no progress bar of its own."""
+    _, drawn = built
+    assert drawn["stderr"] == ""
+
+
+def test_the_end_sentence_on_hand_made_port_rows(built, monkeypatch):
+    """The port's rows replaced by hand-made ones in which unit 2 has the largest interior
+    deflection and unit 14 the smallest (on the real runs neither is an extreme): the sentence's
+    numbers by hand, 0.5 / 0.4 = 1.25 and 0.6 / 0.2 = 3.00, and the mirror 0.4 - 0.2 = 0.2 m."""
+    from pontoon.sweep import figures
+
+    _, drawn = built
+    top = {1: 0.6, 2: 0.4, 14: 0.2, 15: 0.5}
+    rows = [[u, 3, top.get(u, 0.3), u, 2] for u in range(1, 16)]
+    finals = [np.full(16, top.get(u, 0.3)) for u in range(1, 16)]
+    monkeypatch.setattr(ml, "_port_runs", lambda: (finals, rows))
+    monkeypatch.setattr(ml, "clean_sweep", lambda: drawn["sweep"])
+    monkeypatch.setattr(ml, "shape_figure", lambda *a, **k: "figure")
+    for name in ("shapes_figure", "mirror_figure", "envelope_figure"):
+        monkeypatch.setattr(figures, name, lambda *a, **k: b"not rendered")
+    s = ml.build()
+    assert ("With the load on an end unit the end sinks 0.6000 m (unit 1) and 0.5000 m (unit 15): "
+            "1.25 to 3.00 times the largest deflection under an interior unit (0.2000 to 0.4000 m, "
+            "units 2-14).") in s.text[1]
+    assert "differ by up to 0.2000 m" in s.text[2]
+    assert s.summary["end_to_interior_ratio"] == [1.25, 3.0]
+    assert s.summary["max_deflection_m"] == 0.6 and s.summary["mirror_residual_m"] == 0.2
