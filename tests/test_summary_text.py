@@ -78,3 +78,16 @@ def test_a_path_with_every_joint_free_has_no_largest_moment():
                         "2 modules, 3 joints")
     assert lines[-1] == "largest joint moment: 0 (every joint is free)"
     assert lines[-3] == "end state (load factor 1): 2 free end, 1 hinged"
+
+
+def test_a_residual_is_stated_to_12_decimals_of_a_metre():
+    """summary.residual_m / residual_text (RESIDUAL_PLACES = 12, their docstrings): round-off
+    below half of 1e-12 m reads as 0 and "within 1e-12 m"; anything larger keeps 2 digits."""
+    from pontoon.io.summary import RESIDUAL_PLACES, residual_m, residual_text
+    assert RESIDUAL_PLACES == 12
+    assert residual_m(4.9e-13) == 0.0 and residual_m(-4.9e-13) == 0.0
+    assert residual_m(1.6e-12) == 2e-12 and residual_m(3.21e-5) == 3.21e-05
+    assert residual_text(4.9e-13) == "within 1e-12 m"
+    assert residual_text(0.0) == "within 1e-12 m"
+    assert residual_text(3.2e-05) == "within 3.2e-05 m"
+    assert residual_text(1.6e-12) == "within 2.0e-12 m"
