@@ -354,9 +354,9 @@ FORTRAN_ERRORS = [
                                                  "--ke", -1)), "--ke = -1.0", "must not be negative"),
     ("--ke without elastic", dict(extra=("--pontoons", 9, "--connection", "rigid", "--ke", 5)),
      "--ke = 5.0", "applies only to --connection elastic"),
-    ("without --pontoons", dict(extra=("--connection", "hinged")), "--fortran = ['{P}', '{LOADS}']",
+    ("without --pontoons", dict(extra=("--connection", "hinged")), "--fortran = ",
      "needs --pontoons N and --connection"),
-    ("without --connection", dict(extra=("--pontoons", 9)), "--fortran = ['{P}', '{LOADS}']",
+    ("without --connection", dict(extra=("--pontoons", 9)), "--fortran = ",
      "needs --pontoons N and --connection"),
     ("negative --ei for beams", dict(extra=("--pontoons", 9, "--connection", "hinged",
                                             "--formulation", "beams", "--ei", -2)),
@@ -369,10 +369,16 @@ FORTRAN_ERRORS = [
 
 @pytest.mark.parametrize("kw,field,rule", [c[1:] for c in FORTRAN_ERRORS],
                          ids=[c[0] for c in FORTRAN_ERRORS])
-def test_wrong_fortran_input_names_field_value_and_rule(tmp_path, capsys, kw, field, rule):
-    rc, err = _fortran(tmp_path, capsys, **kw)
-    loads = T1 / "T1LOAD" if kw.get("loads") is None else tmp_path / "F"
-    field = field.replace("{P}", str(tmp_path / "P")).replace("{LOADS}", str(loads))
+def test_wrong_fortran_input_names_field_value_and_rule(tmp_path, capsys, monkeypatch, kw, field,
+                                                        rule):
+    if field.endswith(" = "):        # the value is the two file names: given short, relative
+        monkeypatch.chdir(tmp_path)
+        Path("P").write_text(kw.get("params", PARAMS))
+        Path("L").write_text((T1 / "T1LOAD").read_text())
+        rc, err = _solve(["--fortran", "P", "L", *kw["extra"]], capsys)
+        field += "['P', 'L']"
+    else:
+        rc, err = _fortran(tmp_path, capsys, **kw)
     assert rc == 2 and err == f"pontoon solve: error: {field}: {rule}\n"
 
 

@@ -189,3 +189,37 @@ def test_every_clean_case_s_input_is_the_committed_one():
         folder = SUITE / "cases" / cid
         assert (folder / "input" / "case.toml").read_text() == text, cid
         assert json.loads((folder / "case.json").read_text())["description"] == what, cid
+
+
+def test_the_generator_refuses_a_clean_case_whose_cross_checks_or_solve_fail(monkeypatch):
+    """cases_clean.build: a clean case's expected result is the solver's own, so a failed
+    cross-check (or a solve that does not exit 0) stops the generation, naming the case and the
+    residual, instead of committing the result."""
+    chosen = [c for c in cases_clean._cases() if c[0] == "clean_table1_hinged"]
+    monkeypatch.setattr(cases_clean, "_cases", lambda: chosen)
+    monkeypatch.setattr(cases_clean.crosscheck, "cross_checks",
+                        lambda *a: {"equilibrium": 2e-9, "qp_kkt_max": 1e-12})
+    with pytest.raises(RuntimeError, match=r"^clean_table1_hinged: cross-checks fail: "
+                                           r"\{'equilibrium': 2e-09\}$"):
+        list(cases_clean.build(lambda msg: None))
+    import pontoon.cli
+    monkeypatch.setattr(pontoon.cli, "main", lambda argv: 3)
+    with pytest.raises(RuntimeError, match=r"^pontoon solve .*case\.toml exited 3$"):
+        list(cases_clean.build(lambda msg: None))
+
+
+def test_bad_cases_of_the_same_name_get_numbered_ids(monkeypatch):
+    """cases_bad.build's ids are unique: a second and a third row of the same name (after the
+    slug: case and punctuation dropped) get _2 and _3."""
+    import types
+    t = cases_bad._errors_module()
+    rows = [("Lock angle 0", ("lock_positive = 0.01", "lock_positive = 0.0"), "f", "must be positive"),
+            ("lock angle: 0", ("lock_positive = 0.01", "lock_positive = 0.0"), "f", "must be positive"),
+            ("LOCK ANGLE 0", ("lock_positive = 0.01", "lock_positive = 0.0"), "f", "must be positive"),
+            ("lock-angle 0", ("lock_positive = 0.01", "lock_positive = 0.0"), "f", "must be positive")]
+    fake = types.SimpleNamespace(CASE_ERRORS=rows, DAT_ERRORS=[], FORTRAN_ERRORS=[], CASE=t.CASE,
+                                 _edit=t._edit)
+    monkeypatch.setattr(cases_bad, "_errors_module", lambda: fake)
+    ids = [case["id"] for case, _ in cases_bad.build(lambda msg: None)]
+    assert ids == ["bad_toml_lock_angle_0", "bad_toml_lock_angle__0", "bad_toml_lock_angle_0_2",
+                   "bad_toml_lock_angle_0_3"]
