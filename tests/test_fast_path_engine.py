@@ -200,3 +200,66 @@ def test_progress_is_reported_every_chunk_events_and_at_the_end():
     np.testing.assert_allclose([lam for _, lam in calls[:-1]], [lf[e - 1] for e in every],
                                rtol=1e-10)
     assert calls[-1][1] == 1.0
+
+
+def test_a_singular_block_disables_the_twisted_factors_until_the_next_refresh():
+    """fast_kernel.refactor: after a change of the matrix on a block, the factors are brought up
+    to date from it; a block made singular (its two columns zeroed) disables them (I[BLOCKS] =
+    0); disabled, a later refactor leaves them as they are; a refresh computes them afresh."""
+    _, eng = _engine(12)
+    T, S = eng.T, eng.S
+    assert int(S[L.S_I][L.BLOCKS]) == 1
+    G = S[L.S_G]
+    G[10:12] *= 1.5                          # block 5 changed, still regular: factors follow
+    eng.K.refactor(T, S, 10, 11)
+    assert int(S[L.S_I][L.BLOCKS]) == 1
+    G[10:12] = 0.0                           # block 5 singular
+    eng.K.refactor(T, S, 10, 11)
+    assert int(S[L.S_I][L.BLOCKS]) == 0
+    SL, SR = S[L.S_SL].copy(), S[L.S_SR].copy()
+    G[4:6] *= 2.0
+    eng.K.refactor(T, S, 4, 5)
+    np.testing.assert_array_equal(S[L.S_SL], SL)
+    np.testing.assert_array_equal(S[L.S_SR], SR)
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_one_side_s_factors_failing_disables_them(monkeypatch, side):
+    """fast_kernel.refactor: the left (-1) or the right (+1) factors alone failing to update is
+    enough to disable both."""
+    _, eng = _engine(12)
+    factor = eng.K.factor
+
+    def one_side_fails(G, F, s, start, stop, kl, ku, settle):
+        return -1 if s == side else factor(G, F, s, start, stop, kl, ku, settle)
+    monkeypatch.setattr(eng.K, "factor", one_side_fails)
+    eng.K.refactor(eng.T, eng.S, 10, 11)
+    assert int(eng.S[L.S_I][L.BLOCKS]) == 0
+
+
+@pytest.mark.parametrize("side", [-1, 1, 0])
+def test_a_failed_factor_update_in_the_compiled_loop_leaves_the_rest_to_pivoted_windows(
+        monkeypatch, side):
+    """fast_kernel.run: when the factors cannot be brought up to date after an event (factor
+    returns -1: a singular block), the later events are pivoted windows (kernels.local_update)
+    until the next refresh; the path is the full path's.  Here every update of the factors after
+    the first refresh fails (on the left, the right or both sides: ``side`` -1, 1, 0): one
+    twisted change (the first event), the rest windows."""
+    fast_kernel = interpreted.module("pontoon.path.fast_kernel")
+    factor = fast_kernel.factor
+
+    def failing_updates(G, F, s, start, stop, kl, ku, settle):
+        if settle and side in (0, s):
+            return -1
+        return factor(G, F, s, start, stop, kl, ku, settle)
+    monkeypatch.setattr(fast_kernel, "factor", failing_updates)
+    n = 40
+    cf = np.zeros(n)
+    cf[3::9] = 15 * 9.81
+    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
+    s = chain(n, cf)
+    got = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
+    assert_same_path(load_path(build(s, "rigid-modules"), keep_steps=False), got, s)
+    assert len(got.events) >= 5
+    assert got.stats["twisted"] == 1
+    assert got.stats["local_updates"] == len(got.events)
