@@ -172,3 +172,27 @@ def test_check_end_state_refuses_the_beam_formulation():
     s = Structure([m] * 3, [Connection.hinged()] * 2, Loads(3, centre_forces=[1.0, 2.0, 3.0]))
     with pytest.raises(ValueError, match="rigid-module formulation only"):
         check_end_state(s, solve(s, "beams"))
+
+
+def test_infinite_stops_are_dropped_and_each_finite_stop_holds_its_own_side():
+    """qp_chain.assemble: a hinged-rigid joint's infinite stop is no constraint (the module
+    docstring); its finite stop is, on its own side.  Five unequal modules, joints with stops
+    (inf, 0.004), (0.003, inf), (0.002, 0.002) and (inf, inf): the path locks joint 1 at -0.004,
+    joint 2 at +0.003 and joint 3 at +0.002, and joint 4 turns freely past every finite stop
+    (0.025); the independent QP gives the same rotations and moments, and its constraint rows
+    are the four finite stops."""
+    n = 5
+    mods = [Module(0.6 + 0.1 * i, 0.28, 0.2, 0.03) for i in range(n)]
+    cons = [Connection.hinged_rigid(np.inf, 0.004), Connection.hinged_rigid(0.003, np.inf),
+            Connection.hinged_rigid(0.002), Connection.hinged_rigid(np.inf, np.inf)]
+    s = Structure(mods, cons, Loads(n, centre_forces=[50, -30, 80, 10, -60]), Water(1000.0, 9.81))
+    prob = qp_chain.assemble(s)
+    assert prob.in_rows == [("lower", 1), ("upper", 2), ("upper", 3), ("lower", 3)]
+    np.testing.assert_array_equal(prob.qp.d, [0.004, 0.003, 0.002, 0.002])
+    got = qp_chain.end_state(s)
+    np.testing.assert_allclose(got.rotation[1:4], [-0.004, 0.003, 0.002], rtol=1e-9)
+    assert got.rotation[4] > 0.02
+    res = solve(s, "rigid-modules")
+    np.testing.assert_array_equal(res.final.states, [0, -1, 1, 1, 0, 0])
+    check = check_end_state(s, res, tol=TOL)
+    assert check.ok, check.summary()

@@ -120,3 +120,33 @@ def test_arrays_of_different_shapes_are_infinitely_far_apart():
     assert _rel(np.zeros(3), np.zeros(4), 1.0) == float("inf")
     assert _rel(np.array([1.0, 2.0]), np.array([1.0, 2.5]), 2.0) == pytest.approx(0.25)
     assert _rel(np.zeros(2), np.zeros(2), 0.0) == 0.0               # 0 / floor, not 0 / 0
+
+
+@pytest.mark.parametrize("solver", ["clarabel", "slsqp"])
+def test_a_finite_stop_holds_when_the_joint_s_other_stop_is_infinite(solver):
+    """The module docstring: -lock_negative <= phi_j <= lock_positive for every hinged-rigid
+    joint, an infinite stop being no constraint.  Found by this test: a joint with one infinite
+    stop lost its finite one as well (joint 1 turned to -0.159 past its stop -0.004).  Five
+    unequal modules, stops (inf, 0.004), (0.003, inf), (0.002, 0.002), (inf, inf): the QP ends
+    where the load path ends (joints 1-3 locked at -0.004, +0.003, +0.002; joint 4 free past
+    0.02), with the path's moments, and the independent chain QP's (pontoon.checks.qp_chain)."""
+    from pontoon.checks import qp_chain
+    mods = [Module(0.6 + 0.1 * i, 0.28, 0.2, 0.03) for i in range(N)]
+    cons = [Connection.hinged_rigid(np.inf, 0.004), Connection.hinged_rigid(0.003, np.inf),
+            Connection.hinged_rigid(0.002), Connection.hinged_rigid(np.inf, np.inf)]
+    s = Structure(mods, cons, Loads(N, centre_forces=[50, -30, 80, 10, -60]), Water(1000.0, 9.81))
+    model = RigidModules(s)
+    end = load_path(model).final
+    np.testing.assert_array_equal(end.states, [0, -1, 1, 1, 0, 0])
+    qp = solve_qp(model, solver).check(1e-6)
+    tol = 1e-6 if solver == "slsqp" else 1e-9
+    np.testing.assert_allclose(qp.phi[1:4], [-0.004, 0.003, 0.002], rtol=tol)
+    assert qp.phi[4] > 0.02
+    np.testing.assert_allclose(qp.phi, end.phi, rtol=0, atol=tol * 0.025)
+    np.testing.assert_allclose(qp.w, end.vector[:N + 1], rtol=0,
+                               atol=tol * np.abs(end.vector[:N + 1]).max())
+    ind = qp_chain.end_state(s)
+    scale = np.abs(ind.moment).max()
+    np.testing.assert_allclose(qp.mu[:N], ind.moment[:N], rtol=0, atol=1e3 * tol * scale)
+    np.testing.assert_allclose(qp.mu[:N], end.mu[:N], rtol=0, atol=1e3 * tol * scale)
+    assert qp.mu[1] < 0 < qp.mu[2] and qp.mu[3] > 0

@@ -78,12 +78,13 @@ def solve_qp(model: RigidModules, solver: str = "auto") -> QPResult:
     """Minimise the potential energy of ``model`` subject to the stops; see the module docstring."""
     P, q, C, eq, ineq, up, lo = _problem(model)
     n1 = model.n + 1
-    fin = np.isfinite(up) & np.isfinite(lo)
-    ineq_f = [j for j, ok in zip(ineq, fin) if ok]
-    up_f, lo_f = up[fin], lo[fin]
-    A = sp.vstack([C[eq], C[ineq_f], -C[ineq_f]]).tocsc() if (eq or ineq_f) else sp.csc_matrix((0, n1))
-    b = np.concatenate([np.zeros(len(eq)), up_f, lo_f])
-    ne, ni = len(eq), len(ineq_f)
+    # each finite stop is a row (an infinite one is no constraint; the other stop still is)
+    upper = [j for j, u in zip(ineq, up) if np.isfinite(u)]
+    lower = [j for j, v in zip(ineq, lo) if np.isfinite(v)]
+    A = sp.vstack([C[eq], C[upper], -C[lower]]).tocsc() if (eq or upper or lower) \
+        else sp.csc_matrix((0, n1))
+    b = np.concatenate([np.zeros(len(eq)), up[np.isfinite(up)], lo[np.isfinite(lo)]])
+    ne, nu, ni = len(eq), len(upper), len(upper) + len(lower)
     if solver == "auto":
         try:
             import clarabel  # noqa: F401
@@ -98,7 +99,7 @@ def solve_qp(model: RigidModules, solver: str = "auto") -> QPResult:
         settings.tol_feas = 1e-12
         settings.tol_ktratio = 1e-10
         cones = [c for c in ([clarabel.ZeroConeT(ne)] if ne else [])
-                 + ([clarabel.NonnegativeConeT(2 * ni)] if ni else [])]
+                 + ([clarabel.NonnegativeConeT(ni)] if ni else [])]
         sol = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings).solve()
         w, y = np.array(sol.x), np.array(sol.z)
     elif solver == "slsqp":
@@ -119,7 +120,8 @@ def solve_qp(model: RigidModules, solver: str = "auto") -> QPResult:
         raise ValueError(f"solver = {solver!r}: must be 'auto', 'clarabel' or 'slsqp'")
     mu = np.zeros(n1)
     mu[eq] = y[:ne]
-    mu[ineq_f] = y[ne:ne + ni] - y[ne + ni:]
+    mu[upper] += y[ne:ne + nu]
+    mu[lower] -= y[ne + nu:]
     phi = C @ w
     for j, c in enumerate(model.structure.connections, start=1):
         if c.kind == Kind.ELASTIC:
