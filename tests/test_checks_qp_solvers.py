@@ -150,3 +150,22 @@ def test_a_finite_stop_holds_when_the_joint_s_other_stop_is_infinite(solver):
     np.testing.assert_allclose(qp.mu[:N], ind.moment[:N], rtol=0, atol=1e3 * tol * scale)
     np.testing.assert_allclose(qp.mu[:N], end.mu[:N], rtol=0, atol=1e3 * tol * scale)
     assert qp.mu[1] < 0 < qp.mu[2] and qp.mu[3] > 0
+
+
+@pytest.mark.parametrize("side", ["upper", "lower"])
+def test_a_chain_whose_only_constraints_are_stops_on_one_side_ends_where_the_path_ends(side):
+    """Every joint hinged rigid with one finite stop (0.002 on the ``side``, the other
+    infinite), no rigid joint: the QP's only rows are those stops, and it ends where the load
+    path ends, with some joint at its stop."""
+    up, lo = (0.002, np.inf) if side == "upper" else (np.inf, 0.002)
+    cf = [120.0, -60.0, 40.0, 90.0, -30.0] if side == "upper" else [-40.0, 110.0, 0.0, 130.0, 20.0]
+    s = Structure([Module(0.8 + 0.15 * i, 0.5, 0.2, 0.05) for i in range(N)],
+                  [Connection.hinged_rigid(up, lo)] * (N - 1), Loads(N, centre_forces=cf),
+                  Water(1000.0, 9.81))
+    model = RigidModules(s)
+    end = load_path(model).final
+    assert (end.states != 0).any()
+    qp = solve_qp(model).check(1e-8)
+    np.testing.assert_allclose(qp.w, end.vector[:N + 1], rtol=0,
+                               atol=1e-9 * np.abs(end.vector[:N + 1]).max())
+    np.testing.assert_allclose(qp.phi, end.phi, rtol=0, atol=1e-9 * 0.002)
