@@ -119,3 +119,37 @@ def test_residuals_scale_by_the_row_size_and_read_every_term():
     assert (r["stationarity"], r["complementarity"]) == pytest.approx((0.8, 0.01), rel=1e-12)
     assert convex.residuals(qp, np.array([0.2, 0.5]), y, z)["primal"] == pytest.approx(0.6 / 3.4)
     assert convex.residuals(qp, np.array([1.0, 0.0]), y, z)["primal"] == pytest.approx(3.2 / 4.8)
+
+
+def _free_direction_qp(n: int) -> convex.QP:
+    """minimise 1/2 sum_{i < n-1} x_i^2 - x_i: P = diag(1, ..., 1, 0), the last unknown free at
+    no cost and nothing constrained.  Minimisers x_i = 1 (i < n - 1), x_{n-1} anything; the
+    minimum-norm one has x_{n-1} = 0.  Its KKT matrix is P itself: singular."""
+    P = sp.diags(np.r_[np.ones(n - 1), 0.0]).tocsc()
+    return convex.QP(P, np.r_[-np.ones(n - 1), 0.0], sp.csr_matrix((0, n)), np.zeros(0),
+                     sp.csr_matrix((0, n)), np.zeros(0))
+
+
+def test_a_singular_kkt_system_is_polished_to_the_least_squares_point():
+    """_polish: the KKT system singular and no active row to drop (the pivoted-QR subset is the
+    same system): least squares gives the minimum-norm minimiser (1, 0) exactly."""
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")          # SuperLU: "Matrix is exactly singular"
+        sol = convex.solve(_free_direction_qp(2))
+    assert sol.method == "clarabel+polish"
+    np.testing.assert_array_equal(sol.x, [1.0, 0.0])
+    assert sol.worst == 0.0
+
+
+def test_a_singular_kkt_system_of_more_than_4000_rows_is_left_to_clarabel():
+    """_polish: beyond 4000 rows the dense fallbacks are not tried (their cost); the polish
+    gives up and the answer is Clarabel's, which is the minimiser to its tolerance."""
+    import warnings
+    n = 4001
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        sol = convex.solve(_free_direction_qp(n))
+    assert sol.method == "clarabel"
+    np.testing.assert_allclose(sol.x[:n - 1], 1.0, rtol=0, atol=1e-8)
+    assert sol.worst < 1e-10

@@ -263,3 +263,61 @@ def test_a_failed_factor_update_in_the_compiled_loop_leaves_the_rest_to_pivoted_
     assert len(got.events) >= 5
     assert got.stats["twisted"] == 1
     assert got.stats["local_updates"] == len(got.events)
+
+
+@pytest.mark.parametrize("tied", [False, True])
+def test_the_cycling_guard_counts_each_visited_state_once_and_its_set_stays_half_empty(
+        monkeypatch, tied):
+    """The cycling guard's set (fast_state.seen_add) holds one key per step, (load factor to 12
+    digits, states), as loadpath.Cycling's does: after the path its count I[NSEEN] equals the
+    keys actually in the set and the distinct (load factor, states) of the full path's steps.
+    Engine.room keeps the set at most half full for the events to come: before each run of
+    the compiled loop the set has at least 2 (keys + events + 1) places, which here makes it grow
+    (chunk = 2040 events with no refresh: room for 2040 more once 8 keys are in the 4096 places
+    is more than half).  Simple events (distinct loads, the compiled loop: fast_kernel.run) and
+    tied ones (a mirror-symmetric load: Engine.complex_event and fast_kernel.guard) each."""
+    engines, calls = [], []
+    room = fast.Engine.room
+
+    def recording_room(self, events):
+        if not engines or engines[-1] is not self:
+            engines.append(self)
+        keys = int(np.count_nonzero(self.seen))
+        room(self, events)
+        calls.append((keys, events, len(self.seen)))
+    monkeypatch.setattr(fast.Engine, "room", recording_room)
+    n = 24
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150 + 20
+    if tied:
+        cf = 0.5 * (cf + cf[::-1])
+    else:
+        cf *= np.random.default_rng(4).uniform(0.5, 1.5, n)
+    s = chain(n, cf, Connection.hinged_rigid(0.002))
+    full = load_path(build(s, "rigid-modules"))
+    got = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False,
+                         chunk=2040, refresh_every=10**6)
+    assert_same_path(full, got, s)
+    keys = {(round(st.load_factor, 12), tuple(st.states)) for st in full.steps[:-1]}
+    assert len(keys) >= 9
+    eng, = engines
+    assert int(eng.S[L.S_I][L.NSEEN]) == np.count_nonzero(eng.seen) == len(keys)
+    for held, events, size in calls:
+        assert size >= 2 * (held + events + 1), (held, events, size)
+    if tied:
+        assert calls[-1][2] > 4096                      # it grew
+
+
+def test_room_for_one_event_more_than_half_the_set_makes_it_grow():
+    """Engine.room(events): the set must keep 2 (keys + events + 1) places; with 1500 keys in
+    4096 places, room for 547 events fits exactly (2 x 2048) and for 548 does not (2 x 2049 =
+    4098 places needed): it grows to the power of two of at least twice that, 16384."""
+    s = chain(8, [40.0, 0, 0, 90.0, 0, 0, 30.0, 0])
+    for events, size in ((547, 4096), (548, 16384)):
+        eng = fast.Engine(build(s, "rigid-modules"), None, None, False)
+        keys = [int(k) for k in np.random.default_rng(5).integers(2, 2**62, 1500)]
+        with np.errstate(over="ignore"):
+            for k in keys:
+                eng.rules.seen_add(eng.seen, k)
+            eng.S[L.S_I][L.NSEEN] = len(keys)
+            eng.room(events)
+        assert len(eng.seen) == size, events
