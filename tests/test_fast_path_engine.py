@@ -321,3 +321,36 @@ def test_room_for_one_event_more_than_half_the_set_makes_it_grow():
             eng.S[L.S_I][L.NSEEN] = len(keys)
             eng.room(events)
         assert len(eng.seen) == size, events
+
+
+def test_the_fast_guard_applies_each_rule_of_loadpath_cycling_on_its_own():
+    """fast_kernel.guard (the cycling rule of the events the fast path takes outside its loop):
+    loadpath.Cycling's three rules (tests/test_cycling_rule.py holds them for the full path),
+    each on its own, on the state hash and counters of an engine with 3 slots: more zero-length
+    steps (dmin <= 1e-14) in a row than slots stop it, a longer step restarts the count; the
+    same (load factor to 12 digits, states) twice stops it; one event more than the budget does."""
+    def engine(budget=None):
+        eng = fast.Engine(build(chain(2, [50.0, 80.0]), "rigid-modules"), budget, None, False)
+        assert eng.S[L.S_SI].shape[1] == 3
+        return eng
+
+    def step(eng, lam, dmin, key, events):
+        I = eng.S[L.S_I]
+        I[L.HASH], I[L.EVENTS] = key, events
+        with np.errstate(over="ignore"):
+            return bool(eng.K.guard(eng.S, lam, dmin, eng.seen))
+    eng = engine()
+    assert [step(eng, 0.5, d, k + 7, k + 1) for k, d in enumerate([0.0, 1e-14, 0.0])] == [False] * 3
+    assert step(eng, 0.5, 1e-14, 11, 4)                    # the fourth zero-length step
+    eng = engine()
+    assert not any(step(eng, 0.5, 0.0, k + 7, k + 1) for k in range(3))
+    assert not step(eng, 0.5, 1.2e-14, 20, 4)              # a step: the count restarts
+    assert not any(step(eng, 0.5, 0.0, k + 30, k + 5) for k in range(3))
+    assert step(eng, 0.5, 0.0, 40, 8)
+    eng = engine()
+    assert not step(eng, 0.25, 0.1, 7, 1)
+    assert not step(eng, 0.25 + 1e-13, 0.1, 8, 2)
+    assert step(eng, 0.25 + 1e-13, 0.1, 7, 3)              # 0.25 to 12 digits, states 7 again
+    eng = engine(5)
+    assert not any(step(eng, 0.1 * k, 0.1, k, k) for k in range(1, 6))
+    assert step(eng, 0.6, 0.1, 6, 6)
