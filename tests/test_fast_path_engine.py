@@ -354,3 +354,16 @@ def test_the_fast_guard_applies_each_rule_of_loadpath_cycling_on_its_own():
     eng = engine(5)
     assert not any(step(eng, 0.1 * k, 0.1, k, k) for k in range(1, 6))
     assert step(eng, 0.6, 0.1, 6, 6)
+
+
+def test_an_interpreted_path_counts_the_cpu_seconds_it_spent(monkeypatch):
+    """fast_load_path(compiled=False) adds the CPU time of the path to the rent of
+    interpreted.compiled_pays (spent_interpreted): more than 0 and at most the CPU time the call
+    took."""
+    import time
+    monkeypatch.setitem(interpreted._interpreted, "seconds", 0.0)
+    s = chain(30, np.linspace(40.0, 160.0, 30))
+    start = time.process_time()
+    fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
+    took = time.process_time() - start
+    assert 0.0 < interpreted._interpreted["seconds"] <= took
