@@ -59,3 +59,40 @@ def test_the_chord_rotation_divides_each_side_by_its_own_element_and_locks_at_ea
     for k, limit in ((0, 0.02), (1, -0.03), (2, 0.02)):
         joint = path.events[k].joint
         assert path.steps[k].chord[joint] == pytest.approx(limit, rel=1e-12), k
+
+
+@pytest.mark.parametrize("delta, snapped", [(0.9e-5, True), (1.1e-5, False)])
+def test_a_free_joint_within_1e_5_of_its_limit_snaps_and_one_beyond_does_not(delta, snapped):
+    """Lines 197-206: at the end of a cycle every other free joint whose T(I) is within RR =
+    1E-5 (single) of a limit, relative, snaps to it and locks.  The unequal chain of the test
+    above: its first cycle ends at lambda 0.1555 with joint 1 locked at +0.02 and joint 3 at
+    T = -0.01723...; with joint 3's negative stop set to |T| (1 + delta) its T lies delta / (1 +
+    delta) from the limit: 0.9e-5 snaps it with joint 1 (locked -, T set to the limit), 1.1e-5
+    does not (it locks later, on its own)."""
+    import numpy as np
+
+    from pontoon.formulations.beams import BeamModules
+    from pontoon.model import Connection, Loads, Module, Structure
+    from pontoon.path.pontoon_rules import pontoon_path
+
+    L = np.array([0.6, 0.4, 0.9, 0.5, 0.7])
+
+    def path(lo3):
+        stops = [(0.02, 0.03), (0.02, 0.03), (0.02, lo3), (0.02, 0.03)]
+        s = Structure([Module(x, 0.28, 0.2, 0.03, EI=50.0) for x in L],
+                      [Connection.hinged_rigid(*st) for st in stops],
+                      Loads(5, centre_forces=[0, 80.0, 0, -30.0, 40.0]))
+        return pontoon_path(BeamModules(s, "printed"))
+    first = path(0.03)
+    assert (first.events[0].joint, first.events[0].change) == (1, "lock +")
+    lam, t3 = first.events[0].load_factor, first.steps[0].chord[3]
+    assert t3 < 0 and first.steps[0].states[3] == 0
+    got = path(-t3 * (1 + delta))
+    step0 = [(e.joint, e.change) for e in got.events if e.load_factor == lam]
+    if snapped:
+        assert step0 == [(1, "lock +"), (3, "lock -")]
+        assert got.steps[0].chord[3] == t3 * (1 + delta) and got.steps[0].states[3] == -1
+    else:
+        assert step0 == [(1, "lock +")]
+        assert got.steps[0].chord[3] == t3 and got.steps[0].states[3] == 0
+        assert (got.events[1].joint, got.events[1].change) == (3, "lock -")
