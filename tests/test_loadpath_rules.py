@@ -115,3 +115,31 @@ def test_rule_notes_name_three_settled_joints_and_count_the_rest():
         "load path: held joints settled (joint 1 at its + stop at load factor 0.123457 and 2 more)")
     path.events.settled = []
     assert rule_notes(path) == []
+
+
+def test_with_no_consistent_choice_every_critical_joint_is_held_and_a_held_one_stays_held():
+    """resolve, when no choice of the critical joints is consistent: every one is put at its
+    stop; those whose moment would pull are held, and a joint held before that is not settled
+    stays held (its carried moment still pulls: it is released only when that returns to 0).
+    Joint 1 held at its + stop (its moment rate now 0), joint 2 free at its - stop: locked
+    its moment would pull (a positive rate at the - stop), free it would turn outward, so every
+    choice is contradicted by joint 2 (and releasing joint 1 by joint 1, which would turn outward
+    too)."""
+    from pontoon.path.loadpath import resolve
+    states = np.array([0, 1, 0, 0])
+    held = np.array([False, True, False, False])
+    at = Stops({1: 1, 2: -1})
+    tried = []
+
+    def trial(new):
+        tried.append((int(new[1]), int(new[2])))
+        dphi = np.array([0.0 if new[1] else 1.0, 0.0 if new[2] else -1.0])
+        dmu = np.array([0.0, 1.0 if new[2] else 0.0])     # joint 1: a zero rate, no pull
+        return dphi, dmu, tuple(tried[-1])
+    new, payload, now_held = resolve(states, [1, 2], at, held, trial, SP, SM)
+    assert list(new) == [0, 1, -1, 0] and payload == (1, -1)
+    assert now_held == {1, 2}
+    assert len(tried) >= 3 and tried[-1] == (1, -1)
+    # not held before: only the pulling joint is held
+    new, payload, now_held = resolve(states, [1, 2], at, np.zeros(4, bool), trial, SP, SM)
+    assert now_held == {2} and list(new) == [0, 1, -1, 0]
