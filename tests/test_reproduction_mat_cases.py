@@ -117,3 +117,17 @@ def test_the_cases_are_the_thesis_s_in_its_order_with_its_ranges():
     assert mc.load_steps(4, 4) == (4.0,) and mc.load_steps(5, 5) == (5.0,)
     assert mc.load_steps(2, 7) == mc.load_steps(2, 7.5) == (2.0, 4.0, 6.0)
     assert [mc.position(p) for p in (1, 5, 6, 15)] == [(0, 0), (0, 4), (1, 0), (2, 4)]
+
+
+def test_a_case_is_a_fixed_record_of_the_thesis_s_table():
+    """MatCase is frozen (sample A's survivor mat_cases.py:47, frozen=True -> False): a case of
+    the thesis's table cannot be changed in place, and cases are hashable values, equal when
+    their fields are (so they serve as keys and set members: eight distinct cases)."""
+    import dataclasses
+
+    cases = mc.experiment_cases()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        cases[0].pontoon = 9
+    assert cases[0].pontoon == g5.cases()[0].pontoon
+    assert len(set(cases)) == 8 and {c: c.key for c in cases}[cases[3]] == cases[3].key
+    assert hash(mc.experiment_cases()[5]) == hash(cases[5]) and mc.experiment_cases()[5] == cases[5]
