@@ -82,4 +82,8 @@ def test_shape_figure_labels_its_x_axis_as_asked(monkeypatch):
     common.shape_figure("n", "T", np.arange(2.0), [np.ones(2)], ["a"], "Cap", xlabel="unit (-)")
     (fig,) = drawn
     assert fig.axes[0].get_xlabel() == "unit (-)"
+    # the defaults: metres, the legend inside the axes (moving_load and appendix_h rely on them)
+    assert fig.axes[0].get_ylabel() == "joint deflection DEFL.Y (m, + down)"
+    assert list(fig.axes[0].lines[0].get_ydata()) == [1.0, 1.0]
+    assert fig.axes[0].get_legend()._loc != 2
     plt.close(fig)

@@ -62,6 +62,8 @@ def test_the_4x15_mat_carries_12000_kgf_per_metre_on_its_unit():
     assert set(e.kind[e.direction == ROW]) == {int(Kind.HINGED_RIGID)}
     assert set(e.kind[e.direction == COLUMN]) == {int(Kind.RIGID)}
     assert np.all(e.lock_positive[e.direction == ROW] == 0.01) and mc.LOCK_4x15 == 0.01
+    # by default the unit's load is spread over all four rows (the docstring)
+    assert sorted(zip(*np.nonzero(mc.mat_4x15(5).loads.pressure.reshape(4, 15)))) == [(r, 4) for r in range(4)]
     low = mc.mat_4x15(lock=0.005).edges
     assert np.all(low.lock_negative[low.direction == ROW] == 0.005)
 

@@ -188,3 +188,14 @@ def test_the_section_opens_with_what_it_runs(built):
     assert opening.startswith("Nine Table 2 pontoons, 15 kg on pontoon 5. The thesis prints no EI")
     assert "EI = 17000 kgf m^2" in opening and "\n" not in opening
     assert matched.startswith("Matched: ")
+
+
+def test_with_no_step_matched_every_cycle_is_listed_after_the_steps():
+    """A port whose cycles make up no thesis step: six blank step rows, then all eleven cycles."""
+    from types import SimpleNamespace
+
+    rows, early = sec._event_rows(CYCLES, SimpleNamespace(groups=(), r_match=(False,) * 6))
+    assert [r[6] for r in rows[:6]] == ["no port cycle gives these events"] * 6
+    assert [r[3] for r in rows[6:]] == list(range(1, 12))
+    assert rows[6][4:] == ["0.070000", "7 lock negative", "after the thesis's last step"]
+    assert early == []
