@@ -182,7 +182,8 @@ def test_every_heave_row_carries_its_load(section):
             assert all(round(v, 4) == v for v in z)
             assert sum(z) == pytest.approx(kg / (1000.0 * 0.6 * 0.28) * 1000.0, abs=15 * 5e-5), (case.key, kg)
         top = t.rows[-1]
-        assert section.summary[f"{case.key}_max_heave_mm"] == pytest.approx(max(top[2:]), abs=1e-4)
+        # the largest heave to the same 4 decimals of a mm as the row (not within them)
+        assert section.summary[f"{case.key}_max_heave_mm"] == pytest.approx(max(top[2:]), abs=1e-9)
         r, c = mc.position(case.pontoon)
         assert max(top[2:]) == top[2 + 5 * r + c]            # the loaded pontoon sinks most
 
@@ -230,6 +231,11 @@ def test_each_profile_figure_is_its_case_s_loads_and_states_on_table_4_s_pontoon
         for row, (z, _t, _p) in zip(tables[f"mat_{case.key}"].rows, states):
             assert z.shape == (3, 5)
             assert 1000 * z.ravel() == pytest.approx(row[2:], abs=5e-5)
+    # each case's event count is its own solve's (series 1, hinged, has none)
+    for case, (args, _, result) in zip(mc.experiment_cases(), seen["solve"][:8]):
+        assert args[0].loads.force[case.pontoon - 1] == max(case.loads_kg) * mc.G
+        assert s.summary[f"{case.key}_events"] == len(result.events)
+    assert [s.summary[f"{c.key}_events"] > 0 for c in mc.experiment_cases()] == [False] * 4 + [True] * 4
 
 
 def test_the_mirror_residual_is_the_largest_kept_mirror_at_each_case_s_largest_load(built):
@@ -314,3 +320,34 @@ def test_the_4x15_figure_is_unit_8_s_chain_and_mat_at_the_unit_centres(built):
                             round(float(mat.final.heave.max()), 6)]
         if unit == 8:
             assert np.array_equal(chain, chain_res.heave)
+
+
+def test_each_methods_row_is_its_method_s_answer_beside_the_clean_one(built):
+    """Every row of the methods table rebuilt from the recorded answers: the mirror residuals of
+    legacy.mat_methods.mirrors, the largest |heave - clean| and the heave under the load in mm to
+    4 decimals; and the centre's plan view shows those heaves with pontoon 8 marked."""
+    from legacy import mat_methods as mm
+
+    s, seen = built
+    rows = next(t for t in s.tables if t.name == "mat_methods").rows
+    calls, clean = seen["methods"], seen["solve"][8:12]
+    assert len(rows) == 16
+    for k, p in enumerate([8, 6, 7, 3]):
+        r, c = mc.position(p)
+        f = clean[k][2].final
+        right = tuple(v.reshape(3, 5) for v in (f.heave, f.pitch, f.roll))
+        answers = [("clean", right)] + [(m, (sol.z, sol.theta, sol.phi))
+                                        for m, sol in zip(mm.METHODS, (calls[3 * k + i][2] for i in range(3)))]
+        for row, (label, got) in zip(rows[4 * k:4 * k + 4], answers):
+            sym = mm.mirrors(*got)
+            err = float(np.max(np.abs(got[0] - right[0])))
+            assert row[0] == p and row[2] == label
+            assert row[3:6] == [sym["along"], sym["across"], sym["turn"]]
+            assert row[6:] == [round(1000 * err, 4), round(1000 * float(got[0][r, c]), 4)]
+    ((args, kwargs, _),) = seen["plan_views"]
+    name, title, caption, panels, loaded = args
+    assert name == "mat_methods_heave" and loaded == mc.position(8) == (1, 2) and "18 kg on pontoon 8" in title
+    assert [label for label, _ in panels] == ["clean solver (correct)"] + [
+        f"method ({m}) of section 3.4.3" for m in mm.METHODS]
+    assert np.array_equal(panels[0][1], clean[0][2].final.heave.reshape(3, 5))
+    assert all(z is calls[i][2].z for i, (_, z) in enumerate(panels[1:]))
