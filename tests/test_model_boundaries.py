@@ -117,3 +117,25 @@ def test_a_lock_angle_must_be_a_positive_magnitude_and_infinity_is_one():
                  "must be a positive magnitude")
     assert Connection.elastic(0.0).stiffness == 0.0
     _refused(lambda: Connection.elastic(-1.0), "connection.stiffness", -1.0, "must not be negative")
+
+
+def test_checked_inputs_cannot_be_changed_after_their_checks():
+    """Water, Module, Connection, Hydrostatics, a mat's MatConnection and the Slots are frozen:
+    their checks run once, at construction (stored as the floats they were checked as), so a
+    field assigned afterwards would bypass them (a draft set above the height, a lock angle of
+    -1); and the immutable ones of plain floats serve as keys (equal values, equal hashes)."""
+    import dataclasses
+    from pontoon.model.chain import chain_slots
+    from pontoon.model.mat import MatConnection
+    water, module = Water(1025.0, 9.81), Module(0.6, 0.28, 0.2, 0.03)
+    conn, hydro = Connection.hinged_rigid(0.01), module.hydrostatics(water)
+    mc = MatConnection.of(conn)
+    slots = chain_slots(Structure([module] * 2, [conn], Loads(2)))
+    for obj, name, value in ((water, "density", -1.0), (module, "draft", 0.5),
+                             (conn, "lock_positive", -1.0), (hydro, "gm", -1.0),
+                             (mc, "kind", None), (slots, "base", None)):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(obj, name, value)
+    for a, b in ((water, Water(1025.0, 9.81)), (module, Module(0.6, 0.28, 0.2, 0.03)),
+                 (conn, Connection.hinged_rigid(0.01, 0.01)), (hydro, module.hydrostatics(water))):
+        assert a == b and hash(a) == hash(b) and len({a, b}) == 1
