@@ -217,3 +217,44 @@ def test_a_printed_solve_depends_on_the_committed_history_not_on_when_the_model_
     for name in ("y", "slope", "phi", "mu", "forces"):
         np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=0,
                                    atol=1e-13 * np.abs(getattr(b, name)).max(), err_msg=name)
+
+
+def test_a_printed_system_scales_its_rows_of_rotations_that_are_no_dof_by_the_stiffest_heave_now():
+    """BeamModules.system's rule for printed coefficients (its docstring): a rotation that is not
+    a DOF has the row r = 0 scaled by the largest heave stiffness of the elements as they are now
+    (their member matrices, for their end codes at this mode) times the mean length squared.  Read
+    at r^L_0, which no element touches: the heave stiffnesses k[0, 0] and k[2, 2] of each element
+    computed here from its shape functions (tests/test_beams_independent_assembly.py: the cubic
+    with those end values, zero curvature at a pinned end), with the elements' ends changed by
+    locking joints 3 and then 1."""
+    from pontoon.formulations.beams import BeamModules
+    from pontoon.model import Connection, Loads, Module, Structure, Water
+    from pontoon.model.states import FREE, LOCKED
+    from test_beams_independent_assembly import _element_energy, _shape_functions
+    modules = [Module(float(L[e]), float(KK[e]), 0.1, 0.1, EI=float(EI[e])) for e in range(len(L))]
+    s = Structure(modules, [Connection.hinged_rigid(0.01)] * 3, Loads(len(L), uniform=P), Water(1.0, 1.0))
+    model = BeamModules(s, "printed")
+    seen = set()
+    for inner in ((0, 0, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1)):
+        J = np.array((0,) + inner + (0,))
+        mode = np.where(J != 0, LOCKED, FREE)
+        model.commit(mode)
+        heave = []
+        for e in range(len(L)):
+            N = _shape_functions(L[e], J[e] != 0, J[e + 1] != 0)
+            k = N.T @ _element_energy(EI[e], KK[e], L[e]) @ N
+            heave += [k[0, 0], k[2, 2]]
+        want = max(heave) * np.mean(L) ** 2
+        got = model.system(mode, np.zeros(N_JOINTS)).matrix[1, 1]
+        assert got == pytest.approx(want, rel=1e-12)
+        seen.add(int(np.argmax(heave)) % 2)
+    assert seen == {0, 1}          # k[0, 0] the stiffest in some states, k[2, 2] in others
+    # derived coefficients: one scaling for every mode, the largest heave stiffness of any end code
+    derived = BeamModules(s)
+    every = [(N.T @ _element_energy(EI[e], KK[e], L[e]) @ N)[[0, 2], [0, 2]]
+             for e in range(len(L)) for N in (_shape_functions(L[e], lf, rf)
+                                              for lf in (False, True) for rf in (False, True))]
+    want = np.abs(every).max() * np.mean(L) ** 2
+    for inner in ((0, 0, 0), (1, 1, 0)):
+        mode = np.where(np.array((0,) + inner + (0,)) != 0, LOCKED, FREE)
+        assert derived.system(mode, np.zeros(N_JOINTS)).matrix[1, 1] == pytest.approx(want, rel=1e-12)
