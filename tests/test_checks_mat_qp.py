@@ -132,3 +132,58 @@ def test_one_row_mat_of_unequal_modules_qp_equals_the_chain_qp():
     np.testing.assert_allclose(a.heave, c.heave, rtol=0, atol=1e-9 * np.abs(c.heave).max())
     np.testing.assert_allclose(a.pitch, c.pitch, rtol=0, atol=1e-9 * np.abs(c.heave).max())
     np.testing.assert_allclose(a.roll, 0.0, atol=1e-12)
+
+
+def test_a_mat_with_one_infinite_stop_per_rotation_is_certified_by_its_finite_stops():
+    """mat_end_state: an infinite stop is no constraint, the other stop of the rotation is
+    (the module docstring: -lock_negative <= r <= lock_positive).  Found by this test: the
+    infinite bound was a row of the QP, whose slack inf times a zero multiplier made the
+    complementarity residual NaN, and check_end_state failed a valid end state.  A 2 x 3 mat
+    whose connectors stop bending only at -0.002 and twist only at +0.003: the path locks
+    bending slots at - and twist slots at + (never the other way), the QP's rows are the finite
+    stops only, its stop multipliers have the sign of the stop wherever the path is locked, and
+    the check passes."""
+    n = 6
+    c = MatConnection("hinged-rigid", lock_positive=np.inf, lock_negative=0.002,
+                      twist_lock_positive=0.003, twist_lock_negative=np.inf)
+    mat = Mat.grid(2, 3, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                   loads=MatLoads(n, force=np.array([3e4, -5e4, 3e4, 2e4, -4e4, 1e4]),
+                                  roll_moment=np.array([2e3, -1e3, 0, 3e3, 0, -2e3])),
+                   water=Water(1000, 9.81), gap=0.05)
+    res = solve(mat, "rigid-modules")
+    states = np.asarray(res.final.states)
+    bending, twist = states[0::2], states[1::2]
+    assert set(bending) <= {-1, 0} and set(twist) <= {0, 1}
+    assert (bending == -1).sum() >= 2 and (twist == 1).sum() >= 2
+    qp = mat_end_state.assemble(mat)
+    assert qp.C.shape[0] == 2 * mat.edges.size and np.isfinite(qp.d).all()
+    end = mat_end_state.end_state(mat)
+    mult = end.stop_multipliers
+    scale = np.abs(mult).max()
+    assert (mult[0::2][bending == -1] < -1e-6 * scale).all()
+    assert (mult[1::2][twist == 1] > 1e-6 * scale).all()
+    assert (np.abs(mult[states == 0]) <= 1e-9 * scale).all()
+    check = check_end_state(mat, res, tol=TOL)
+    assert check.ok, check.summary()
+
+
+def test_a_row_mat_s_stop_multipliers_with_infinite_stops_are_those_with_stops_never_reached():
+    """The same 1 x 4 mat (no loop: its multipliers are unique) with the stops that are never
+    reached infinite or 10 rad: the same end state and the same stop multipliers slot by slot
+    (mat_end_state.end_state maps each block of rows back to its slots)."""
+    def mat(never):
+        c = MatConnection("hinged-rigid", lock_positive=never, lock_negative=0.002,
+                          twist_lock_positive=0.003, twist_lock_negative=never)
+        return Mat.grid(1, 4, Module(2.0, 1.5, 0.6, 0.3), c, c,
+                        loads=MatLoads(4, force=np.array([3e4, -5e4, -4e4, 3e4]),
+                                       roll_moment=np.array([2e3, -1e3, -3e3, 3e3])),
+                        water=Water(1000, 9.81), gap=0.05)
+    inf, big = mat_end_state.end_state(mat(np.inf)), mat_end_state.end_state(mat(10.0))
+    scale = np.abs(big.stop_multipliers).max()
+    assert (np.abs(big.stop_multipliers[0::2]) > 1e-6 * scale).sum() >= 2     # bending, at -
+    assert (np.abs(big.stop_multipliers[1::2]) > 1e-6 * scale).sum() >= 2     # twist, at +
+    np.testing.assert_allclose(inf.stop_multipliers, big.stop_multipliers, rtol=0,
+                               atol=1e-9 * scale)
+    for name in ("heave", "pitch", "roll"):
+        a, b = getattr(inf, name), getattr(big, name)
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-10 * np.abs(b).max())

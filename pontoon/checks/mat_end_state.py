@@ -89,7 +89,7 @@ def assemble(mat: Mat) -> convex.QP:
         v = np.concatenate([ux, uy, -ux, -uy])
         rot.append(sp.csr_matrix((v, (np.tile(idx, 4), c)), shape=(E, 3 * n)))
     P = sp.diags(diag).tocsc()
-    eq, ineq, bound = [cont], [], []
+    eq = [cont]
     for r, R in enumerate(rot):
         k = e.stiffness[:, r]
         spring = (e.kind == Kind.ELASTIC) & (k > 0)
@@ -98,12 +98,25 @@ def assemble(mat: Mat) -> convex.QP:
             P = (P + Rs.T @ sp.diags(k[spring]) @ Rs).tocsc()
         rigid = np.flatnonzero(e.kind == Kind.RIGID)
         eq.append(R[rigid])
-        hr = np.flatnonzero(e.kind == Kind.HINGED_RIGID)
-        ineq += [R[hr], -R[hr]]
-        bound += [e.lock_positive[hr, r], e.lock_negative[hr, r]]
+    stops = _stop_rows(mat)
     G = sp.vstack(eq, format="csr")
-    C = sp.vstack(ineq, format="csr")        # 4 blocks always (bending and twist, +-)
-    return convex.QP(P, q, G, np.zeros(G.shape[0]), C, np.concatenate(bound))
+    C = sp.vstack([sign * rot[r][on] for r, sign, on, _ in stops], format="csr")   # 4 blocks
+    return convex.QP(P, q, G, np.zeros(G.shape[0]), C,
+                     np.concatenate([bound for *_, bound in stops]))
+
+
+def _stop_rows(mat: Mat):
+    """The inequality rows, in order: per rotation r (0 bending, 1 twist) the upper (sign +1)
+    then the lower (-1) stops of the hinged-rigid connectors, each block (r, sign, connectors,
+    bounds) holding only the finite stops (an infinite one is no constraint)."""
+    e = mat.edges
+    hr = np.flatnonzero(e.kind == Kind.HINGED_RIGID)
+    out = []
+    for r in range(2):
+        for sign, lock in ((1, e.lock_positive), (-1, e.lock_negative)):
+            on = hr[np.isfinite(lock[hr, r])]
+            out.append((r, sign, on, lock[on, r]))
+    return out
 
 
 def end_state(mat: Mat) -> MatEndState:
@@ -111,12 +124,10 @@ def end_state(mat: Mat) -> MatEndState:
     2e+1: the upper stop's multiplier minus the lower one's, i.e. the sagging moment)."""
     qp = assemble(mat)
     sol = convex.solve(qp)
-    e = mat.edges
-    hr = np.flatnonzero(e.kind == Kind.HINGED_RIGID)
-    mult = np.zeros(2 * e.size)
-    k = len(hr)
-    for r in range(2):
-        up, lo = sol.z[2 * r * k:(2 * r + 1) * k], sol.z[(2 * r + 1) * k:(2 * r + 2) * k]
-        mult[2 * hr + r] = up - lo
+    mult = np.zeros(2 * mat.edges.size)
+    start = 0
+    for r, sign, on, _ in _stop_rows(mat):
+        mult[2 * on + r] += sign * sol.z[start:start + len(on)]
+        start += len(on)
     u = sol.x
     return MatEndState(u[0::3], u[1::3], u[2::3], sol.kkt, sol.method, mult)
