@@ -200,3 +200,170 @@ def test_progress_is_reported_every_chunk_events_and_at_the_end():
     np.testing.assert_allclose([lam for _, lam in calls[:-1]], [lf[e - 1] for e in every],
                                rtol=1e-10)
     assert calls[-1][1] == 1.0
+
+
+def test_a_singular_block_disables_the_twisted_factors_until_the_next_refresh():
+    """fast_kernel.refactor: after a change of the matrix on a block, the factors are brought up
+    to date from it; a block made singular (its two columns zeroed) disables them (I[BLOCKS] =
+    0); disabled, a later refactor leaves them as they are; a refresh computes them afresh."""
+    _, eng = _engine(12)
+    T, S = eng.T, eng.S
+    assert int(S[L.S_I][L.BLOCKS]) == 1
+    G = S[L.S_G]
+    G[10:12] *= 1.5                          # block 5 changed, still regular: factors follow
+    eng.K.refactor(T, S, 10, 11)
+    assert int(S[L.S_I][L.BLOCKS]) == 1
+    G[10:12] = 0.0                           # block 5 singular
+    eng.K.refactor(T, S, 10, 11)
+    assert int(S[L.S_I][L.BLOCKS]) == 0
+    SL, SR = S[L.S_SL].copy(), S[L.S_SR].copy()
+    G[4:6] *= 2.0
+    eng.K.refactor(T, S, 4, 5)
+    np.testing.assert_array_equal(S[L.S_SL], SL)
+    np.testing.assert_array_equal(S[L.S_SR], SR)
+
+
+@pytest.mark.parametrize("side", [-1, 1])
+def test_one_side_s_factors_failing_disables_them(monkeypatch, side):
+    """fast_kernel.refactor: the left (-1) or the right (+1) factors alone failing to update is
+    enough to disable both."""
+    _, eng = _engine(12)
+    factor = eng.K.factor
+
+    def one_side_fails(G, F, s, start, stop, kl, ku, settle):
+        return -1 if s == side else factor(G, F, s, start, stop, kl, ku, settle)
+    monkeypatch.setattr(eng.K, "factor", one_side_fails)
+    eng.K.refactor(eng.T, eng.S, 10, 11)
+    assert int(eng.S[L.S_I][L.BLOCKS]) == 0
+
+
+@pytest.mark.parametrize("side", [-1, 1, 0])
+def test_a_failed_factor_update_in_the_compiled_loop_leaves_the_rest_to_pivoted_windows(
+        monkeypatch, side):
+    """fast_kernel.run: when the factors cannot be brought up to date after an event (factor
+    returns -1: a singular block), the later events are pivoted windows (kernels.local_update)
+    until the next refresh; the path is the full path's.  Here every update of the factors after
+    the first refresh fails (on the left, the right or both sides: ``side`` -1, 1, 0): one
+    twisted change (the first event), the rest windows."""
+    fast_kernel = interpreted.module("pontoon.path.fast_kernel")
+    factor = fast_kernel.factor
+
+    def failing_updates(G, F, s, start, stop, kl, ku, settle):
+        if settle and side in (0, s):
+            return -1
+        return factor(G, F, s, start, stop, kl, ku, settle)
+    monkeypatch.setattr(fast_kernel, "factor", failing_updates)
+    n = 40
+    cf = np.zeros(n)
+    cf[3::9] = 15 * 9.81
+    cf *= np.random.default_rng(1).uniform(0.5, 1.5, n)
+    s = chain(n, cf)
+    got = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
+    assert_same_path(load_path(build(s, "rigid-modules"), keep_steps=False), got, s)
+    assert len(got.events) >= 5
+    assert got.stats["twisted"] == 1
+    assert got.stats["local_updates"] == len(got.events)
+
+
+@pytest.mark.parametrize("tied", [False, True])
+def test_the_cycling_guard_counts_each_visited_state_once_and_its_set_stays_half_empty(
+        monkeypatch, tied):
+    """The cycling guard's set (fast_state.seen_add) holds one key per step, (load factor to 12
+    digits, states), as loadpath.Cycling's does: after the path its count I[NSEEN] equals the
+    keys actually in the set and the distinct (load factor, states) of the full path's steps.
+    Engine.room keeps the set at most half full for the events to come: before each run of
+    the compiled loop the set has at least 2 (keys + events + 1) places, which here makes it grow
+    (chunk = 2040 events with no refresh: room for 2040 more once 8 keys are in the 4096 places
+    is more than half).  Simple events (distinct loads, the compiled loop: fast_kernel.run) and
+    tied ones (a mirror-symmetric load: Engine.complex_event and fast_kernel.guard) each."""
+    engines, calls = [], []
+    room = fast.Engine.room
+
+    def recording_room(self, events):
+        if not engines or engines[-1] is not self:
+            engines.append(self)
+        keys = int(np.count_nonzero(self.seen))
+        room(self, events)
+        calls.append((keys, events, len(self.seen)))
+    monkeypatch.setattr(fast.Engine, "room", recording_room)
+    n = 24
+    cf = np.abs(np.sin(0.37 * np.arange(n))) * 150 + 20
+    if tied:
+        cf = 0.5 * (cf + cf[::-1])
+    else:
+        cf *= np.random.default_rng(4).uniform(0.5, 1.5, n)
+    s = chain(n, cf, Connection.hinged_rigid(0.002))
+    full = load_path(build(s, "rigid-modules"))
+    got = fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False,
+                         chunk=2040, refresh_every=10**6)
+    assert_same_path(full, got, s)
+    keys = {(round(st.load_factor, 12), tuple(st.states)) for st in full.steps[:-1]}
+    assert len(keys) >= 9
+    eng, = engines
+    assert int(eng.S[L.S_I][L.NSEEN]) == np.count_nonzero(eng.seen) == len(keys)
+    for held, events, size in calls:
+        assert size >= 2 * (held + events + 1), (held, events, size)
+    if tied:
+        assert calls[-1][2] > 4096                      # it grew
+
+
+def test_room_for_one_event_more_than_half_the_set_makes_it_grow():
+    """Engine.room(events): the set must keep 2 (keys + events + 1) places; with 1500 keys in
+    4096 places, room for 547 events fits exactly (2 x 2048) and for 548 does not (2 x 2049 =
+    4098 places needed): it grows to the power of two of at least twice that, 16384."""
+    s = chain(8, [40.0, 0, 0, 90.0, 0, 0, 30.0, 0])
+    for events, size in ((547, 4096), (548, 16384)):
+        eng = fast.Engine(build(s, "rigid-modules"), None, None, False)
+        keys = [int(k) for k in np.random.default_rng(5).integers(2, 2**62, 1500)]
+        with np.errstate(over="ignore"):
+            for k in keys:
+                eng.rules.seen_add(eng.seen, k)
+            eng.S[L.S_I][L.NSEEN] = len(keys)
+            eng.room(events)
+        assert len(eng.seen) == size, events
+
+
+def test_the_fast_guard_applies_each_rule_of_loadpath_cycling_on_its_own():
+    """fast_kernel.guard (the cycling rule of the events the fast path takes outside its loop):
+    loadpath.Cycling's three rules (tests/test_cycling_rule.py holds them for the full path),
+    each on its own, on the state hash and counters of an engine with 3 slots: more zero-length
+    steps (dmin <= 1e-14) in a row than slots stop it, a longer step restarts the count; the
+    same (load factor to 12 digits, states) twice stops it; one event more than the budget does."""
+    def engine(budget=None):
+        eng = fast.Engine(build(chain(2, [50.0, 80.0]), "rigid-modules"), budget, None, False)
+        assert eng.S[L.S_SI].shape[1] == 3
+        return eng
+
+    def step(eng, lam, dmin, key, events):
+        I = eng.S[L.S_I]
+        I[L.HASH], I[L.EVENTS] = key, events
+        with np.errstate(over="ignore"):
+            return bool(eng.K.guard(eng.S, lam, dmin, eng.seen))
+    eng = engine()
+    assert [step(eng, 0.5, d, k + 7, k + 1) for k, d in enumerate([0.0, 1e-14, 0.0])] == [False] * 3
+    assert step(eng, 0.5, 1e-14, 11, 4)                    # the fourth zero-length step
+    eng = engine()
+    assert not any(step(eng, 0.5, 0.0, k + 7, k + 1) for k in range(3))
+    assert not step(eng, 0.5, 1.2e-14, 20, 4)              # a step: the count restarts
+    assert not any(step(eng, 0.5, 0.0, k + 30, k + 5) for k in range(3))
+    assert step(eng, 0.5, 0.0, 40, 8)
+    eng = engine()
+    assert not step(eng, 0.25, 0.1, 7, 1)
+    assert not step(eng, 0.25 + 1e-13, 0.1, 8, 2)
+    assert step(eng, 0.25 + 1e-13, 0.1, 7, 3)              # 0.25 to 12 digits, states 7 again
+    eng = engine(5)
+    assert not any(step(eng, 0.1 * k, 0.1, k, k) for k in range(1, 6))
+    assert step(eng, 0.6, 0.1, 6, 6)
+
+
+def test_an_interpreted_path_counts_the_cpu_seconds_it_spent(monkeypatch):
+    """fast_load_path(compiled=False) adds the CPU time of the path to the rent of
+    interpreted.compiled_pays (spent_interpreted): more than 0 and at most the CPU time the call
+    took."""
+    import time
+    monkeypatch.setitem(interpreted._interpreted, "seconds", 0.0)
+    s = chain(30, np.linspace(40.0, 160.0, 30))
+    start = time.process_time()
+    fast_load_path(build(s, "rigid-modules"), keep_steps=False, compiled=False)
+    took = time.process_time() - start
+    assert 0.0 < interpreted._interpreted["seconds"] <= took
