@@ -139,3 +139,22 @@ def test_checked_inputs_cannot_be_changed_after_their_checks():
     for a, b in ((water, Water(1025.0, 9.81)), (module, Module(0.6, 0.28, 0.2, 0.03)),
                  (conn, Connection.hinged_rigid(0.01, 0.01)), (hydro, module.hydrostatics(water))):
         assert a == b and hash(a) == hash(b) and len({a, b}) == 1
+
+
+def test_a_mat_names_the_grid_position_held_twice_and_refuses_a_metacentric_height_of_zero():
+    """Mat validation (pontoon.model.mat_checks): the repeated position (row, column), 0-based,
+    on a grid whose columns run to 3 (so that the row and column come out of the key
+    row * (C + 1) + column only with C + 1 = 4); GM_L = 0 and GM_T = 0 exactly (eqs 3.43, 3.44:
+    0.25 + 1.5 - 1.75) refused and named, 0.125 above accepted."""
+    from pontoon.model.mat import Edges, Mat
+    from pontoon.model.mat_loads import MatLoads
+    none = Edges.from_list([])
+    e = _refused(lambda: Mat([0, 2, 1, 2], [3, 1, 0, 1], [2.0] * 4, [1.0] * 4, [0.5] * 4,
+                             [0.2] * 4, none, MatLoads(4)), "mat.row/column", (2, 1))
+    assert e.rule == "two modules at the same grid position"
+    for L, b, name in ((3.0, 4.0, "GM_L"), (4.0, 3.0, "GM_T")):
+        e = _refused(lambda: Mat([0, 0], [0, 1], [2.0, L], [2.0, b], [0.5, 3.5], [0.2, 0.5],
+                                 none, MatLoads(2)), "module.height[2]", 3.5)
+        assert f"{name} = 0 that is not positive" in e.rule
+        ok = Mat([0, 0], [0, 1], [2.0, L], [2.0, b], [0.5, 3.25], [0.2, 0.5], none, MatLoads(2))
+        assert min(ok.gm_longitudinal()[1], ok.gm_transverse()[1]) == 0.125

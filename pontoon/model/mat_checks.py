@@ -124,7 +124,7 @@ def _check_loads(mat, n: int) -> None:
     reach_x = (mat.length[m] + mat.gap) / 2
     reach_y = (mat.breadth[m] + mat.gap) / 2
     off = np.flatnonzero((np.abs(ld.point_x) > reach_x * (1 + 1e-12))
-                         | (np.abs(ld.point_y) >= reach_y * (1 + 1e-12)))
+                         | (np.abs(ld.point_y) > reach_y * (1 + 1e-12)))
     if off.size:
         i = off[0]
         raise ValidationError(f"loads.point[{i + 1}] (x, y)", (float(ld.point_x[i]),
