@@ -62,6 +62,8 @@ def test_the_4x15_mat_carries_12000_kgf_per_metre_on_its_unit():
     assert set(e.kind[e.direction == ROW]) == {int(Kind.HINGED_RIGID)}
     assert set(e.kind[e.direction == COLUMN]) == {int(Kind.RIGID)}
     assert np.all(e.lock_positive[e.direction == ROW] == 0.01) and mc.LOCK_4x15 == 0.01
+    # by default the unit's load is spread over all four rows (the docstring)
+    assert sorted(zip(*np.nonzero(mc.mat_4x15(5).loads.pressure.reshape(4, 15)))) == [(r, 4) for r in range(4)]
     low = mc.mat_4x15(lock=0.005).edges
     assert np.all(low.lock_negative[low.direction == ROW] == 0.005)
 
@@ -117,3 +119,17 @@ def test_the_cases_are_the_thesis_s_in_its_order_with_its_ranges():
     assert mc.load_steps(4, 4) == (4.0,) and mc.load_steps(5, 5) == (5.0,)
     assert mc.load_steps(2, 7) == mc.load_steps(2, 7.5) == (2.0, 4.0, 6.0)
     assert [mc.position(p) for p in (1, 5, 6, 15)] == [(0, 0), (0, 4), (1, 0), (2, 4)]
+
+
+def test_a_case_is_a_fixed_record_of_the_thesis_s_table():
+    """MatCase is frozen (sample A's survivor mat_cases.py:47, frozen=True -> False): a case of
+    the thesis's table cannot be changed in place, and cases are hashable values, equal when
+    their fields are (so they serve as keys and set members: eight distinct cases)."""
+    import dataclasses
+
+    cases = mc.experiment_cases()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        cases[0].pontoon = 9
+    assert cases[0].pontoon == g5.cases()[0].pontoon
+    assert len(set(cases)) == 8 and {c: c.key for c in cases}[cases[3]] == cases[3].key
+    assert hash(mc.experiment_cases()[5]) == hash(cases[5]) and mc.experiment_cases()[5] == cases[5]
