@@ -50,3 +50,22 @@ def test_a_leftover_staging_folder_is_no_entry_and_a_listed_digest_of_several_op
     assert check(out) == {"a.txt": marker["files"]["a.txt"]}
     (out / "a.txt").write_text("edited")
     assert "a.txt was changed since pontoon wrote it" in _refusal(out)
+
+
+@pytest.mark.parametrize("name", ["/etc/passwd", "/", "", "a/../b", ".."])
+def test_a_marker_listing_a_path_outside_the_folder_is_refused_by_name(tmp_path, name):
+    """output_dir._safe_relative, each rule on its own: an absolute path (the one whose parts
+    hold no '..'), an empty name, a '..' or '.' part; the refusal names the marker and the entry,
+    and the folder is left as it was."""
+    import json
+
+    from pontoon.errors import ValidationError
+    from pontoon.io.output_dir import MARKER, check
+    folder = tmp_path / "out"
+    folder.mkdir()
+    (folder / MARKER).write_text(json.dumps({"writer": "pontoon", "files": {name: "x"}}))
+    with pytest.raises(ValidationError) as err:
+        check(folder)
+    assert str(err.value) == (f"--out = '{folder / MARKER}': lists {name!r}, which is not a "
+                              "file inside the folder (the marker was not written by pontoon)")
+    assert sorted(p.name for p in folder.iterdir()) == [MARKER]
