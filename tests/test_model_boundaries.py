@@ -158,3 +158,18 @@ def test_a_mat_names_the_grid_position_held_twice_and_refuses_a_metacentric_heig
         assert f"{name} = 0 that is not positive" in e.rule
         ok = Mat([0, 0], [0, 1], [2.0, L], [2.0, b], [0.5, 3.25], [0.2, 0.5], none, MatLoads(2))
         assert min(ok.gm_longitudinal()[1], ok.gm_transverse()[1]) == 0.125
+
+
+def test_a_count_is_a_whole_number_from_1_and_neither_a_boolean_nor_a_string():
+    """pontoon.model.limits.check_modules: a boolean (True would be 1 module), a string ("3",
+    which float() reads), None, a list, a fraction, NaN, infinity and 0 are refused with the
+    rule naming the unit; an int, a numpy int and a whole float are counts."""
+    from pontoon.model.limits import check_modules
+    for value in (3, np.int64(3), 3.0):
+        assert check_modules("structure.modules", value) == 3
+    assert check_modules("structure.modules", 1) == 1
+    for value in (True, np.True_, False, "3", None, [3], 2.5, math.nan, math.inf, 0, -1):
+        e = _refused(lambda: check_modules("structure.modules", value), "structure.modules")
+        assert e.value is value and e.rule == "must be a positive whole number of modules"
+    e = _refused(lambda: check_modules("N", "12", "joints"), "N", "12")
+    assert e.rule == "must be a positive whole number of joints"
