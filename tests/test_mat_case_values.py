@@ -69,3 +69,26 @@ def test_the_same_pair_in_either_order_is_an_override_given_twice(tmp_path):
     with pytest.raises(ValidationError) as err:
         load_case(p)
     assert str(err.value) == "connections[2].modules = [3, 7]: is overridden twice"
+
+
+def test_the_mat_check_states_its_moment_residual_relative_to_the_load_times_the_mat_s_size():
+    """solve_mat.checks: a 1 x 2 hinged mat (L = 0.6, b = 0.28, no gap: centres x = 0.3, 0.9,
+    y = 0.14; size = max(0.9 + 0.6, 0.14 + 0.28) = 1.5) under F = 20 on module 1, its answer
+    with module 1's pitch raised by 1e-4: the moments about y then miss B_1 1e-4, and the check
+    states that over F x size (B_1 = A d GM_L, eq 3.42, from the mat's own hydrostatics)."""
+    from pontoon.commands.solve_mat import checks
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.solver import solve
+    mat = Mat.grid(1, 2, Module(0.6, 0.28, 0.2, 0.03), MatConnection("hinged"), MatConnection("hinged"),
+                   loads=MatLoads(2, force=[20.0, 0.0]))
+    result = solve(mat)
+    lines, ok = checks(mat, result)
+    assert ok and lines[0].endswith("relative (ok)")
+    result.final.pitch = result.final.pitch + [1e-4, 0.0]
+    lines, ok = checks(mat, result)
+    B = mat.hydrostatics()[1][0]
+    assert not ok
+    assert lines[0] == (f"check equilibrium (force, moments about y and x): worst "
+                        f"{B * 1e-4 / (20.0 * 1.5):.2e} relative (FAILED)")
