@@ -72,7 +72,7 @@ def test_each_module_is_a_rectangle_at_its_place_numbered_and_coloured_by_its_he
         assert (rect.get_width(), rect.get_height()) == pytest.approx((L, B))
     texts = [(t.get_text(), *t.get_position()) for t in plan.texts]
     assert [t[0] for t in texts] == ["1", "2", "3", "4", "5", "6"]
-    assert [t[1:] for t in texts] == pytest.approx([(X[k % 3], Y[k // 3]) for k in range(6)])
+    assert np.ravel([t[1:] for t in texts]) == pytest.approx(np.ravel([(X[k % 3], Y[k // 3]) for k in range(6)]))
     heave = result.final.heave
     import matplotlib
     viridis = matplotlib.colormaps["viridis"]
