@@ -92,3 +92,25 @@ def test_the_mat_check_states_its_moment_residual_relative_to_the_load_times_the
     assert not ok
     assert lines[0] == (f"check equilibrium (force, moments about y and x): worst "
                         f"{B * 1e-4 / (20.0 * 1.5):.2e} relative (FAILED)")
+
+
+def test_the_mat_check_states_its_roll_moment_residual_relative_to_the_load_times_the_mat_s_size():
+    """The same 1 x 2 mat and load, its answer with module 1's roll raised by 1e-4: the moments
+    about x then miss C_1 1e-4, C_1 = rho g L b d GM_T (eqs 3.40 and 3.44, GM_T = d/2 + b^2/(12 d)
+    - D/2, by hand), and the check states that over F x size, size 1.5 as above (sample B's
+    survivor solve_mat.py:59, the roll term's scale * size as scale / size)."""
+    from pontoon.commands.solve_mat import checks
+    from pontoon.model import Module
+    from pontoon.model.mat import Mat, MatConnection
+    from pontoon.model.mat_loads import MatLoads
+    from pontoon.solver import solve
+    mat = Mat.grid(1, 2, Module(0.6, 0.28, 0.2, 0.03), MatConnection("hinged"), MatConnection("hinged"),
+                   loads=MatLoads(2, force=[20.0, 0.0]))
+    result = solve(mat)
+    result.final.roll = result.final.roll + [1e-4, 0.0]
+    lines, ok = checks(mat, result)
+    L, b, D, d = 0.6, 0.28, 0.2, 0.03
+    C = mat.water.weight_density * L * b * d * (d / 2 + b ** 2 / (12 * d) - D / 2)
+    assert not ok
+    assert lines[0] == (f"check equilibrium (force, moments about y and x): worst "
+                        f"{C * 1e-4 / (20.0 * 1.5):.2e} relative (FAILED)")
