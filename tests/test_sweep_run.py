@@ -215,3 +215,28 @@ def test_envelope_is_the_extreme_over_the_rows(reference, tmp_path):
     assert np.array_equal(env.displacement_max, wmax)
     assert np.array_equal(env.p_lock, locked)
     assert env.cases == 36 and env.failed == 0
+
+
+def test_a_given_client_s_workers_set_the_batch_size(tmp_path, reference):
+    """run(client=...) sizes its batches for the client's own workers, as runner.batch_size's
+    docstring says (about 8 batches per worker): 36 cases on a 2-worker client are 12 batches of
+    ceil(36 / (8 x 2)) = 3, each written as one part (sample B's survivor runner.py:118: the
+    worker count of a given client deleted, its batches were sized for 1 worker, 5 cases each)."""
+    from distributed import Client
+
+    import dataclasses
+
+    spec, ref = reference
+    spec = dataclasses.replace(spec, batch=0)         # the spec's default: no batch size given
+    out = tmp_path / "out"
+    with Client(processes=False, n_workers=2, threads_per_worker=1, dashboard_address=None) as client:
+        summary = run(spec, out, client=client, progress=False)
+    assert summary.complete and summary.ran == 36
+    parts = sorted((out / PARTS).glob("part-*"))
+    assert [len(read_part(p)) for p in parts] == [3] * 12
+    assert rows(out) == ref
+
+
+def read_part(path: Path) -> list[dict]:
+    import pyarrow.parquet as pq
+    return pq.read_table(path).to_pylist()
