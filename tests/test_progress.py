@@ -48,3 +48,16 @@ def test_always_prints_the_start_at_once_and_the_end_of_a_short_solve():
     assert _run("always", [(0.5, 3, 0.2)], 1.0) == [
         "pontoon solve: solving 9 modules ...",
         "pontoon solve: solved in 1.0 s: 3 events (3 events/s), 7 linear solves"]
+
+
+def test_a_callback_whose_solve_was_not_started_still_reports_from_its_construction():
+    """Progress is the load path's callback: called before (or without) ``start`` it reports
+    all the same, its clock running from construction and the solve unnamed (sample C's
+    survivor progress.py:30, the name's default deleted: an AttributeError instead)."""
+    out, clock = io.StringIO(), Clock()
+    p = Progress("auto", interval=2.0, stream=out, clock=clock)
+    clock.t = 102.5
+    p(10, 0.25)
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 2 and lines[0].startswith("pontoon solve: solving ")
+    assert lines[1] == "pontoon solve: 10 events, load factor 0.2500, 4 events/s, 2 s"
