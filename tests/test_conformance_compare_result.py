@@ -35,6 +35,10 @@ def test_a_joint_or_a_member_short_is_told_the_counts():
     got["members"] = {"not": "a list"}
     (c,) = _failed(got)
     assert (c.field, c.expected, c.got) == ("members", 9, {"not": "a list"})
+    got = copy.deepcopy(EXPECTED)           # a list, one short (sample C's survivor compare.py:152)
+    got["members"].pop()
+    (c,) = _failed(got)
+    assert (c.field, c.expected, c.got, c.note) == ("members", 9, 8, "a different number of members")
 
 
 def test_an_event_missing_or_at_another_joint_is_told_where():
