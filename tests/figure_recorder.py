@@ -4,14 +4,16 @@ the matplotlib figure it is given, so that a test reads its curves, labels and t
 from __future__ import annotations
 
 
-def record_figures(mp, module) -> list:
-    """Replace ``module.png`` through the MonkeyPatch ``mp``; returns the list the figures go to."""
+def record_figures(mp, module, name: str = "png", returns: bytes = b"not rendered") -> list:
+    """Replace ``module.<name>`` (a function of a figure giving its PNG bytes) through the
+    MonkeyPatch ``mp`` by one that keeps the figure and gives ``returns``; returns the list the
+    figures go to."""
     figures = []
 
     def record(fig):
         figures.append(fig)
-        return b"not rendered"
-    mp.setattr(module, "png", record)
+        return returns
+    mp.setattr(module, name, record)
     return figures
 
 

@@ -185,8 +185,7 @@ def test_figure_4_18_draws_only_the_port_cycles_there_are(monkeypatch):
     axis note a tenth of the largest deflection above zero."""
     import matplotlib.pyplot as plt
 
-    seen = []
-    monkeypatch.setattr(ah, "png", lambda fig: seen.append(fig) or b"png")
+    seen = record_figures(monkeypatch, ah, returns=b"png")
     golden = [np.array([0.1, 0.2, 0.3]), np.array([0.2, 0.4, 0.5]), np.array([0.1, 0.3, 0.4])]
     port = [np.array([0.1, 0.2, 0.31]), np.array([0.2, 0.41, 0.5])]
     x = np.array([0.0, 12.0, 18.0])

@@ -7,6 +7,7 @@ import pytest
 
 from golden import appendix_h as gh
 from pontoon.reproduction.sections import common
+from tests.figure_recorder import record_figures
 
 
 def test_optional_imports_what_is_there_and_answers_none_for_what_is_not():
@@ -49,8 +50,7 @@ def test_shape_figure_draws_each_shape_downward_in_its_unit(monkeypatch, mm, out
 
     from pontoon.reproduction import report
 
-    drawn = []
-    monkeypatch.setattr(report, "png", lambda fig: drawn.append(fig) or b"png")
+    drawn = record_figures(monkeypatch, report, returns=b"png")
     x = np.array([0.0, 1.0, 2.0])
     shapes = [np.array([0.001, 0.002, 0.003]), np.array([0.0, -0.001, 0.004])]
     f = common.shape_figure("n", "Title", x, shapes, ["a", "b"], "Cap", mm=mm,
@@ -77,8 +77,7 @@ def test_shape_figure_labels_its_x_axis_as_asked(monkeypatch):
 
     from pontoon.reproduction import report
 
-    drawn = []
-    monkeypatch.setattr(report, "png", lambda fig: drawn.append(fig) or b"png")
+    drawn = record_figures(monkeypatch, report, returns=b"png")
     common.shape_figure("n", "T", np.arange(2.0), [np.ones(2)], ["a"], "Cap", xlabel="unit (-)")
     (fig,) = drawn
     assert fig.axes[0].get_xlabel() == "unit (-)"

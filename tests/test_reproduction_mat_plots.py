@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from pontoon.reproduction import mat_plots
+from tests.figure_recorder import record_figures
 
 
 @pytest.mark.parametrize("loads, rows, cols", [([5.0], 2, 3), ([5.0, 10.0, 15.0], 2, 3),
@@ -47,9 +48,7 @@ def test_profiles_draw_a_panel_per_row_and_column_and_a_curve_per_load(monkeypat
 
 
 def _recorded(monkeypatch):
-    seen = []
-    monkeypatch.setattr(mat_plots, "png", lambda fig: seen.append(fig) or b"\x89PNG")
-    return seen
+    return record_figures(monkeypatch, mat_plots, returns=b"\x89PNG")
 
 
 def test_profiles_draw_each_module_as_its_heave_and_slope_in_mm(monkeypatch):

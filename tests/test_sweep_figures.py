@@ -46,17 +46,13 @@ from types import SimpleNamespace  # noqa: E402
 
 import pytest  # noqa: E402
 
+from tests.figure_recorder import record_figures  # noqa: E402
+
 
 @pytest.fixture
 def drawn(monkeypatch):
     """The Figures the functions draw, kept instead of turned into PNG bytes."""
-    kept = []
-
-    def keep(fig):
-        kept.append(fig)
-        return b"png"
-    monkeypatch.setattr(figures, "_png", keep)
-    return kept
+    return record_figures(monkeypatch, figures, "_png", b"png")
 
 
 def _data_lines(ax):
