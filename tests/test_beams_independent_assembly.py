@@ -32,6 +32,7 @@ import pytest
 from pontoon.formulations.beams import BeamModules
 from pontoon.model import Connection, Loads, Module, Structure, Water
 from pontoon.model.states import FREE, LOCKED, SPRING
+from tests.half_whole import whole_loads as whole_of_half
 
 WATER = Water(1025.0, 9.81)
 LENGTHS = [0.5, 1.5, 0.8, 1.2, 0.7]
@@ -221,11 +222,7 @@ def test_a_symmetric_half_gives_the_whole_structure_and_its_axis_by_statics(n):
     # the whole structure, mirrored here (moments conjugate to slopes change sign)
     whole_modules = modules + modules[-2::-1]
     ld = loads.scaled(factor)
-    whole_loads = Loads(2 * n - 1, np.r_[ld.joint_forces[:-1], ld.joint_forces[-2::-1]],
-                        np.r_[ld.joint_moments[:-1], -ld.joint_moments[-2::-1]],
-                        np.r_[ld.centre_forces, ld.centre_forces[-2::-1]],
-                        np.r_[ld.centre_moments, -ld.centre_moments[-2::-1]],
-                        np.r_[ld.uniform, ld.uniform[-2::-1]])
+    whole_loads = whole_of_half(ld, n)
     half_mode = [FREE] + [LOCKED, SPRING][: n - 1]
     half_k = [0.0] + [0.0, 120.0][: n - 1]
     mode = half_mode + half_mode[::-1]

@@ -28,6 +28,7 @@ import pytest
 from pontoon.formulations.rigid import RigidModules
 from pontoon.model import Connection, Loads, Module, Structure, Water
 from pontoon.model.states import FREE, LOCKED, SPRING
+from tests.half_whole import whole_loads
 
 WATER = Water(1025.0, 9.81)
 GAP = 0.04
@@ -169,11 +170,7 @@ def test_a_symmetric_half_gives_the_whole_structure_and_its_axis_by_statics(n):
     base = model.slots.base
     got = model.solve(base, model.slots.compliance, np.zeros(n + 1), load_factor=factor)
     ld = loads.scaled(factor)
-    whole = Loads(2 * n - 1, np.r_[ld.joint_forces[:-1], ld.joint_forces[-2::-1]],
-                  np.r_[ld.joint_moments[:-1], -ld.joint_moments[-2::-1]],
-                  np.r_[ld.centre_forces, ld.centre_forces[-2::-1]],
-                  np.r_[ld.centre_moments, -ld.centre_moments[-2::-1]],
-                  np.r_[ld.uniform, ld.uniform[-2::-1]])
+    whole = whole_loads(ld, n)
     half_mode, half_k = [FREE] + [LOCKED, SPRING][: n - 1], [0.0] + [0.0, 120.0][: n - 1]
     w, mu, z, theta, phi, shear, AB = assembled_here(modules + modules[-2::-1], whole,
                                                      half_mode + half_mode[::-1],
